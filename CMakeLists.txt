@@ -1,0 +1,33 @@
+cmake_minimum_required(VERSION 3.22)
+project(glissade VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "" FORCE)
+endif()
+
+option(GLISSADE_BUILD_TESTS "Build the test suite" ON)
+option(GLISSADE_BUILD_BENCHMARKS "Build the benchmarks" ON)
+
+add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+
+# controllers/ (with the Eigen-only kinematics it needs) is an installable package of its own.
+add_subdirectory(engine/kinematics)
+add_subdirectory(controllers)
+add_subdirectory(engine)
+add_subdirectory(app)
+
+if(GLISSADE_BUILD_TESTS AND EXISTS ${PROJECT_SOURCE_DIR}/tests/CMakeLists.txt)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(GLISSADE_BUILD_BENCHMARKS AND EXISTS ${PROJECT_SOURCE_DIR}/bench)
+  add_subdirectory(bench)
+endif()

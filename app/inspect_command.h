@@ -1,0 +1,22 @@
+// `glissade inspect`: why will the arm not go there? Everything one tick sees, as JSON.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace glissade {
+
+// Arguments of `glissade inspect`.
+struct InspectOptions {
+  std::string robot = "ur5";            // robot name or file
+  std::vector<double> q;                // configuration [rad]; empty: the robot's zero
+  std::vector<double> command;          // optional user command to filter [m/s, rad/s]
+  std::string mode = "tr-tr";           // filter mode for `command`
+};
+
+// Builds the inspect report. Throws InputError on bad options.
+nlohmann::json inspect(const InspectOptions& options);
+
+}  // namespace glissade

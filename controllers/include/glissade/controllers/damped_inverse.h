@@ -1,0 +1,46 @@
+// A damped pseudo-inverse of the end-effector Jacobian, computed once per tick.
+#pragma once
+
+#include "glissade/kinematics/notation.h"
+
+namespace glissade {
+
+// Parameters of the adaptive damping (Nakamura / Chiaverini): no damping while the smallest
+// singular value is above `sigma_threshold`, growing smoothly to `lambda_max` at zero.
+struct DampingParameters {
+  double sigma_threshold = 0.03;  // smallest singular value where damping starts [m or -]
+  double lambda_max = 0.03;       // damping at a singular configuration [m or -]
+};
+
+// J^+ = V diag(s / (s^2 + lambda^2)) U^T, with lambda from DampingParameters.
+// compute() never allocates (fixed-capacity Eigen storage).
+class DampedInverse {
+ public:
+  explicit DampedInverse(DampingParameters params = {}) : params_(params) {}
+
+  // Factorises J (task dim x dof) and forms its damped pseudo-inverse.
+  void compute(const MatrixTQ& J);
+
+  // The damped pseudo-inverse (dof x task dim).
+  const MatrixQT& inverse() const { return J_pinv_; }
+  // Largest over smallest singular value (infinity when singular).
+  double conditionNumber() const { return condition_number_; }
+  // Smallest singular value.
+  double sigmaMin() const { return sigma_min_; }
+  // The damping used in the last compute() (0 away from singularities).
+  double lambda() const { return lambda_; }
+
+  // Moves a joint-space constraint row g (g qd >= 0 admissible) to the end effector:
+  // normal = (g J^+)^T / |g J^+| (thesis eq. 1.8 / 3.11 with g = n^T J_p). Returns false if the
+  // result vanishes (the constraint cannot be influenced from the end effector).
+  bool transfer(const RowQ& g, VectorT* normal) const;
+
+ private:
+  DampingParameters params_;
+  MatrixQT J_pinv_;
+  double condition_number_ = 1.0;
+  double sigma_min_ = 0.0;
+  double lambda_ = 0.0;
+};
+
+}  // namespace glissade

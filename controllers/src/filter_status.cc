@@ -1,0 +1,16 @@
+#include "glissade/controllers/filter_status.h"
+
+namespace glissade {
+
+const char* toString(FilterStatus status) {
+  switch (status) {
+    case FilterStatus::kFree: return "free";
+    case FilterStatus::kSliding: return "sliding";
+    case FilterStatus::kBlocked: return "blocked";
+    case FilterStatus::kStuck: return "stuck";
+    case FilterStatus::kInvalidCommand: return "invalid_command";
+  }
+  return "unknown";
+}
+
+}  // namespace glissade

@@ -1,0 +1,23 @@
+# engine/: robot files, the Bullet world, limitations and the control tick.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
+find_package(yaml-cpp REQUIRED)
+
+add_library(glissade_engine
+  src/collision_world.cc
+  src/input_error.cc
+  src/limitation_builder.cc
+  src/protection_zone.cc
+  src/robot_file.cc
+  src/signed_distance.cc
+  src/teleop_controller.cc
+  src/yaml_reader.cc)
+add_library(glissade::engine ALIAS glissade_engine)
+target_include_directories(glissade_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+# Bullet stays private: app/ never sees a Bullet header
+target_link_libraries(glissade_engine
+  PUBLIC glissade::controllers glissade::kinematics yaml-cpp
+  PRIVATE PkgConfig::BULLET)
+target_compile_definitions(glissade_engine PRIVATE
+  GLISSADE_SOURCE_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets")

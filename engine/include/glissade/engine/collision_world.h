@@ -1,0 +1,72 @@
+// The Bullet world of one robot: its link geometry and the convex obstacles, queried for exact
+// margin-free signed distances (GJK, and EPA when they overlap).
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "glissade/engine/obstacle.h"
+#include "glissade/kinematics/kinematics.h"
+
+namespace glissade {
+
+// Which geometry of the arm the distances are measured from.
+enum class ArmGeometry {
+  kCapsules,  // the link capsules: every part of a link is covered
+  kPoints,    // the thesis's collision points (spheres with the link radius, Fig. 3.3)
+};
+
+// The signed distance between one piece of arm geometry and one obstacle.
+struct GeometryDistance {
+  int link = -1;      // link carrying the arm geometry
+  int geometry = -1;  // capsule index (in the robot's order, all links) or point index
+  int obstacle = -1;  // obstacle index
+  double distance = 0.0;  // signed distance, < 0 when they overlap [m]
+  Eigen::Vector3d p_W_arm = Eigen::Vector3d::Zero();       // witness point on the arm
+  Eigen::Vector3d p_W_obstacle = Eigen::Vector3d::Zero();  // witness point on the obstacle
+  Eigen::Vector3d n_W = Eigen::Vector3d::UnitZ();  // unit normal from the obstacle to the arm
+};
+
+// A flat list of all link capsules of a robot, with their link.
+struct ArmCapsule {
+  int link = 0;
+  CapsuleModel capsule;
+};
+
+// Collects the capsules of every link, in link order.
+std::vector<ArmCapsule> armCapsules(const RobotModel& robot);
+
+// The world: built once from the robot and the obstacles. Not thread-safe.
+class CollisionWorld {
+ public:
+  CollisionWorld(const RobotModel& robot, std::vector<ObstacleModel> obstacles);
+  ~CollisionWorld();
+  CollisionWorld(const CollisionWorld&) = delete;
+  CollisionWorld& operator=(const CollisionWorld&) = delete;
+
+  // Places the arm geometry from the link poses of `kinematics`.
+  void setArmPose(const KinematicsData& kinematics);
+  // Moves obstacle i (a scripted obstacle).
+  void setObstaclePose(int i, const Eigen::Isometry3d& X_W_O);
+
+  // Signed distances of every piece of `geometry` to every obstacle within `cull_distance` of
+  // it (bounding boxes grown by that distance, culled by a btDbvt: far obstacles cost almost
+  // nothing). `protected_only` leaves out unprotected obstacles. Appends to `out` after
+  // clearing it; reserve its capacity once to keep the tick allocation-free.
+  void queryDistances(ArmGeometry geometry, double cull_distance, bool protected_only,
+                      std::vector<GeometryDistance>* out);
+
+  // The exact signed distance between one arm geometry and one obstacle, no culling.
+  GeometryDistance distance(ArmGeometry geometry, int index, int obstacle) const;
+
+  const std::vector<ObstacleModel>& obstacles() const { return obstacles_; }
+  const std::vector<ArmCapsule>& capsules() const { return capsules_; }
+
+ private:
+  struct Impl;
+  std::vector<ObstacleModel> obstacles_;
+  std::vector<ArmCapsule> capsules_;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace glissade

@@ -1,0 +1,24 @@
+// Reading a robot description (assets/robots/*.yaml) into a validated RobotModel.
+#pragma once
+
+#include <string>
+
+#include "glissade/kinematics/robot_model.h"
+
+namespace glissade {
+
+// Reads and validates a robot file. Every mistake is an InputError naming the file, the line,
+// the field, the value and what was expected. The schema is documented in
+// assets/robots/README.md.
+RobotModel loadRobotFile(const std::string& path);
+
+// Parses a robot description from text, reported as coming from `name`.
+RobotModel parseRobot(const std::string& text, const std::string& name);
+
+// Resolves a robot argument: an existing path, or a name under assets/robots/ ("ur5").
+std::string resolveRobotPath(const std::string& name_or_path);
+
+// The assets/ directory: $GLISSADE_ASSETS if set, else the source tree's assets/.
+std::string assetDirectory();
+
+}  // namespace glissade

@@ -1,0 +1,209 @@
+#include "glissade/engine/collision_world.h"
+
+#include <BulletCollision/BroadphaseCollision/btDbvt.h>
+#include <BulletCollision/CollisionShapes/btBoxShape.h>
+#include <BulletCollision/CollisionShapes/btCapsuleShape.h>
+#include <BulletCollision/CollisionShapes/btConvexHullShape.h>
+#include <BulletCollision/CollisionShapes/btCylinderShape.h>
+#include <BulletCollision/CollisionShapes/btSphereShape.h>
+
+#include "signed_distance.h"
+
+namespace glissade {
+namespace {
+
+btVector3 toBt(const Eigen::Vector3d& v) { return btVector3(v.x(), v.y(), v.z()); }
+Eigen::Vector3d toEigen(const btVector3& v) { return Eigen::Vector3d(v.x(), v.y(), v.z()); }
+
+btTransform toBt(const Eigen::Isometry3d& X) {
+  const Eigen::Matrix3d& R = X.linear();
+  btMatrix3x3 basis(R(0, 0), R(0, 1), R(0, 2), R(1, 0), R(1, 1), R(1, 2), R(2, 0), R(2, 1),
+                    R(2, 2));
+  return btTransform(basis, toBt(X.translation()));
+}
+
+// A Bullet shape with exactly the geometry of the obstacle: no margin is added or removed.
+std::unique_ptr<btConvexShape> makeObstacleShape(const ObstacleModel& o) {
+  switch (o.shape) {
+    case ObstacleShape::kBox: {
+      auto box = std::make_unique<btBoxShape>(toBt(o.half_extents));
+      box->setMargin(0);  // btBoxShape keeps the full half extents when the margin changes
+      return box;
+    }
+    case ObstacleShape::kSphere:
+      return std::make_unique<btSphereShape>(o.radius);  // the radius is the margin
+    case ObstacleShape::kCylinder: {
+      auto cyl = std::make_unique<btCylinderShapeZ>(btVector3(o.radius, o.radius, 0.5 * o.length));
+      cyl->setMargin(0);
+      return cyl;
+    }
+    case ObstacleShape::kCapsule:
+      return std::make_unique<btCapsuleShapeZ>(o.radius, o.length);  // the radius is the margin
+    case ObstacleShape::kHull: {
+      auto hull = std::make_unique<btConvexHullShape>();
+      for (const auto& p : o.points) hull->addPoint(toBt(p), false);
+      hull->recalcLocalAabb();
+      hull->setMargin(o.margin);  // zero unless the scan pipeline states one
+      return hull;
+    }
+  }
+  return nullptr;
+}
+
+// Pose of a capsule's own frame (origin at its centre, z along its axis) in its link frame.
+Eigen::Isometry3d capsuleFrame(const CapsuleModel& c) {
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.translation() = 0.5 * (c.p_L_a + c.p_L_b);
+  const Eigen::Vector3d axis = c.p_L_b - c.p_L_a;
+  if (axis.norm() > 1e-12) {
+    X.linear() = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), axis.normalized())
+                     .toRotationMatrix();
+  }
+  return X;
+}
+
+// Collects the obstacle indices of the leaves a query volume touches.
+struct LeafCollector : btDbvt::ICollide {
+  std::vector<int>* hits = nullptr;
+  void Process(const btDbvtNode* leaf) override {
+    hits->push_back(static_cast<int>(reinterpret_cast<std::intptr_t>(leaf->data)));
+  }
+};
+
+}  // namespace
+
+std::vector<ArmCapsule> armCapsules(const RobotModel& robot) {
+  std::vector<ArmCapsule> out;
+  for (int i = 0; i < robot.dof(); ++i) {
+    for (const CapsuleModel& c : robot.links[i].capsules) out.push_back({i, c});
+  }
+  return out;
+}
+
+struct CollisionWorld::Impl {
+  const RobotModel& robot;
+  std::vector<std::unique_ptr<btConvexShape>> obstacle_shapes;
+  std::vector<btTransform> obstacle_poses;
+  std::vector<btDbvtNode*> leaves;
+  btDbvt tree;
+  btAlignedObjectArray<const btDbvtNode*> stack;
+  std::vector<int> hits;
+
+  std::vector<std::unique_ptr<btCapsuleShapeZ>> capsule_shapes;
+  std::vector<Eigen::Isometry3d> X_L_capsule;
+  std::vector<btTransform> capsule_poses;
+  std::vector<std::unique_ptr<btSphereShape>> point_shapes;
+  std::vector<btTransform> point_poses;
+
+  explicit Impl(const RobotModel& r) : robot(r) {}
+  ~Impl() {
+    for (btDbvtNode* leaf : leaves) tree.remove(leaf);
+  }
+
+  btDbvtVolume obstacleVolume(int i) const {
+    btVector3 lo, hi;
+    obstacle_shapes[i]->getAabb(obstacle_poses[i], lo, hi);
+    return btDbvtVolume::FromMM(lo, hi);
+  }
+
+  const btConvexShape& armShape(ArmGeometry g, int index) const {
+    if (g == ArmGeometry::kCapsules) return *capsule_shapes[index];
+    return *point_shapes[index];
+  }
+  const btTransform& armPose(ArmGeometry g, int index) const {
+    return g == ArmGeometry::kCapsules ? capsule_poses[index] : point_poses[index];
+  }
+};
+
+CollisionWorld::CollisionWorld(const RobotModel& robot, std::vector<ObstacleModel> obstacles)
+    : obstacles_(std::move(obstacles)), capsules_(armCapsules(robot)),
+      impl_(std::make_unique<Impl>(robot)) {
+  for (std::size_t i = 0; i < obstacles_.size(); ++i) {
+    impl_->obstacle_shapes.push_back(makeObstacleShape(obstacles_[i]));
+    impl_->obstacle_poses.push_back(toBt(obstacles_[i].X_W_O));
+    impl_->leaves.push_back(impl_->tree.insert(impl_->obstacleVolume(static_cast<int>(i)),
+                                               reinterpret_cast<void*>(static_cast<std::intptr_t>(i))));
+  }
+  for (const ArmCapsule& c : capsules_) {
+    const double length = (c.capsule.p_L_b - c.capsule.p_L_a).norm();
+    impl_->capsule_shapes.push_back(std::make_unique<btCapsuleShapeZ>(c.capsule.radius, length));
+    impl_->X_L_capsule.push_back(capsuleFrame(c.capsule));
+  }
+  impl_->capsule_poses.resize(capsules_.size());
+  for (const CollisionPointModel& p : robot.points) {
+    impl_->point_shapes.push_back(std::make_unique<btSphereShape>(p.radius));
+  }
+  impl_->point_poses.resize(robot.points.size());
+  impl_->hits.reserve(obstacles_.size());
+  impl_->stack.reserve(128);
+}
+
+CollisionWorld::~CollisionWorld() = default;
+
+void CollisionWorld::setArmPose(const KinematicsData& kinematics) {
+  for (std::size_t i = 0; i < capsules_.size(); ++i) {
+    impl_->capsule_poses[i] = toBt(kinematics.X_W_L[capsules_[i].link] * impl_->X_L_capsule[i]);
+  }
+  const auto& points = impl_->robot.points;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    impl_->point_poses[i] = btTransform(btMatrix3x3::getIdentity(),
+                                        toBt(kinematics.X_W_L[points[i].link] * points[i].p_L));
+  }
+}
+
+void CollisionWorld::setObstaclePose(int i, const Eigen::Isometry3d& X_W_O) {
+  obstacles_[i].X_W_O = X_W_O;
+  impl_->obstacle_poses[i] = toBt(X_W_O);
+  btDbvtVolume volume = impl_->obstacleVolume(i);
+  impl_->tree.update(impl_->leaves[i], volume);
+}
+
+GeometryDistance CollisionWorld::distance(ArmGeometry geometry, int index, int obstacle) const {
+  const ShapeDistance d =
+      signedDistance(impl_->armShape(geometry, index), impl_->armPose(geometry, index),
+                     *impl_->obstacle_shapes[obstacle], impl_->obstacle_poses[obstacle]);
+  GeometryDistance out;
+  out.link = geometry == ArmGeometry::kCapsules ? capsules_[index].link
+                                                 : impl_->robot.points[index].link;
+  out.geometry = index;
+  out.obstacle = obstacle;
+  out.distance = d.valid ? d.distance : 1e9;
+  out.p_W_arm = toEigen(d.p_W_a);
+  out.p_W_obstacle = toEigen(d.p_W_b);
+  out.n_W = toEigen(d.n_W_ba);
+  return out;
+}
+
+void CollisionWorld::queryDistances(ArmGeometry geometry, double cull_distance,
+                                    bool protected_only, std::vector<GeometryDistance>* out) {
+  out->clear();
+  const int count = geometry == ArmGeometry::kCapsules ? static_cast<int>(capsules_.size())
+                                                       : static_cast<int>(impl_->robot.points.size());
+  LeafCollector collector;
+  collector.hits = &impl_->hits;
+  const btVector3 grow(cull_distance, cull_distance, cull_distance);
+  for (int g = 0; g < count; ++g) {
+    btVector3 lo, hi;
+    impl_->armShape(geometry, g).getAabb(impl_->armPose(geometry, g), lo, hi);
+    const btDbvtVolume volume = btDbvtVolume::FromMM(lo - grow, hi + grow);
+    impl_->hits.clear();
+    impl_->tree.collideTVNoStackAlloc(impl_->tree.m_root, volume, impl_->stack, collector);
+    for (int o : impl_->hits) {
+      if (protected_only && !obstacles_[o].is_protected) continue;
+      out->push_back(distance(geometry, g, o));
+    }
+  }
+}
+
+const char* toString(ObstacleShape shape) {
+  switch (shape) {
+    case ObstacleShape::kBox: return "box";
+    case ObstacleShape::kSphere: return "sphere";
+    case ObstacleShape::kCylinder: return "cylinder";
+    case ObstacleShape::kCapsule: return "capsule";
+    case ObstacleShape::kHull: return "hull";
+  }
+  return "unknown";
+}
+
+}  // namespace glissade

@@ -1,0 +1,35 @@
+# The test suite: one executable per source file under test, mirroring the sources.
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# glissade_test(NAME SOURCE... LIBS lib...): a GoogleTest executable registered with ctest.
+function(glissade_test name)
+  cmake_parse_arguments(T "" "" "LIBS" ${ARGN})
+  add_executable(${name} ${T_UNPARSED_ARGUMENTS})
+  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(${name} PRIVATE
+    GLISSADE_TEST_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets"
+    GLISSADE_BINARY="$<TARGET_FILE:glissade>")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+file(GLOB controller_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/controllers/*_test.cc)
+foreach(src ${controller_tests})
+  get_filename_component(name ${src} NAME_WE)
+  glissade_test(${name} ${src} LIBS glissade::controllers glissade::engine)
+endforeach()
+
+file(GLOB engine_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/engine/*_test.cc)
+foreach(src ${engine_tests})
+  get_filename_component(name ${src} NAME_WE)
+  glissade_test(${name} ${src} LIBS glissade::engine)
+endforeach()
+
+file(GLOB app_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/*_test.cc)
+foreach(src ${app_tests})
+  get_filename_component(name ${src} NAME_WE)
+  glissade_test(${name} ${src} LIBS glissade_app_commands)
+endforeach()
+
+add_subdirectory(extra)

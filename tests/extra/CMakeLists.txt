@@ -1,0 +1,1 @@
+# Tests with special builds (see each entry).
