@@ -5,15 +5,12 @@
 namespace glissade {
 namespace {
 
-// Normals stacked as columns, fixed capacity.
-using NormalStack = Eigen::Matrix<double, kMaxTaskDim, kMaxLimitations>;
-
 // One sub-space (the whole task space, or its translational or rotational half) with the
 // limitations active in it.
 struct SubspaceProjection {
   int offset = 0;  // first component of the sub-space
   int dim = 0;     // its dimension
-  NormalStack normals;
+  double normals[kMaxTaskDim * kMaxLimitations];  // `count` columns of `dim`, contiguous
   int count = 0;
 
   // Adds the part of normal n in this sub-space (skipped if it vanishes there).
@@ -21,13 +18,14 @@ struct SubspaceProjection {
     const auto part = n.segment(offset, dim);
     const double norm = part.norm();
     if (norm < 1e-12) return;
-    normals.col(count).head(dim) = part / norm;
+    Eigen::Map<Eigen::VectorXd>(normals + static_cast<std::ptrdiff_t>(count) * dim, dim) =
+        part / norm;
     ++count;
   }
   // Projects the sub-space part of v on the complement of the active normals.
   void apply(const VectorT& v, VectorT* out) const {
     VectorT part = v.segment(offset, dim);
-    out->segment(offset, dim) = projectOnComplement(normals.data(), dim, count, part);
+    out->segment(offset, dim) = projectOnComplement(normals, dim, count, part);
   }
 };
 
