@@ -22,8 +22,11 @@ int orthogonalComplement(const double* normals, int dim, int count, SlidingBasis
     }
     const double norm0 = v.norm();
     if (norm0 <= 0.0) continue;
-    // modified Gram-Schmidt: subtract each projection from the updated vector in turn
-    for (int j = 0; j < rank; ++j) v -= G.col(j).head(dim).dot(v) * G.col(j).head(dim);
+    // modified Gram-Schmidt: subtract each projection from the updated vector in turn; a
+    // second pass restores orthogonality lost to rounding when columns are nearly dependent
+    for (int pass = 0; pass < 2; ++pass) {
+      for (int j = 0; j < rank; ++j) v -= G.col(j).head(dim).dot(v) * G.col(j).head(dim);
+    }
     const double norm = v.norm();
     if (norm <= tolerance * norm0) continue;  // linearly dependent: a zero column of U
     G.col(rank).head(dim) = v / norm;
