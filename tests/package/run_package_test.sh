@@ -1,0 +1,12 @@
+#!/usr/bin/env bash
+# Installs glissade's controllers package into a temporary prefix, builds the consumer project
+# against it with find_package(glissade), and runs its 1 kHz loop.
+set -euo pipefail
+build_dir=$1
+source_dir=$(cd "$(dirname "$0")" && pwd)
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+cmake --install "$build_dir" --prefix "$work/prefix" --component Unspecified > /dev/null
+cmake -S "$source_dir" -B "$work/build" -DCMAKE_PREFIX_PATH="$work/prefix" > /dev/null
+cmake --build "$work/build" -j2 > /dev/null
+"$work/build/one_khz_loop"
