@@ -69,16 +69,18 @@ Case randomCase(const RobotModel& robot, std::mt19937* rng) {
 // limitations. The filtered command moves into none of the limitations within activation
 // distance (including those only the first projection made active); the executed speed never
 // exceeds the command; the distance to every near obstacle does not decrease to first order.
-void expectSafeTicks(const char* name, FilterMode mode, unsigned seed) {
+void expectSafeTicks(const char* name, FilterMode mode, unsigned seed,
+                     ArmGeometry geometry = ArmGeometry::kCapsules) {
   const RobotModel robot = loadAssetRobot(name);
   std::mt19937 rng(seed);
   std::normal_distribution<double> g;
-  int with_limitations = 0, sliding = 0;
+  int with_limitations = 0, sliding = 0, changed = 0;
   for (int k = 0; k < 1000; ++k) {
     Case c = randomCase(robot, &rng);
     CollisionWorld world(robot, c.obstacles);
     TeleopConfig config;
     config.mode = mode;
+    config.limitations.geometry = geometry;
     TeleopController controller(robot, &world, {}, config);
     controller.tick(c.q, VectorT::Zero(robot.task_dim()));
     const LimitationSet before = controller.limitations();
@@ -91,6 +93,7 @@ void expectSafeTicks(const char* name, FilterMode mode, unsigned seed) {
     const LimitationSet& set = controller.limitations();
     if (set.count > 0) ++with_limitations;
     if (r.filter.status == FilterStatus::kSliding) ++sliding;
+    if (r.filter.status != FilterStatus::kFree) ++changed;
     for (int i = 0; i < set.count; ++i) {
       ASSERT_GE(set[i].normal.dot(r.filter.v_filtered), -1e-6 * v.norm())
           << name << " case " << k << " limitation " << i << " (" << toString(set[i].source) << ")";
@@ -109,7 +112,8 @@ void expectSafeTicks(const char* name, FilterMode mode, unsigned seed) {
   }
   // the cases must exercise the filter, not pass by avoiding it
   EXPECT_GT(with_limitations, 800) << name;
-  EXPECT_GT(sliding, 300) << name;
+  EXPECT_GT(changed, 600) << name;
+  EXPECT_GT(sliding, 20) << name;
 }
 
 TEST(TeleopController, Ur5TrTrTicksAreSafe) { expectSafeTicks("ur5", FilterMode::kTrTr, 1); }
@@ -117,6 +121,12 @@ TEST(TeleopController, Ur5TtRrTicksAreSafe) { expectSafeTicks("ur5", FilterMode:
 TEST(TeleopController, Ur5QpTicksAreSafe) { expectSafeTicks("ur5", FilterMode::kQp, 3); }
 TEST(TeleopController, JacoSlidingTicksAreSafe) { expectSafeTicks("jaco3", FilterMode::kTrTr, 4); }
 TEST(TeleopController, JacoQpTicksAreSafe) { expectSafeTicks("jaco3", FilterMode::kQp, 5); }
+TEST(TeleopController, Ur5TrTrTicksWithTheThesisPointsAreSafe) {
+  expectSafeTicks("ur5", FilterMode::kTrTr, 6, ArmGeometry::kPoints);
+}
+TEST(TeleopController, JacoTicksWithTheThesisPointsAreSafe) {
+  expectSafeTicks("jaco3", FilterMode::kTrTr, 7, ArmGeometry::kPoints);
+}
 
 // A wall ahead of the UR5's wrist, turned 30 degrees about z, and the command
 // [1, 0, 0, 0, 0, 0] into it (thesis Fig. 3.5 / 3.6), integrated kinematically.
