@@ -3,7 +3,9 @@ find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
 
 add_library(glissade_app_commands
-  inspect_command.cc)
+  inspect_command.cc
+  run_command.cc
+  trace_writer.cc)
 target_include_directories(glissade_app_commands PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(glissade_app_commands PUBLIC glissade::engine nlohmann_json::nlohmann_json)
 

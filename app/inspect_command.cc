@@ -2,6 +2,7 @@
 
 #include "glissade/engine/input_error.h"
 #include "glissade/engine/robot_file.h"
+#include "glissade/engine/scene.h"
 #include "glissade/engine/teleop_controller.h"
 
 namespace glissade {
@@ -16,9 +17,16 @@ nlohmann::json toJson(const Eigen::Ref<const Eigen::VectorXd>& v) {
 }  // namespace
 
 nlohmann::json inspect(const InspectOptions& options) {
-  const RobotModel robot = loadRobotFile(resolveRobotPath(options.robot));
+  Scene scene;
+  if (!options.scene.empty()) {
+    scene = loadScene(resolveScenePath(options.scene));
+  } else {
+    scene.robot = loadRobotFile(resolveRobotPath(options.robot));
+    scene.q_start = VectorQ::Zero(scene.robot.dof());
+  }
+  const RobotModel& robot = scene.robot;
   const int n = robot.dof();
-  VectorQ q = VectorQ::Zero(n);
+  VectorQ q = scene.q_start;
   if (!options.q.empty()) {
     if (static_cast<int>(options.q.size()) != n) {
       throw InputError("--q: " + std::to_string(options.q.size()) + " values: expected " +
@@ -39,10 +47,12 @@ nlohmann::json inspect(const InspectOptions& options) {
     for (int i = 0; i < robot.task_dim(); ++i) command[i] = options.command[i];
   }
 
-  CollisionWorld world(robot, {});
+  CollisionWorld world(robot, scene.obstacles);
   TeleopConfig config;
   config.mode = mode;
-  TeleopController controller(robot, &world, {}, config);
+  config.period = scene.period();
+  config.limitations = scene.limitations;
+  TeleopController controller(robot, &world, scene.zones, config);
   const TickResult& tick = controller.tick(q, command);
   const KinematicsData& kin = controller.kinematics();
 
@@ -52,20 +62,58 @@ nlohmann::json inspect(const InspectOptions& options) {
   const Eigen::Quaterniond quat(kin.X_W_E.linear());
   out["ee"] = {{"position", toJson(kin.X_W_E.translation())},
                {"quaternion", {quat.w(), quat.x(), quat.y(), quat.z()}}};
+  // every collision point and every capsule with its nearest obstacle (exact, no culling)
+  auto nearest = [&](ArmGeometry geometry, int index, nlohmann::json* e) {
+    (*e)["obstacle"] = nullptr;
+    (*e)["distance"] = nullptr;
+    (*e)["normal"] = nullptr;
+    double best = 1e18;
+    for (int o = 0; o < static_cast<int>(scene.obstacles.size()); ++o) {
+      const GeometryDistance d = world.distance(geometry, index, o);
+      if (d.distance >= best) continue;
+      best = d.distance;
+      (*e)["obstacle"] = scene.obstacles[o].name;
+      (*e)["protected"] = scene.obstacles[o].is_protected;
+      (*e)["distance"] = d.distance;
+      (*e)["normal"] = toJson(d.n_W);
+      (*e)["witness"] = toJson(d.p_W_arm);
+    }
+  };
   nlohmann::json points = nlohmann::json::array();
-  for (const CollisionPointModel& p : robot.points) {
-    points.push_back({{"link", p.link},
-                      {"position", toJson(kin.X_W_L[p.link] * p.p_L)},
-                      {"radius", p.radius},
-                      {"obstacle", nullptr},
-                      {"distance", nullptr},
-                      {"normal", nullptr}});
+  for (int i = 0; i < static_cast<int>(robot.points.size()); ++i) {
+    const CollisionPointModel& p = robot.points[i];
+    nlohmann::json e = {{"link", p.link},
+                        {"position", toJson(kin.X_W_L[p.link] * p.p_L)},
+                        {"radius", p.radius}};
+    nearest(ArmGeometry::kPoints, i, &e);
+    points.push_back(e);
   }
   out["points"] = points;
+  nlohmann::json capsules = nlohmann::json::array();
+  for (int i = 0; i < static_cast<int>(world.capsules().size()); ++i) {
+    const ArmCapsule& c = world.capsules()[i];
+    nlohmann::json e = {{"link", c.link},
+                        {"from", toJson(kin.X_W_L[c.link] * c.capsule.p_L_a)},
+                        {"to", toJson(kin.X_W_L[c.link] * c.capsule.p_L_b)},
+                        {"radius", c.capsule.radius}};
+    nearest(ArmGeometry::kCapsules, i, &e);
+    capsules.push_back(e);
+  }
+  out["capsules"] = capsules;
+  if (!options.scene.empty()) out["scene"] = scene.name;
   nlohmann::json limitations = nlohmann::json::array();
   const LimitationSet& set = controller.limitations();
   for (int i = 0; i < set.count; ++i) {
+    nlohmann::json name = nullptr;
+    if (set[i].source == LimitationSource::kObstacle) name = scene.obstacles[set[i].other].name;
+    if (set[i].source == LimitationSource::kSingularity &&
+        set[i].index < static_cast<int>(robot.singularities.size())) {
+      name = robot.singularities[set[i].index].name;
+    }
+    if (set[i].source == LimitationSource::kJointLimit) name = robot.joints[set[i].index].name;
+    if (set[i].source == LimitationSource::kZone) name = scene.zones[set[i].index].name;
     limitations.push_back({{"source", toString(set[i].source)},
+                           {"name", name},
                            {"index", set[i].index},
                            {"distance", set[i].distance},
                            {"activation_distance", set[i].activation_distance},

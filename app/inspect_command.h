@@ -10,7 +10,8 @@ namespace glissade {
 
 // Arguments of `glissade inspect`.
 struct InspectOptions {
-  std::string robot = "ur5";            // robot name or file
+  std::string scene;                    // scene name or file (robot, obstacles, zones, options)
+  std::string robot = "ur5";            // robot name or file, when there is no scene
   std::vector<double> q;                // configuration [rad]; empty: the robot's zero
   std::vector<double> command;          // optional user command to filter [m/s, rad/s]
   std::string mode = "tr-tr";           // filter mode for `command`

@@ -5,6 +5,7 @@
 
 #include "glissade/engine/input_error.h"
 #include "inspect_command.h"
+#include "run_command.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"glissade: shared-control teleoperation that slides along limitations"};
@@ -13,6 +14,7 @@ int main(int argc, char** argv) {
   glissade::InspectOptions inspect;
   CLI::App* inspect_cmd =
       app.add_subcommand("inspect", "print the kinematics, distances and limitations at q as JSON");
+  inspect_cmd->add_option("--scene", inspect.scene, "scene name in assets/scenes/ or a file");
   inspect_cmd->add_option("--robot", inspect.robot, "robot name in assets/robots/ or a file");
   inspect_cmd->add_option("--q", inspect.q, "joint positions [rad], comma separated")
       ->delimiter(',');
@@ -20,6 +22,18 @@ int main(int argc, char** argv) {
                           "a user command to filter [m/s, rad/s], comma separated")
       ->delimiter(',');
   inspect_cmd->add_option("--mode", inspect.mode, "filter mode: off, stop, vsd, tr-tr, tt-rr, qp");
+
+  glissade::RunOptions run;
+  CLI::App* run_cmd = app.add_subcommand("run", "run a scene headless; writes trace.csv and summary.json");
+  run_cmd->add_option("--scene", run.scene, "scene name in assets/scenes/ or a file")->required();
+  run_cmd->add_option("--mode", run.mode, "filter mode: off, stop, vsd, tr-tr, tt-rr, qp");
+  run_cmd->add_option("--input", run.input, "FILE.csv (t,vx,vy,vz,wx,wy,wz) or operator");
+  run_cmd->add_option("--duration", run.duration, "simulated time [s] (default: until done)");
+  run_cmd->add_option("--seed", run.seed, "seed of the synthetic operator");
+  run_cmd->add_option("--out", run.out, "output directory")->required();
+  run_cmd->add_flag("--compare", run.compare, "run every mode on the same scene and seed");
+  run_cmd->add_flag("--kinematic", run.kinematic, "integrate joint velocities exactly (no dynamics)");
+  run_cmd->add_flag("--one-axis", run.one_axis, "the operator drives one axis at a time");
 
   try {
     app.parse(argc, argv);
@@ -30,6 +44,12 @@ int main(int argc, char** argv) {
   try {
     if (*inspect_cmd) {
       std::cout << glissade::inspect(inspect).dump(2) << "\n";
+    } else if (*run_cmd) {
+      if (run.compare) {
+        std::cout << glissade::compareModes(run);
+      } else {
+        std::cout << glissade::runScene(run).dump(2) << "\n";
+      }
     }
   } catch (const glissade::InputError& e) {
     std::cerr << "glissade: " << e.what() << "\n";

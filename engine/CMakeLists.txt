@@ -5,11 +5,16 @@ find_package(yaml-cpp REQUIRED)
 
 add_library(glissade_engine
   src/collision_world.cc
+  src/command_script.cc
   src/input_error.cc
   src/limitation_builder.cc
+  src/physics_world.cc
   src/protection_zone.cc
   src/robot_file.cc
+  src/scene.cc
   src/signed_distance.cc
+  src/simulation.cc
+  src/synthetic_operator.cc
   src/teleop_controller.cc
   src/yaml_reader.cc)
 add_library(glissade::engine ALIAS glissade_engine)

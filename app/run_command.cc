@@ -1,0 +1,136 @@
+#include "run_command.h"
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <sstream>
+
+#include "glissade/engine/command_script.h"
+#include "glissade/engine/input_error.h"
+#include "glissade/engine/simulation.h"
+#include "glissade/engine/synthetic_operator.h"
+#include "trace_writer.h"
+
+namespace glissade {
+namespace {
+
+// JSON has no infinity: far clearances read as null.
+nlohmann::json finiteOrNull(double v) {
+  return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
+}
+
+void writeJson(const std::string& path, const nlohmann::json& j) {
+  std::ofstream out(path);
+  if (!out) throw InputError(path, 0, "--out", path, "a writable directory");
+  out << j.dump(2) << "\n";
+}
+
+void makeDirectory(const std::string& dir) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec || !std::filesystem::is_directory(dir)) {
+    throw InputError("--out: " + dir + ": expected a directory that can be created (" +
+                     ec.message() + ")");
+  }
+}
+
+}  // namespace
+
+nlohmann::json runScene(const RunOptions& options) {
+  FilterMode mode;
+  if (!parseFilterMode(options.mode.c_str(), &mode)) {
+    throw InputError("--mode: " + options.mode + ": expected off, stop, vsd, tr-tr, tt-rr or qp");
+  }
+  if (options.out.empty()) throw InputError("--out: (missing): expected an output directory");
+  if (options.duration < 0 || !std::isfinite(options.duration)) {
+    throw InputError("--duration: " + std::to_string(options.duration) + ": expected a time >= 0 s");
+  }
+  const Scene scene = loadScene(resolveScenePath(options.scene));
+  const bool use_operator = options.input == "operator";
+  std::unique_ptr<CommandScript> script;
+  if (!use_operator) {
+    script = std::make_unique<CommandScript>(CommandScript::load(options.input, scene.robot.task_dim()));
+  }
+  makeDirectory(options.out);
+
+  SimulationOptions sim_options;
+  sim_options.mode = mode;
+  sim_options.dynamics = options.kinematic ? Dynamics::kKinematic : Dynamics::kMultiBody;
+  Simulation sim(scene, sim_options);
+  OperatorParameters op_params;
+  op_params.one_axis_at_a_time = options.one_axis;
+  SyntheticOperator person(scene, op_params, options.seed);
+  const double duration = options.duration > 0 ? options.duration
+                          : use_operator         ? op_params.timeout
+                                                 : script->endTime() + 1.0;
+  TraceWriter trace(options.out + "/trace.csv", scene.robot);
+
+  const auto wall_start = std::chrono::steady_clock::now();
+  while (sim.time() + 0.5 * sim.period() < duration) {
+    const SimulationStep& before = sim.last();
+    const VectorT v = use_operator ? person.command(before.t, before.X_W_E, before.target)
+                                   : script->at(before.t);
+    trace.write(sim.step(v));
+    if (use_operator && sim.completed()) break;
+  }
+  const double wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+
+  nlohmann::json summary;
+  summary["scene"] = scene.name;
+  summary["robot"] = scene.robot.name;
+  summary["mode"] = toString(mode);
+  summary["seed"] = options.seed;
+  summary["input"] = use_operator ? "operator" : options.input;
+  summary["dynamics"] = options.kinematic ? "kinematic" : "multibody";
+  summary["completed"] = sim.completed();
+  summary["completion_time_s"] = sim.completed() ? nlohmann::json(sim.completionTime())
+                                                 : nlohmann::json(nullptr);
+  summary["targets_reached"] = sim.targetsReached();
+  summary["targets_total"] = scene.task.size();
+  summary["target_times_s"] = sim.targetTimes();
+  summary["contacts"] = sim.contacts();
+  summary["contacts_unprotected"] = sim.contactsUnprotected();
+  summary["max_penetration_m"] = sim.maxPenetration();
+  summary["min_clearance_m"] = finiteOrNull(sim.minClearanceProtected());
+  summary["ticks"] = sim.ticks();
+  summary["control_period_s"] = sim.period();
+  summary["simulated_time_s"] = sim.time();
+  summary["realtime_factor"] = wall > 0 ? sim.time() / wall : 0.0;
+  summary["invalid_commands"] = sim.controller().filter().invalidCommands();
+  writeJson(options.out + "/summary.json", summary);
+  return summary;
+}
+
+std::string compareModes(const RunOptions& options) {
+  makeDirectory(options.out);
+  nlohmann::json all = nlohmann::json::object();
+  std::ostringstream table;
+  char line[256];
+  std::snprintf(line, sizeof line, "%-6s  %-9s  %9s  %8s  %11s  %13s\n", "mode", "completed",
+                "time [s]", "contacts", "unprotected", "min clear [m]");
+  table << line;
+  for (const char* mode : {"tr-tr", "tt-rr", "qp", "vsd", "stop", "off"}) {
+    RunOptions one = options;
+    one.mode = mode;
+    one.out = options.out + "/" + mode;
+    const nlohmann::json s = runScene(one);
+    all[mode] = s;
+    const std::string time = s["completion_time_s"].is_null()
+                                 ? std::string("-")
+                                 : std::to_string(s["completion_time_s"].get<double>()).substr(0, 6);
+    const std::string clear = s["min_clearance_m"].is_null()
+                                  ? std::string("-")
+                                  : std::to_string(s["min_clearance_m"].get<double>()).substr(0, 7);
+    std::snprintf(line, sizeof line, "%-6s  %-9s  %9s  %8d  %11d  %13s\n", mode,
+                  s["completed"].get<bool>() ? "yes" : "no", time.c_str(),
+                  s["contacts"].get<int>(), s["contacts_unprotected"].get<int>(), clear.c_str());
+    table << line;
+  }
+  writeJson(options.out + "/compare.json", all);
+  return table.str();
+}
+
+}  // namespace glissade

@@ -1,0 +1,64 @@
+// A scene: the robot, where it starts, its surroundings and the task (assets/scenes/*.yaml).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "glissade/engine/limitation_builder.h"
+#include "glissade/engine/obstacle.h"
+#include "glissade/engine/protection_zone.h"
+#include "glissade/kinematics/robot_model.h"
+
+namespace glissade {
+
+// One target of the task: reach a position, optionally an orientation, within tolerances.
+struct TaskTarget {
+  std::string name;
+  Eigen::Vector3d p_W = Eigen::Vector3d::Zero();  // target position of the end effector [m]
+  double tolerance = 0.02;                        // distance within which it counts [m]
+  bool has_orientation = false;
+  Eigen::Quaterniond R_W = Eigen::Quaterniond::Identity();  // target orientation of the tool
+  double angle_tolerance = 0.0;                   // [rad]
+
+  // True if the end-effector pose X_W_E satisfies the target.
+  bool reachedBy(const Eigen::Isometry3d& X_W_E) const;
+};
+
+// A scripted obstacle motion: poses at key times, interpolated linearly (slerp for rotation).
+struct ObstaclePath {
+  int obstacle = -1;                     // index in Scene::obstacles
+  std::vector<double> times;             // increasing key times [s]
+  std::vector<Eigen::Isometry3d> poses;  // X_W_O at each key time
+  bool loop = false;                     // restart after the last key time
+
+  // Pose at time t (held before the first and after the last key, unless looping).
+  Eigen::Isometry3d poseAt(double t) const;
+  // Linear velocity of the obstacle frame's origin at time t [m/s].
+  Eigen::Vector3d velocityAt(double t) const;
+};
+
+// A whole scene, read once and validated.
+struct Scene {
+  std::string name;
+  std::string description;
+  std::string source;  // the file it was read from
+  RobotModel robot;
+  VectorQ q_start;
+  double control_rate = 500.0;  // [Hz]
+  LimitationOptions limitations;
+  std::vector<ObstacleModel> obstacles;
+  std::vector<ObstaclePath> paths;
+  std::vector<ProtectionZone> zones;
+  std::vector<TaskTarget> task;
+
+  double period() const { return 1.0 / control_rate; }
+};
+
+// Reads and validates a scene file (schema: assets/scenes/README.md). Errors are InputErrors
+// naming the file, line, field, value and what was expected.
+Scene loadScene(const std::string& path);
+
+// Resolves a scene argument: an existing path, or a name under assets/scenes/ ("ch3-zones").
+std::string resolveScenePath(const std::string& name_or_path);
+
+}  // namespace glissade

@@ -1,0 +1,242 @@
+#include "physics_world.h"
+
+#include <BulletCollision/BroadphaseCollision/btDbvtBroadphase.h>
+#include <BulletCollision/CollisionDispatch/btCollisionDispatcher.h>
+#include <BulletCollision/CollisionDispatch/btDefaultCollisionConfiguration.h>
+#include <BulletCollision/CollisionShapes/btBoxShape.h>
+#include <BulletCollision/CollisionShapes/btCapsuleShape.h>
+#include <BulletCollision/CollisionShapes/btCompoundShape.h>
+#include <BulletCollision/CollisionShapes/btConvexHullShape.h>
+#include <BulletCollision/CollisionShapes/btCylinderShape.h>
+#include <BulletCollision/CollisionShapes/btSphereShape.h>
+#include <BulletDynamics/Featherstone/btMultiBody.h>
+#include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
+#include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
+#include <BulletDynamics/Featherstone/btMultiBodyJointMotor.h>
+#include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
+
+namespace glissade {
+namespace {
+
+btVector3 toBt(const Eigen::Vector3d& v) { return btVector3(v.x(), v.y(), v.z()); }
+
+btQuaternion toBt(const Eigen::Quaterniond& q) { return btQuaternion(q.x(), q.y(), q.z(), q.w()); }
+
+btTransform toBt(const Eigen::Isometry3d& X) {
+  return btTransform(toBt(Eigen::Quaterniond(X.linear())), toBt(X.translation()));
+}
+
+Eigen::Isometry3d toEigen(const btTransform& X) {
+  Eigen::Isometry3d out = Eigen::Isometry3d::Identity();
+  const btQuaternion q = X.getRotation();
+  out.linear() = Eigen::Quaterniond(q.w(), q.x(), q.y(), q.z()).toRotationMatrix();
+  const btVector3& p = X.getOrigin();
+  out.translation() = Eigen::Vector3d(p.x(), p.y(), p.z());
+  return out;
+}
+
+std::unique_ptr<btCollisionShape> makeShape(const ObstacleModel& o) {
+  switch (o.shape) {
+    case ObstacleShape::kBox: {
+      auto s = std::make_unique<btBoxShape>(toBt(o.half_extents));
+      s->setMargin(0);
+      return s;
+    }
+    case ObstacleShape::kSphere: return std::make_unique<btSphereShape>(o.radius);
+    case ObstacleShape::kCylinder: {
+      auto s = std::make_unique<btCylinderShapeZ>(btVector3(o.radius, o.radius, 0.5 * o.length));
+      s->setMargin(0);
+      return s;
+    }
+    case ObstacleShape::kCapsule: return std::make_unique<btCapsuleShapeZ>(o.radius, o.length);
+    case ObstacleShape::kHull: {
+      auto s = std::make_unique<btConvexHullShape>();
+      for (const auto& p : o.points) s->addPoint(toBt(p), false);
+      s->recalcLocalAabb();
+      s->setMargin(o.margin);
+      return s;
+    }
+  }
+  return nullptr;
+}
+
+// Collision groups: links only collide with obstacles.
+constexpr int kObstacleGroup = 1;
+constexpr int kLinkGroup = 2;
+
+}  // namespace
+
+struct PhysicsWorld::Impl {
+  const RobotModel& robot;
+  double period;
+  int substeps;
+  btDefaultCollisionConfiguration configuration;
+  btCollisionDispatcher dispatcher{&configuration};
+  btDbvtBroadphase broadphase;
+  btMultiBodyConstraintSolver solver;
+  std::unique_ptr<btMultiBodyDynamicsWorld> world;
+  std::unique_ptr<btMultiBody> body;
+  std::vector<std::unique_ptr<btCollisionShape>> shapes;  // capsules, compounds, obstacles
+  std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders;
+  std::vector<std::unique_ptr<btMultiBodyJointMotor>> motors;
+  std::vector<std::unique_ptr<btCollisionObject>> obstacles;
+  btAlignedObjectArray<btQuaternion> scratch_q;
+  btAlignedObjectArray<btVector3> scratch_v;
+
+  explicit Impl(const RobotModel& r) : robot(r) {}
+  ~Impl() {
+    for (auto& m : motors) world->removeMultiBodyConstraint(m.get());
+    for (auto& o : obstacles) world->removeCollisionObject(o.get());
+    for (auto& c : colliders) world->removeCollisionObject(c.get());
+    if (body) world->removeMultiBody(body.get());
+  }
+};
+
+PhysicsWorld::PhysicsWorld(const RobotModel& robot, const std::vector<ObstacleModel>& obstacles,
+                           double period, int substeps)
+    : impl_(std::make_unique<Impl>(robot)) {
+  Impl& w = *impl_;
+  w.period = period;
+  w.substeps = std::max(1, substeps);
+  w.world = std::make_unique<btMultiBodyDynamicsWorld>(&w.dispatcher, &w.broadphase, &w.solver,
+                                                       &w.configuration);
+  w.world->setGravity(btVector3(0, 0, -9.81));
+
+  // the arm: a fixed base at the world origin, one revolute joint per link
+  const int n = robot.dof();
+  w.body = std::make_unique<btMultiBody>(n, 0.0, btVector3(0, 0, 0), true, false);
+  w.body->setBaseWorldTransform(btTransform::getIdentity());
+  Eigen::Vector3d parent_com = Eigen::Vector3d::Zero();
+  for (int i = 0; i < n; ++i) {
+    const JointModel& j = robot.joints[i];
+    const LinkModel& l = robot.links[i];
+    const double mass = std::max(l.mass, 1e-3);
+    // Bullet takes principal moments in the link frame; off-diagonal terms are dropped
+    Eigen::Vector3d inertia = l.I_com.diagonal();
+    if (inertia.maxCoeff() <= 0) inertia = Eigen::Vector3d::Constant(1e-4);
+    inertia = inertia.cwiseMax(1e-6);
+    const Eigen::Isometry3d X_zero =
+        j.X_parent_joint * Eigen::AngleAxisd(j.offset, Eigen::Vector3d::UnitZ());
+    const Eigen::Quaterniond R_parent_this(X_zero.linear());
+    w.body->setupRevolute(i, mass, toBt(inertia), i - 1, toBt(R_parent_this.inverse()),
+                          btVector3(0, 0, j.sign), toBt(X_zero.translation() - parent_com),
+                          toBt(l.p_L_com), true);
+    parent_com = l.p_L_com;
+  }
+  w.body->finalizeMultiDof();
+  w.body->setLinearDamping(0);
+  w.body->setAngularDamping(0);
+  w.body->setHasSelfCollision(false);
+  w.body->setUseGyroTerm(true);
+  w.world->addMultiBody(w.body.get());
+
+  // link colliders: the capsules, in the link's centre-of-mass frame
+  for (int i = 0; i < n; ++i) {
+    auto compound = std::make_unique<btCompoundShape>();
+    for (const CapsuleModel& c : robot.links[i].capsules) {
+      const Eigen::Vector3d axis = c.p_L_b - c.p_L_a;
+      auto capsule = std::make_unique<btCapsuleShapeZ>(c.radius, axis.norm());
+      Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+      X.translation() = 0.5 * (c.p_L_a + c.p_L_b) - robot.links[i].p_L_com;
+      if (axis.norm() > 1e-12) {
+        X.linear() = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), axis.normalized())
+                         .toRotationMatrix();
+      }
+      compound->addChildShape(toBt(X), capsule.get());
+      w.shapes.push_back(std::move(capsule));
+    }
+    auto collider = std::make_unique<btMultiBodyLinkCollider>(w.body.get(), i);
+    collider->setCollisionShape(compound.get());
+    w.shapes.push_back(std::move(compound));
+    w.world->addCollisionObject(collider.get(), kLinkGroup, kObstacleGroup);
+    w.body->getLink(i).m_collider = collider.get();
+    w.colliders.push_back(std::move(collider));
+    // velocity motor with the joint's torque limit
+    auto motor = std::make_unique<btMultiBodyJointMotor>(w.body.get(), i, 0.0,
+                                                         robot.joints[i].torque_max * period / w.substeps);
+    w.world->addMultiBodyConstraint(motor.get());
+    w.motors.push_back(std::move(motor));
+  }
+
+  // obstacles: static, or kinematic when scripted
+  for (const ObstacleModel& o : obstacles) {
+    auto shape = makeShape(o);
+    auto object = std::make_unique<btCollisionObject>();
+    object->setCollisionShape(shape.get());
+    object->setWorldTransform(toBt(o.X_W_O));
+    object->setCollisionFlags(object->getCollisionFlags() | btCollisionObject::CF_KINEMATIC_OBJECT);
+    w.world->addCollisionObject(object.get(), kObstacleGroup, kLinkGroup);
+    w.shapes.push_back(std::move(shape));
+    w.obstacles.push_back(std::move(object));
+  }
+  contacts_.assign(obstacles.size(), false);
+  q_ = VectorQ::Zero(n);
+  qd_ = VectorQ::Zero(n);
+}
+
+PhysicsWorld::~PhysicsWorld() = default;
+
+void PhysicsWorld::setState(const VectorQ& q, const VectorQ& qd) {
+  Impl& w = *impl_;
+  for (int i = 0; i < w.robot.dof(); ++i) {
+    w.body->setJointPos(i, q[i]);
+    w.body->setJointVel(i, qd[i]);
+  }
+  w.body->forwardKinematics(w.scratch_q, w.scratch_v);
+  w.body->updateCollisionObjectWorldTransforms(w.scratch_q, w.scratch_v);
+  w.world->performDiscreteCollisionDetection();
+  readState();
+  updateContacts();
+}
+
+void PhysicsWorld::step(const VectorQ& qd_target) {
+  Impl& w = *impl_;
+  for (int i = 0; i < w.robot.dof(); ++i) w.motors[i]->setVelocityTarget(qd_target[i]);
+  const double h = w.period / w.substeps;
+  w.world->stepSimulation(w.period, w.substeps, h);
+  readState();
+  updateContacts();
+}
+
+void PhysicsWorld::setObstaclePose(int i, const Eigen::Isometry3d& X_W_O) {
+  impl_->obstacles[i]->setWorldTransform(toBt(X_W_O));
+  impl_->obstacles[i]->setInterpolationWorldTransform(toBt(X_W_O));
+}
+
+Eigen::Isometry3d PhysicsWorld::linkPose(int i) const {
+  const Impl& w = *impl_;
+  // the multibody keeps the centre-of-mass frame; the link frame is offset by the CoM
+  Eigen::Isometry3d X_W_com = toEigen(w.colliders[i]->getWorldTransform());
+  Eigen::Isometry3d X = X_W_com;
+  X.translation() = X_W_com * (-w.robot.links[i].p_L_com);
+  return X;
+}
+
+void PhysicsWorld::readState() {
+  const Impl& w = *impl_;
+  for (int i = 0; i < w.robot.dof(); ++i) {
+    q_[i] = w.body->getJointPos(i);
+    qd_[i] = w.body->getJointVel(i);
+  }
+}
+
+void PhysicsWorld::updateContacts() {
+  Impl& w = *impl_;
+  std::fill(contacts_.begin(), contacts_.end(), false);
+  const int manifolds = w.dispatcher.getNumManifolds();
+  for (int m = 0; m < manifolds; ++m) {
+    const btPersistentManifold* manifold = w.dispatcher.getManifoldByIndexInternal(m);
+    bool touching = false;
+    for (int p = 0; p < manifold->getNumContacts() && !touching; ++p) {
+      touching = manifold->getContactPoint(p).getDistance() < 0.0;
+    }
+    if (!touching) continue;
+    for (std::size_t o = 0; o < w.obstacles.size(); ++o) {
+      if (manifold->getBody0() == w.obstacles[o].get() || manifold->getBody1() == w.obstacles[o].get()) {
+        contacts_[o] = true;
+      }
+    }
+  }
+}
+
+}  // namespace glissade

@@ -1,0 +1,286 @@
+#include "glissade/engine/scene.h"
+
+#include <filesystem>
+
+#include "glissade/engine/input_error.h"
+#include "glissade/engine/robot_file.h"
+#include "glissade/engine/yaml_reader.h"
+
+namespace glissade {
+namespace {
+
+ObstacleModel readObstacle(const YamlField& f) {
+  f.expectKeys({"name", "shape", "half_extents", "size", "radius", "length", "points", "margin",
+                "pose", "protected", "path", "note"});
+  ObstacleModel o;
+  o.name = f["name"].asString();
+  const std::string shape = f["shape"].asString();
+  auto positive = [](const YamlField& g, const char* what) {
+    return g.asDoubleIn(1e-5, 100.0, std::string("a positive ") + what + " in metres");
+  };
+  if (shape == "box") {
+    o.shape = ObstacleShape::kBox;
+    if (f.has("size")) {
+      o.half_extents = 0.5 * f["size"].asVector3();
+    } else {
+      o.half_extents = f["half_extents"].asVector3();
+    }
+    if (o.half_extents.minCoeff() <= 0) f[f.has("size") ? "size" : "half_extents"].fail("positive extents");
+  } else if (shape == "sphere") {
+    o.shape = ObstacleShape::kSphere;
+    o.radius = positive(f["radius"], "radius");
+  } else if (shape == "cylinder" || shape == "capsule") {
+    o.shape = shape == "cylinder" ? ObstacleShape::kCylinder : ObstacleShape::kCapsule;
+    o.radius = positive(f["radius"], "radius");
+    o.length = positive(f["length"], "length");
+  } else if (shape == "hull") {
+    o.shape = ObstacleShape::kHull;
+    const YamlField pts = f["points"];
+    if (pts.size() < 4) pts.fail("at least 4 points spanning a volume");
+    for (std::size_t i = 0; i < pts.size(); ++i) o.points.push_back(pts.at(i).asVector3());
+    if (f.has("margin")) o.margin = f["margin"].asDoubleIn(0.0, 0.1, "a margin in [0, 0.1] m");
+  } else {
+    f["shape"].fail("box, sphere, cylinder, capsule or hull");
+  }
+  if (f.has("pose")) o.X_W_O = f["pose"].asPose();
+  if (f.has("protected")) o.is_protected = f["protected"].asBool();
+  return o;
+}
+
+ObstaclePath readPath(const YamlField& f, int obstacle, const Eigen::Isometry3d& X_W_O) {
+  f.expectKeys({"keyframes", "loop"});
+  ObstaclePath path;
+  path.obstacle = obstacle;
+  path.loop = f.has("loop") && f["loop"].asBool();
+  const YamlField keys = f["keyframes"];
+  if (keys.size() < 2) keys.fail("at least 2 keyframes");
+  for (std::size_t i = 0; i < keys.size(); ++i) {
+    const YamlField k = keys.at(i);
+    k.expectKeys({"t", "xyz", "rpy"});
+    const double t = k["t"].asDoubleIn(0.0, 1e6, "a time in [0, 1e6] s");
+    if (!path.times.empty() && t <= path.times.back()) k["t"].fail("times increasing along the path");
+    Eigen::Isometry3d X = X_W_O;
+    if (k.has("xyz")) X.translation() = k["xyz"].asVector3();
+    if (k.has("rpy")) {
+      YAML::Node pose;
+      pose["rpy"] = k.node()["rpy"];
+      X.linear() = YamlField(pose, k.file(), k.field(), k.line()).asPose().linear();
+    }
+    path.times.push_back(t);
+    path.poses.push_back(X);
+  }
+  return path;
+}
+
+ProtectionZone readZone(const YamlField& f) {
+  f.expectKeys({"name", "region", "half_extents", "size", "radius", "pose", "forbid", "normals"});
+  ProtectionZone z;
+  z.name = f["name"].asString();
+  const std::string region = f["region"].asString();
+  if (region == "box") {
+    z.region = ZoneRegion::kBox;
+    z.half_extents = f.has("size") ? Eigen::Vector3d(0.5 * f["size"].asVector3())
+                                   : Eigen::Vector3d(f["half_extents"].asVector3());
+  } else if (region == "sphere") {
+    z.region = ZoneRegion::kSphere;
+    z.radius = f["radius"].asDoubleIn(1e-4, 100.0, "a positive radius in metres");
+  } else {
+    f["region"].fail("box or sphere");
+  }
+  if (f.has("pose")) z.X_W_Z = f["pose"].asPose();
+  if (f.has("forbid")) {
+    // shorthand: forbid components outright (both signs)
+    const char* names[6] = {"vx", "vy", "vz", "wx", "wy", "wz"};
+    const YamlField forbid = f["forbid"];
+    for (std::size_t i = 0; i < forbid.size(); ++i) {
+      const std::string c = forbid.at(i).asString();
+      int axis = -1;
+      for (int k = 0; k < 6; ++k) {
+        if (c == names[k]) axis = k;
+      }
+      if (axis < 0) forbid.at(i).fail("one of vx, vy, vz, wx, wy, wz");
+      Vector6d n = Vector6d::Zero();
+      n[axis] = 1.0;
+      z.normals.push_back(n);
+      z.normals.push_back(-n);
+    }
+  }
+  if (f.has("normals")) {
+    const YamlField normals = f["normals"];
+    for (std::size_t i = 0; i < normals.size(); ++i) {
+      const Eigen::VectorXd n = normals.at(i).asVector(6);
+      if (n.norm() < 1e-9) normals.at(i).fail("a non-zero 6-D normal");
+      z.normals.push_back(n.normalized());
+    }
+  }
+  if (z.normals.empty()) f.fail("a zone with `forbid` or `normals`");
+  return z;
+}
+
+TaskTarget readTarget(const YamlField& f) {
+  f.expectKeys({"name", "position", "tolerance", "orientation", "angle_tolerance", "note"});
+  TaskTarget t;
+  t.name = f["name"].asString();
+  t.p_W = f["position"].asVector3();
+  if (f.has("tolerance")) t.tolerance = f["tolerance"].asDoubleIn(1e-4, 10.0, "a tolerance in metres");
+  if (f.has("orientation")) {
+    t.has_orientation = true;
+    t.R_W = Eigen::Quaterniond(f["orientation"].asPose().linear());
+    t.angle_tolerance = f["angle_tolerance"].asAngle();
+    if (!(t.angle_tolerance > 0)) f["angle_tolerance"].fail("a positive angle");
+  }
+  return t;
+}
+
+void readLimitations(const YamlField& f, LimitationOptions* o) {
+  f.expectKeys({"activation", "activation_distance", "activation_angle", "geometry", "clearance",
+                "joint_limit_normal", "conditioning"});
+  if (f.has("activation")) {
+    const std::string a = f["activation"].asString();
+    if (a == "fixed") {
+      o->activation = ActivationMode::kFixed;
+    } else if (a == "automatic") {
+      o->activation = ActivationMode::kAutomatic;
+    } else {
+      f["activation"].fail("fixed or automatic");
+    }
+  }
+  if (f.has("activation_distance")) {
+    o->activation_distance = f["activation_distance"].asDoubleIn(1e-4, 1.0, "a distance in [1e-4, 1] m");
+  }
+  if (f.has("activation_angle")) {
+    o->activation_angle = f["activation_angle"].asAngle();
+    if (!(o->activation_angle > 0)) f["activation_angle"].fail("a positive angle");
+  }
+  if (f.has("geometry")) {
+    const std::string g = f["geometry"].asString();
+    if (g == "capsules") {
+      o->geometry = ArmGeometry::kCapsules;
+    } else if (g == "points") {
+      o->geometry = ArmGeometry::kPoints;
+    } else {
+      f["geometry"].fail("capsules or points");
+    }
+  }
+  if (f.has("clearance")) o->clearance = f["clearance"].asDoubleIn(0.0, 0.5, "a clearance in [0, 0.5] m");
+  if (f.has("joint_limit_normal")) {
+    const std::string n = f["joint_limit_normal"].asString();
+    if (n == "exact") {
+      o->joint_limit_normal = JointLimitNormal::kExact;
+    } else if (n == "thesis") {
+      o->joint_limit_normal = JointLimitNormal::kThesis;
+    } else {
+      f["joint_limit_normal"].fail("exact or thesis");
+    }
+  }
+  if (f.has("conditioning")) o->conditioning_limitation = f["conditioning"].asBool();
+}
+
+}  // namespace
+
+bool TaskTarget::reachedBy(const Eigen::Isometry3d& X_W_E) const {
+  if ((X_W_E.translation() - p_W).norm() > tolerance) return false;
+  if (!has_orientation) return true;
+  const Eigen::Quaterniond R(X_W_E.linear());
+  return R.angularDistance(R_W) <= angle_tolerance;
+}
+
+Eigen::Isometry3d ObstaclePath::poseAt(double t) const {
+  const double start = times.front(), end = times.back();
+  if (loop && t > end) t = start + std::fmod(t - start, end - start);
+  if (t <= start) return poses.front();
+  if (t >= end) return poses.back();
+  std::size_t k = 1;
+  while (times[k] < t) ++k;
+  const double s = (t - times[k - 1]) / (times[k] - times[k - 1]);
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.translation() = (1 - s) * poses[k - 1].translation() + s * poses[k].translation();
+  X.linear() = Eigen::Quaterniond(poses[k - 1].linear())
+                   .slerp(s, Eigen::Quaterniond(poses[k].linear()))
+                   .toRotationMatrix();
+  return X;
+}
+
+Eigen::Vector3d ObstaclePath::velocityAt(double t) const {
+  const double h = 1e-4;
+  return (poseAt(t + h).translation() - poseAt(t - h).translation()) / (2 * h);
+}
+
+Scene loadScene(const std::string& path) {
+  const YamlField root = YamlField::loadFile(path);
+  root.expectKeys({"name", "description", "robot", "start", "control_rate", "limitations",
+                   "obstacles", "zones", "task"});
+  Scene scene;
+  scene.source = path;
+  scene.name = root["name"].asString();
+  if (root.has("description")) scene.description = root["description"].asString();
+  // the robot: a name under assets/robots/ or a path relative to the scene file
+  const YamlField robot = root["robot"];
+  std::string robot_path = robot.asString();
+  const std::filesystem::path relative = std::filesystem::path(path).parent_path() / robot_path;
+  if (std::filesystem::exists(relative) && std::filesystem::is_regular_file(relative)) {
+    robot_path = relative.string();
+  } else {
+    const std::string named = assetDirectory() + "/robots/" + robot_path + ".yaml";
+    if (!std::filesystem::exists(named)) robot.fail("a robot name in assets/robots/ or a robot file");
+    robot_path = named;
+  }
+  scene.robot = loadRobotFile(robot_path);
+  const int n = scene.robot.dof();
+  const YamlField start = root["start"];
+  const Eigen::VectorXd q = start.asVector(n);
+  scene.q_start = q;
+  for (int i = 0; i < n; ++i) {
+    const JointModel& j = scene.robot.joints[i];
+    if (!j.continuous && (q[i] < j.q_min || q[i] > j.q_max)) {
+      start.at(i).fail("a position within joint " + std::to_string(i + 1) + "'s limits [" +
+                       std::to_string(j.q_min) + ", " + std::to_string(j.q_max) + "] rad");
+    }
+  }
+  if (root.has("control_rate")) {
+    scene.control_rate = root["control_rate"].asDoubleIn(10.0, 10000.0, "a rate in [10, 10000] Hz");
+  }
+  scene.limitations.period = scene.period();
+  if (root.has("limitations")) readLimitations(root["limitations"], &scene.limitations);
+  if (root.has("obstacles")) {
+    const YamlField obstacles = root["obstacles"];
+    for (std::size_t i = 0; i < obstacles.size(); ++i) {
+      const YamlField o = obstacles.at(i);
+      scene.obstacles.push_back(readObstacle(o));
+      if (o.has("path")) {
+        scene.paths.push_back(readPath(o["path"], static_cast<int>(i), scene.obstacles.back().X_W_O));
+      }
+      for (std::size_t k = 0; k + 1 < scene.obstacles.size(); ++k) {
+        if (scene.obstacles[k].name == scene.obstacles.back().name) {
+          o["name"].fail("a name no other obstacle has");
+        }
+      }
+    }
+  }
+  if (root.has("zones")) {
+    const YamlField zones = root["zones"];
+    for (std::size_t i = 0; i < zones.size(); ++i) scene.zones.push_back(readZone(zones.at(i)));
+  }
+  if (root.has("task")) {
+    const YamlField task = root["task"];
+    for (std::size_t i = 0; i < task.size(); ++i) {
+      scene.task.push_back(readTarget(task.at(i)));
+      if (scene.task.back().has_orientation && scene.robot.task_space != TaskSpace::kTwist) {
+        task.at(i)["orientation"].fail("no orientation for a translation-only robot");
+      }
+    }
+  }
+  return scene;
+}
+
+std::string resolveScenePath(const std::string& name_or_path) {
+  if (std::filesystem::exists(name_or_path) && std::filesystem::is_regular_file(name_or_path)) {
+    return name_or_path;
+  }
+  const std::string candidate = assetDirectory() + "/scenes/" + name_or_path + ".yaml";
+  if (std::filesystem::exists(candidate)) return candidate;
+  throw InputError("scene: " + name_or_path + ": expected a scene file or a name in " +
+                   assetDirectory() + "/scenes/");
+}
+
+}  // namespace glissade
