@@ -24,6 +24,8 @@ file(GLOB engine_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/engine/*_te
 foreach(src ${engine_tests})
   get_filename_component(name ${src} NAME_WE)
   glissade_test(${name} ${src} LIBS glissade::engine)
+  # engine-internal headers without Bullet types (physics_world.h) are tested directly
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/engine/src)
 endforeach()
 
 file(GLOB app_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/*_test.cc)

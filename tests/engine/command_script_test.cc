@@ -1,0 +1,50 @@
+// Command CSV files: rows held until the next; every mistake names file, line and column.
+#include "glissade/engine/command_script.h"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "glissade/engine/input_error.h"
+
+namespace glissade {
+namespace {
+
+std::string writeCsv(const std::string& text) {
+  const std::string path = ::testing::TempDir() + "/commands.csv";
+  std::ofstream(path) << text;
+  return path;
+}
+
+std::string errorOf(const std::string& text, int dim) {
+  try {
+    CommandScript::load(writeCsv(text), dim);
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    return what.substr(what.find("commands.csv"));
+  }
+  return "";
+}
+
+TEST(CommandScript, RowsAreHeldUntilTheNext) {
+  const CommandScript s =
+      CommandScript::load(writeCsv("t,vx,vy,vz,wx,wy,wz\n0.5,0.1,0,0,0,0,0\n1.0,0,0.2,0,0,0,0.3\n"), 6);
+  EXPECT_EQ(s.at(0.2).norm(), 0.0);
+  EXPECT_DOUBLE_EQ(s.at(0.7)[0], 0.1);
+  EXPECT_DOUBLE_EQ(s.at(5.0)[1], 0.2);
+  EXPECT_DOUBLE_EQ(s.at(5.0)[5], 0.3);
+  EXPECT_DOUBLE_EQ(s.endTime(), 1.0);
+  const CommandScript three = CommandScript::load(writeCsv("0,0.1,0.2,0.3\n"), 3);
+  EXPECT_EQ(three.at(1.0).size(), 3);
+}
+
+TEST(CommandScript, MistakesNameLineColumnAndValue) {
+  EXPECT_EQ(errorOf("t,vx,vy,vz\n0,0.1,abc,0\n", 3), "commands.csv:2: vy: abc: expected a finite number");
+  EXPECT_EQ(errorOf("0,0.1,0,0\n0,0.2,0,0\n", 3), "commands.csv:2: t: 0: expected a time after the previous row's");
+  EXPECT_EQ(errorOf("0,0.1,0\n", 3), "commands.csv:1: row: 3 columns: expected 4 columns (t,vx,vy,vz)");
+  EXPECT_EQ(errorOf("0,nan,0,0\n", 3), "commands.csv:1: vx: nan: expected a finite number");
+  EXPECT_EQ(errorOf("t,vx\n", 3), "commands.csv:1: rows: (missing): expected at least one command row");
+}
+
+}  // namespace
+}  // namespace glissade

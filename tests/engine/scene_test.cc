@@ -1,0 +1,129 @@
+// Scene files: the shipped scenes load; mistakes are reported with file, line, field, value.
+#include "glissade/engine/scene.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <fstream>
+
+#include "glissade/engine/input_error.h"
+
+namespace glissade {
+namespace {
+
+std::string assetScene(const std::string& name) {
+  return std::string(GLISSADE_TEST_ASSET_DIR) + "/scenes/" + name + ".yaml";
+}
+
+// Writes `text` to a temporary scene file and returns the load error (empty if it loaded).
+std::string errorOf(const std::string& text) {
+  const std::string path = ::testing::TempDir() + "/scene_under_test.yaml";
+  std::ofstream(path) << text;
+  try {
+    loadScene(path);
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    return what.substr(what.find("scene_under_test.yaml"));
+  }
+  return "";
+}
+
+const char* kScene = R"(name: tiny
+robot: jaco3
+start: [0, 4.0, 1.1]
+obstacles:
+  - {name: box, shape: box, size: [0.1, 0.1, 0.1], pose: {xyz: [0.4, 0, 0.1]}}
+  - {name: post, shape: cylinder, radius: 0.01, length: 0.3, protected: false}
+task:
+  - {name: a, position: [0.3, 0.0, 0.3], tolerance: 0.02}
+)";
+
+std::string replaced(std::string text, const std::string& from, const std::string& to) {
+  const auto at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  return text.replace(at, from.size(), to);
+}
+
+TEST(Scene, ShippedScenesLoad) {
+  for (const char* name : {"ch1-waypoints", "ch1-corridor", "ch3-zones", "ch3-partial"}) {
+    const Scene s = loadScene(assetScene(name));
+    EXPECT_EQ(s.name, name);
+    EXPECT_FALSE(s.task.empty()) << name;
+    EXPECT_DOUBLE_EQ(s.control_rate, 500.0);
+  }
+  const Scene wp = loadScene(assetScene("ch1-waypoints"));
+  int unprotected = 0;
+  for (const ObstacleModel& o : wp.obstacles) unprotected += o.is_protected ? 0 : 1;
+  EXPECT_EQ(unprotected, 4);  // the four thin cylinders of Fig. 1.5
+  EXPECT_EQ(wp.task.size(), 4u);
+  EXPECT_EQ(loadScene(assetScene("ch3-zones")).task.size(), 3u);
+  EXPECT_EQ(loadScene(assetScene("ch3-partial")).task.size(), 1u);
+}
+
+TEST(Scene, MinimalLoads) { EXPECT_EQ(errorOf(kScene), ""); }
+
+TEST(Scene, MistakesAreReportedWithLineAndField) {
+  EXPECT_EQ(errorOf(replaced(kScene, "shape: box", "shape: blob")),
+            "scene_under_test.yaml:5: obstacles[0].shape: blob: expected box, sphere, cylinder, capsule or hull");
+  EXPECT_EQ(errorOf(replaced(kScene, "start: [0, 4.0, 1.1]", "start: [0, 9.0, 1.1]")),
+            "scene_under_test.yaml:3: start[1]: 9.0: expected a position within joint 2's limits "
+            "[0.820305, 5.462881] rad");
+  EXPECT_EQ(errorOf(replaced(kScene, "start: [0, 4.0, 1.1]", "start: [0, 4.0]")),
+            "scene_under_test.yaml:3: start: (a sequence): expected a list of 3 numbers");
+  EXPECT_EQ(errorOf(replaced(kScene, "robot: jaco3", "robot: nope")),
+            "scene_under_test.yaml:2: robot: nope: expected a robot name in assets/robots/ or a robot file");
+  EXPECT_EQ(errorOf(replaced(kScene, "radius: 0.01", "radius: -1")),
+            "scene_under_test.yaml:6: obstacles[1].radius: -1: expected a positive radius in metres");
+  EXPECT_EQ(errorOf(replaced(kScene, "name: post", "name: box")),
+            "scene_under_test.yaml:6: obstacles[1].name: box: expected a name no other obstacle has");
+  EXPECT_NE(errorOf(replaced(kScene, "tolerance: 0.02}", "tolerance: 0.02, colour: red}"))
+                .find("task[0].colour: colour: expected one of the known fields"),
+            std::string::npos);
+  EXPECT_EQ(errorOf(std::string(kScene) + "control_rate: 5\n"),
+            "scene_under_test.yaml:9: control_rate: 5: expected a rate in [10, 10000] Hz");
+  // a translation-only robot cannot be asked for an orientation
+  EXPECT_EQ(errorOf(replaced(kScene, "tolerance: 0.02}", "tolerance: 0.02, orientation: {rpy: [0, 0, 0]}, angle_tolerance: 0.1}")),
+            "scene_under_test.yaml:8: task[0].orientation: (a mapping): expected no orientation for a translation-only robot");
+}
+
+TEST(Scene, ZonesAndPaths) {
+  const Scene s = loadScene([] {
+    const std::string path = ::testing::TempDir() + "/scene_zones.yaml";
+    std::ofstream(path) << kScene
+                        << "zones:\n  - {name: upright, region: sphere, radius: 0.2, forbid: [vx, wz]}\n";
+    return path;
+  }());
+  ASSERT_EQ(s.zones.size(), 1u);
+  EXPECT_EQ(s.zones[0].normals.size(), 4u);  // +-vx and +-wz
+  ObstaclePath path;
+  path.times = {0.0, 2.0};
+  Eigen::Isometry3d a = Eigen::Isometry3d::Identity(), b = a;
+  b.translation() = Eigen::Vector3d(1.0, 0.0, 0.0);
+  path.poses = {a, b};
+  EXPECT_NEAR(path.poseAt(1.0).translation().x(), 0.5, 1e-12);
+  EXPECT_NEAR(path.velocityAt(1.0).x(), 0.5, 1e-9);
+  EXPECT_NEAR(path.poseAt(5.0).translation().x(), 1.0, 1e-12);
+  path.loop = true;
+  EXPECT_NEAR(path.poseAt(3.0).translation().x(), 0.5, 1e-12);
+}
+
+TEST(Scene, TargetsCheckPositionAndOrientation) {
+  TaskTarget t;
+  t.p_W = Eigen::Vector3d(0.3, 0.0, 0.2);
+  t.tolerance = 0.02;
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.translation() = Eigen::Vector3d(0.31, 0.01, 0.2);
+  EXPECT_TRUE(t.reachedBy(X));
+  X.translation() = Eigen::Vector3d(0.33, 0.0, 0.2);
+  EXPECT_FALSE(t.reachedBy(X));
+  X.translation() = t.p_W;
+  t.has_orientation = true;
+  t.angle_tolerance = 0.1;
+  X.linear() = Eigen::AngleAxisd(0.05, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  EXPECT_TRUE(t.reachedBy(X));
+  X.linear() = Eigen::AngleAxisd(0.2, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  EXPECT_FALSE(t.reachedBy(X));
+}
+
+}  // namespace
+}  // namespace glissade
