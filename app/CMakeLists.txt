@@ -3,6 +3,7 @@ find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
 
 add_library(glissade_app_commands
+  bench_command.cc
   inspect_command.cc
   run_command.cc
   trace_writer.cc)

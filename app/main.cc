@@ -4,6 +4,7 @@
 #include <CLI/CLI.hpp>
 
 #include "glissade/engine/input_error.h"
+#include "bench_command.h"
 #include "inspect_command.h"
 #include "run_command.h"
 
@@ -35,6 +36,14 @@ int main(int argc, char** argv) {
   run_cmd->add_flag("--kinematic", run.kinematic, "integrate joint velocities exactly (no dynamics)");
   run_cmd->add_flag("--one-axis", run.one_axis, "the operator drives one axis at a time");
 
+  glissade::BenchOptions bench;
+  bool bench_json = false;
+  CLI::App* bench_cmd = app.add_subcommand("bench", "measure the control tick and the real-time factor");
+  bench_cmd->add_option("--duration", bench.duration, "simulated seconds per scene [s]")
+      ->check(CLI::Range(0.1, 3600.0));
+  bench_cmd->add_option("--seed", bench.seed, "seed of the synthetic operator");
+  bench_cmd->add_flag("--json", bench_json, "print JSON instead of a table");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -44,6 +53,9 @@ int main(int argc, char** argv) {
   try {
     if (*inspect_cmd) {
       std::cout << glissade::inspect(inspect).dump(2) << "\n";
+    } else if (*bench_cmd) {
+      const nlohmann::json result = glissade::bench(bench);
+      std::cout << (bench_json ? result.dump(2) + "\n" : glissade::benchTable(result));
     } else if (*run_cmd) {
       if (run.compare) {
         std::cout << glissade::compareModes(run);

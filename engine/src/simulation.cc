@@ -5,8 +5,9 @@
 namespace glissade {
 namespace {
 
-// Clearance is measured up to this distance; farther reads as this value [m].
-constexpr double kClearanceHorizon = 1.0;
+// Clearance is measured up to this distance; farther reads as this value [m]. (Nothing within
+// reach of a limitation is farther; the cap keeps far obstacles cheap.)
+constexpr double kClearanceHorizon = 0.25;
 
 TeleopConfig teleopConfig(const Scene& scene, const SimulationOptions& options) {
   TeleopConfig config;

@@ -1,0 +1,133 @@
+#include "bench_command.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+#include "glissade/engine/simulation.h"
+#include "glissade/engine/synthetic_operator.h"
+
+namespace glissade {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// The CPU model and core count, for the report.
+std::string machine() {
+  std::ifstream cpuinfo("/proc/cpuinfo");
+  std::string line, model = "unknown CPU";
+  while (std::getline(cpuinfo, line)) {
+    if (line.rfind("model name", 0) == 0) {
+      model = line.substr(line.find(':') + 2);
+      break;
+    }
+  }
+  return model + ", " + std::to_string(std::thread::hardware_concurrency()) + " cores";
+}
+
+double percentile(std::vector<double> v, double p) {
+  std::sort(v.begin(), v.end());
+  const std::size_t k = std::min(v.size() - 1, static_cast<std::size_t>(p * (v.size() - 1) + 0.5));
+  return v[k];
+}
+
+// Adds `count` spheres 5 to 8 m from the base: in the world, out of reach.
+void addFarObstacles(Scene* scene, int count) {
+  for (int i = 0; i < count; ++i) {
+    ObstacleModel o;
+    o.name = "far_" + std::to_string(i);
+    o.shape = ObstacleShape::kSphere;
+    o.radius = 0.1;
+    const double a = 2 * M_PI * i / count;
+    o.X_W_O.translation() = Eigen::Vector3d((5 + 3.0 * (i % 2)) * std::cos(a),
+                                            (5 + 3.0 * (i % 2)) * std::sin(a), 0.5);
+    scene->obstacles.push_back(o);
+  }
+}
+
+// Control-tick latencies [us] along an operator-driven run of `scene`.
+std::vector<double> tickLatencies(const Scene& scene, const BenchOptions& options) {
+  Simulation sim(scene, SimulationOptions{});
+  // a second controller on its own world times the tick alone, on the run's states
+  LimitationOptions limitations = scene.limitations;
+  limitations.conditioning_limitation = true;  // every limitation kind on
+  TeleopConfig config;
+  config.period = scene.period();
+  config.limitations = limitations;
+  CollisionWorld world(scene.robot, scene.obstacles);
+  TeleopController controller(scene.robot, &world, scene.zones, config);
+  SyntheticOperator person(scene, OperatorParameters{}, options.seed);
+  std::vector<double> us;
+  us.reserve(static_cast<std::size_t>(options.duration * scene.control_rate) + 1);
+  while (sim.time() < options.duration) {
+    const SimulationStep& s = sim.last();
+    const VectorT v = person.command(s.t, s.X_W_E, s.target);
+    const auto t0 = Clock::now();
+    controller.tick(s.q, v);
+    us.push_back(std::chrono::duration<double, std::micro>(Clock::now() - t0).count());
+    sim.step(v);
+    if (sim.completed()) break;
+  }
+  return us;
+}
+
+}  // namespace
+
+nlohmann::json bench(const BenchOptions& options) {
+  nlohmann::json out;
+  out["machine"] = machine();
+  double ratio = 0.0;
+  for (const char* name : {"ch3-zones", "ch1-waypoints"}) {
+    const Scene scene = loadScene(resolveScenePath(name));
+    const std::vector<double> near = tickLatencies(scene, options);
+    Scene far = scene;
+    addFarObstacles(&far, 100);
+    const std::vector<double> with_far = tickLatencies(far, options);
+    out["tick_us"][name] = {{"p50", percentile(near, 0.5)}, {"p99", percentile(near, 0.99)},
+                            {"ticks", near.size()}};
+    out["tick_us"][std::string(name) + "+100far"] = {{"p50", percentile(with_far, 0.5)},
+                                                     {"p99", percentile(with_far, 0.99)},
+                                                     {"ticks", with_far.size()}};
+    ratio = std::max(ratio, percentile(with_far, 0.5) / percentile(near, 0.5));
+  }
+  out["far_obstacles_ratio"] = ratio;
+
+  // the headless simulation with dynamics, operator-driven, no output files
+  const Scene scene = loadScene(resolveScenePath("ch3-zones"));
+  Simulation sim(scene, SimulationOptions{});
+  SyntheticOperator person(scene, OperatorParameters{}, options.seed);
+  const auto t0 = Clock::now();
+  while (sim.time() < options.duration) {
+    const SimulationStep& s = sim.last();
+    sim.step(person.command(s.t, s.X_W_E, s.target));
+  }
+  const double wall = std::chrono::duration<double>(Clock::now() - t0).count();
+  out["realtime_factor"] = sim.time() / wall;
+  return out;
+}
+
+std::string benchTable(const nlohmann::json& r) {
+  std::ostringstream s;
+  char line[160];
+  s << "machine: " << r["machine"].get<std::string>() << "\n";
+  std::snprintf(line, sizeof line, "%-22s %10s %10s   %s\n", "control tick", "p50 [us]", "p99 [us]",
+                "target p50 <= 30, p99 <= 100");
+  s << line;
+  for (const auto& [name, v] : r["tick_us"].items()) {
+    std::snprintf(line, sizeof line, "%-22s %10.1f %10.1f\n", name.c_str(), v["p50"].get<double>(),
+                  v["p99"].get<double>());
+    s << line;
+  }
+  std::snprintf(line, sizeof line, "100 far obstacles: %.2fx (target <= 1.2x)\n",
+                r["far_obstacles_ratio"].get<double>());
+  s << line;
+  std::snprintf(line, sizeof line, "headless real-time factor with dynamics: %.1fx (target >= 50x)\n",
+                r["realtime_factor"].get<double>());
+  s << line;
+  return s.str();
+}
+
+}  // namespace glissade
