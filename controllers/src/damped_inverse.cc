@@ -30,9 +30,10 @@ void DampedInverse::compute(const MatrixTQ& J) {
   }
 }
 
-bool DampedInverse::transfer(const RowQ& g, VectorT* normal) const {
+bool DampedInverse::transfer(const RowQ& g, VectorT* normal, double* norm_out) const {
   *normal = (g * J_pinv_).transpose();
   const double norm = normal->norm();
+  if (norm_out != nullptr) *norm_out = norm;
   if (!(norm > 1e-12)) return false;
   *normal /= norm;
   return true;

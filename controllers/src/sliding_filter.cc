@@ -1,5 +1,7 @@
 #include "glissade/controllers/sliding_filter.h"
 
+#include <Eigen/QR>
+
 #include "glissade/controllers/orthogonal_complement.h"
 
 namespace glissade {
@@ -50,13 +52,39 @@ VectorT projectOnComplement(const double* normals, int dim, int count, const Vec
   return out;
 }
 
+bool correctForRates(const LimitationSet& set, const int* indices, int count, VectorT* v) {
+  bool moving = false;
+  for (int a = 0; a < count; ++a) moving = moving || set[indices[a]].rate != 0.0;
+  if (!moving) return false;
+  // minimum-norm delta with N^T (v + delta) = rates, N the normals as columns
+  using Rows = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor,
+                             kMaxLimitations, kMaxTaskDim>;
+  using Gaps = Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, kMaxLimitations, 1>;
+  const int dim = static_cast<int>(v->size());
+  Rows Nt(count, dim);
+  Gaps gap(count);
+  for (int a = 0; a < count; ++a) {
+    const Limitation& l = set[indices[a]];
+    Nt.row(a) = l.normal.transpose();
+    gap[a] = l.rate - l.normal.dot(*v);
+  }
+  Eigen::CompleteOrthogonalDecomposition<Rows> cod(Nt);
+  const VectorT delta = cod.solve(gap);
+  if (!delta.allFinite()) return false;
+  *v += delta;
+  return true;
+}
+
 SlidingFilter::SlidingFilter(int task_dim, SlidingVariant variant, SlidingParameters params)
     : task_dim_(task_dim), variant_(variant), params_(params) {}
 
 FilterStatus SlidingFilter::update(const FilterInput& input, FilterOutput* output) const {
   const LimitationSet& set = *input.limitations;
   const VectorT& v_user = input.v_user;
-  const double tol = params_.tolerance * std::max(1e-12, v_user.norm());
+  // tolerances scale with the speeds at play: the command's and the moving limitations' rates
+  double scale = v_user.norm();
+  for (int i = 0; i < set.count; ++i) scale = std::max(scale, std::abs(set[i].rate));
+  const double tol = params_.tolerance * std::max(1e-12, scale);
   output->v_filtered = v_user;
   output->active_count = 0;
   output->iterations = 0;
@@ -90,13 +118,17 @@ FilterStatus SlidingFilter::update(const FilterInput& input, FilterOutput* outpu
         added = true;
       }
       if (!reported[i]) {
+        // (a moving limitation may be violated by its rate alone, with no half moving into it)
         reported[i] = true;
+        added = true;
         output->active[output->active_count++] = i;
       }
     }
     if (!added) break;
     ++output->iterations;
     for (int p = 0; p < n_parts; ++p) parts[p].apply(v_user, &v);
+    // moving obstacles: meet their rates on the active limitations
+    correctForRates(set, output->active.data(), output->active_count, &v);
   }
   // guard: a numerically stubborn case is answered by holding still, never by moving in
   for (int i = 0; i < set.count; ++i) {

@@ -116,7 +116,10 @@ struct CollisionWorld::Impl {
 };
 
 CollisionWorld::CollisionWorld(const RobotModel& robot, std::vector<ObstacleModel> obstacles)
-    : obstacles_(std::move(obstacles)), capsules_(armCapsules(robot)),
+    : obstacles_(std::move(obstacles)),
+      v_W_obstacles_(obstacles_.size(), Eigen::Vector3d::Zero()),
+      w_W_obstacles_(obstacles_.size(), Eigen::Vector3d::Zero()),
+      capsules_(armCapsules(robot)),
       impl_(std::make_unique<Impl>(robot)) {
   for (std::size_t i = 0; i < obstacles_.size(); ++i) {
     impl_->obstacle_shapes.push_back(makeObstacleShape(obstacles_[i]));
@@ -158,6 +161,12 @@ void CollisionWorld::setObstaclePose(int i, const Eigen::Isometry3d& X_W_O) {
   impl_->tree.update(impl_->leaves[i], volume);
 }
 
+void CollisionWorld::setObstacleVelocity(int i, const Eigen::Vector3d& v_W,
+                                         const Eigen::Vector3d& w_W) {
+  v_W_obstacles_[i] = v_W;
+  w_W_obstacles_[i] = w_W;
+}
+
 GeometryDistance CollisionWorld::distance(ArmGeometry geometry, int index, int obstacle) const {
   const ShapeDistance d =
       signedDistance(impl_->armShape(geometry, index), impl_->armPose(geometry, index),
@@ -171,6 +180,9 @@ GeometryDistance CollisionWorld::distance(ArmGeometry geometry, int index, int o
   out.p_W_arm = toEigen(d.p_W_a);
   out.p_W_obstacle = toEigen(d.p_W_b);
   out.n_W = toEigen(d.n_W_ba);
+  // a moving obstacle: the velocity of its witness point
+  out.v_W_obstacle = v_W_obstacles_[obstacle] +
+                     w_W_obstacles_[obstacle].cross(out.p_W_obstacle - obstacles_[obstacle].X_W_O.translation());
   return out;
 }
 

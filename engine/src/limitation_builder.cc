@@ -98,7 +98,12 @@ void LimitationBuilder::addObstacles(const KinematicsData& kinematics, const Dam
     l.source = LimitationSource::kObstacle;
     l.index = d.geometry;
     l.other = d.obstacle;
-    if (inverse.transfer(g, &l.normal)) out->add(l);
+    // a moving obstacle: the distance must not shrink, g qd >= n . v_obstacle, which at the end
+    // effector reads normal . v >= n . v_obstacle / |g J^+|
+    double scale = 0.0;
+    if (!inverse.transfer(g, &l.normal, &scale)) continue;
+    l.rate = d.n_W.dot(d.v_W_obstacle) / scale;
+    out->add(l);
   }
 }
 

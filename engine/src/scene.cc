@@ -206,6 +206,12 @@ Eigen::Vector3d ObstaclePath::velocityAt(double t) const {
   return (poseAt(t + h).translation() - poseAt(t - h).translation()) / (2 * h);
 }
 
+Eigen::Vector3d ObstaclePath::angularVelocityAt(double t) const {
+  const double h = 1e-4;
+  const Eigen::AngleAxisd d(poseAt(t + h).linear() * poseAt(t - h).linear().transpose());
+  return d.angle() * d.axis() / (2 * h);
+}
+
 Scene loadScene(const std::string& path) {
   const YamlField root = YamlField::loadFile(path);
   root.expectKeys({"name", "description", "robot", "start", "control_rate", "limitations",

@@ -74,6 +74,7 @@ const SimulationStep& Simulation::step(const VectorT& v_user) {
   for (const ObstaclePath& path : scene_.paths) {
     const Eigen::Isometry3d X = path.poseAt(last_.t);
     world_->setObstaclePose(path.obstacle, X);
+    world_->setObstacleVelocity(path.obstacle, path.velocityAt(last_.t), path.angularVelocityAt(last_.t));
     physics_->setObstaclePose(path.obstacle, X);
   }
   // the control tick on the measured state

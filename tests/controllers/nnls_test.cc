@@ -79,7 +79,7 @@ double bruteForceOptimum(const NnlsMatrix& A, const VectorT& b) {
   return best;
 }
 
-TEST(NnlsTest, IdentityClampsNegativeComponents) {
+TEST(Nnls, IdentityClampsNegativeComponents) {
   const NnlsMatrix A = NnlsMatrix::Identity(3, 3);
   NnlsVector x;
   const int iterations = solveNnls(A, vec({1.0, -2.0, 3.0}), &x);
@@ -91,7 +91,7 @@ TEST(NnlsTest, IdentityClampsNegativeComponents) {
   EXPECT_EQ(iterations, 2);  // one column enters per outer iteration
 }
 
-TEST(NnlsTest, AllNegativeCorrelationGivesZero) {
+TEST(Nnls, AllNegativeCorrelationGivesZero) {
   const NnlsMatrix A = NnlsMatrix::Identity(3, 3);
   NnlsVector x;
   EXPECT_EQ(solveNnls(A, vec({-1.0, -1.0, -0.5}), &x), 0);
@@ -99,7 +99,7 @@ TEST(NnlsTest, AllNegativeCorrelationGivesZero) {
   EXPECT_EQ(x.cwiseAbs().maxCoeff(), 0.0);
 }
 
-TEST(NnlsTest, HandProblemWithBindingConstraint) {
+TEST(Nnls, HandProblemWithBindingConstraint) {
   // unconstrained least squares gives (2, -1); the NNLS solution is (3/2, 0)
   const NnlsMatrix A = matrix(3, 2, {1, 1, 0, 0, 1, 1});
   const VectorT b = vec({2.0, 1.0, -1.0});
@@ -110,7 +110,7 @@ TEST(NnlsTest, HandProblemWithBindingConstraint) {
   EXPECT_TRUE(satisfiesKkt(A, b, x));
 }
 
-TEST(NnlsTest, HandProblemInteriorSolution) {
+TEST(Nnls, HandProblemInteriorSolution) {
   // b = A (1, 2): the unconstrained solution is feasible and exact
   const NnlsMatrix A = matrix(3, 2, {1, 2, 0, -1, 1, 3});
   const VectorT b = A * vec({1.0, 2.0});
@@ -121,7 +121,7 @@ TEST(NnlsTest, HandProblemInteriorSolution) {
   EXPECT_LT(objective(A, b, x), 1e-20);
 }
 
-TEST(NnlsTest, HandProblemOnlySecondColumn) {
+TEST(Nnls, HandProblemOnlySecondColumn) {
   // a1 = (1, 0.1), a2 = (0.9, 1), b = (-0.2, 1): w = A^T b = (-0.1, 0.82), so only a2 enters and
   // x = (0, a2.b / |a2|^2); then a1.r < 0 and it stays out.
   const NnlsMatrix A = matrix(2, 2, {1.0, 0.1, 0.9, 1.0});
@@ -135,7 +135,7 @@ TEST(NnlsTest, HandProblemOnlySecondColumn) {
   EXPECT_NEAR(x[1], (0.9 * -0.2 + 1.0) / (0.81 + 1.0), 1e-12);
 }
 
-TEST(NnlsTest, HandProblemColumnEntersThenLeaves) {
+TEST(Nnls, HandProblemColumnEntersThenLeaves) {
   // a1 = (10, 0), a2 = (0.6, 0.8), b = (0.5, 1). w = (5, 1.1): a1 enters (x1 = 0.05); then
   // r = (0, 1), w2 = 0.8: a2 enters, the passive solution (-0.025, 1.25) is infeasible, the step
   // stops where x1 hits 0 and a1 leaves; the least squares on a2 alone gives x = (0, 1.1).
@@ -148,7 +148,7 @@ TEST(NnlsTest, HandProblemColumnEntersThenLeaves) {
   EXPECT_TRUE(satisfiesKkt(A, b, x));
 }
 
-TEST(NnlsTest, DuplicateAndOppositeColumns) {
+TEST(Nnls, DuplicateAndOppositeColumns) {
   // a1 = a2 = e1, a3 = -e1, a4 = e2: b = (2, 3) needs only a positive multiple of e1 and e2
   const NnlsMatrix A = matrix(2, 4, {1, 0, 1, 0, -1, 0, 0, 1});
   const VectorT b = vec({2.0, 3.0});
@@ -160,14 +160,14 @@ TEST(NnlsTest, DuplicateAndOppositeColumns) {
   EXPECT_NEAR(x[3], 3.0, 1e-12);
 }
 
-TEST(NnlsTest, NoColumns) {
+TEST(Nnls, NoColumns) {
   const NnlsMatrix A(3, 0);
   NnlsVector x;
   EXPECT_EQ(solveNnls(A, vec({1.0, 2.0, 3.0}), &x), 0);
   EXPECT_EQ(x.size(), 0);
 }
 
-TEST(NnlsTest, ZeroRightHandSide) {
+TEST(Nnls, ZeroRightHandSide) {
   std::mt19937 rng(7);
   std::normal_distribution<double> g;
   NnlsMatrix A(6, 10);
@@ -178,7 +178,7 @@ TEST(NnlsTest, ZeroRightHandSide) {
   EXPECT_EQ(x.cwiseAbs().maxCoeff(), 0.0);
 }
 
-TEST(NnlsTest, IterationCapReturnsMinusOneWithFeasibleX) {
+TEST(Nnls, IterationCapReturnsMinusOneWithFeasibleX) {
   // needs three columns to enter: one outer iteration cannot finish
   const NnlsMatrix A = NnlsMatrix::Identity(3, 3);
   NnlsVector x;
@@ -191,7 +191,7 @@ TEST(NnlsTest, IterationCapReturnsMinusOneWithFeasibleX) {
   EXPECT_NEAR((x - vec({1.0, 2.0, 3.0})).norm(), 0.0, 1e-14);
 }
 
-TEST(NnlsTest, MaximumCapacity) {
+TEST(Nnls, MaximumCapacity) {
   // kMaxTaskDim rows, kMaxLimitations columns
   std::mt19937 rng(11);
   std::normal_distribution<double> g;
@@ -234,7 +234,6 @@ NnlsMatrix randomMatrix(std::mt19937& rng, int m, int n, Kind kind) {
       break;
     }
     case Kind::kDuplicated: {
-      std::uniform_int_distribution<int> pick(0, n - 1);
       for (int j = 1; j < n; ++j) {
         const int src = std::uniform_int_distribution<int>(0, j - 1)(rng);
         const int what = std::uniform_int_distribution<int>(0, 3)(rng);
@@ -242,7 +241,6 @@ NnlsMatrix randomMatrix(std::mt19937& rng, int m, int n, Kind kind) {
         if (what == 1) A.col(j) = -A.col(src);
         if (what == 2) A.col(j) = 2.5 * A.col(src);
       }
-      (void)pick;
       break;
     }
     case Kind::kScaled:
@@ -252,7 +250,7 @@ NnlsMatrix randomMatrix(std::mt19937& rng, int m, int n, Kind kind) {
   return A;
 }
 
-TEST(NnlsTest, RandomProblemsSatisfyKkt) {
+TEST(Nnls, RandomProblemsSatisfyKkt) {
   std::mt19937 rng(20240611);
   std::normal_distribution<double> g;
   int checked = 0;
@@ -283,7 +281,7 @@ TEST(NnlsTest, RandomProblemsSatisfyKkt) {
   EXPECT_GT(with_leaving, 50);
 }
 
-TEST(NnlsTest, RandomProblemsMatchBruteForceOptimum) {
+TEST(Nnls, RandomProblemsMatchBruteForceOptimum) {
   std::mt19937 rng(99);
   std::normal_distribution<double> g;
   for (int trial = 0; trial < 1500; ++trial) {
@@ -301,7 +299,7 @@ TEST(NnlsTest, RandomProblemsMatchBruteForceOptimum) {
   }
 }
 
-TEST(NnlsTest, NearlyParallelColumns) {
+TEST(Nnls, NearlyParallelColumns) {
   // columns that differ by tiny angles: the passive least squares is badly conditioned
   std::mt19937 rng(5);
   std::normal_distribution<double> g;
@@ -332,6 +330,63 @@ TEST(NnlsTest, NearlyParallelColumns) {
     ASSERT_LE(objective(A, b, x), single + 1e-9) << "trial " << trial;
     const NnlsVector w = A.transpose() * (b - A * x);
     ASSERT_LE(w.maxCoeff(), 1e-7) << "trial " << trial;
+  }
+}
+
+TEST(Nnls, NearlyDependentColumnsDoNotCycle) {
+  // the QP filter's structure: unit columns p, -p and copies of +-p tilted by tiny angles. A
+  // column that is numerically in the span of the passive ones must be rejected, not taken
+  // with a zero step and dropped again until the iteration cap.
+  std::mt19937 rng(21);
+  std::normal_distribution<double> g;
+  for (int trial = 0; trial < 2000; ++trial) {
+    const int m = trial % 2 == 0 ? 3 : 6;
+    const int n = std::uniform_int_distribution<int>(2, 20)(rng);
+    const double eps = std::pow(10.0, -std::uniform_int_distribution<int>(5, 10)(rng));
+    VectorT p(m);
+    for (int i = 0; i < m; ++i) p[i] = g(rng);
+    p.normalize();
+    NnlsMatrix A(m, n);
+    for (int j = 0; j < n; ++j) {
+      const int what = std::uniform_int_distribution<int>(0, 3)(rng);
+      VectorT c = what % 2 == 0 ? p : VectorT(-p);
+      if (what >= 2) {
+        for (int i = 0; i < m; ++i) c[i] += eps * g(rng);
+      }
+      A.col(j) = c / c.norm();
+    }
+    VectorT b(m);
+    for (int i = 0; i < m; ++i) b[i] = g(rng);
+    NnlsVector x;
+    const int iterations = solveNnls(A, b, &x);
+    ASSERT_GE(iterations, 0) << "trial " << trial << " eps " << eps;
+    ASSERT_LE(iterations, 2 * n) << "trial " << trial;
+    ASSERT_GE(x.minCoeff(), 0.0);
+    // the gradient is at most the solver's stopping tolerance (1e-12 |A| |b|) plus the rounding
+    // noise of forming b - A x here (x reaches ~1/eps)
+    const NnlsVector w = A.transpose() * (b - A * x);
+    ASSERT_LE(w.maxCoeff(), 1e-11 * b.norm() + 1e-14 * x.lpNorm<1>()) << "trial " << trial;
+  }
+}
+
+TEST(Nnls, SolutionScalesWithTheRightHandSide) {
+  // NNLS is positively homogeneous in b: x(s b) = s x(b), for tiny and large s alike
+  std::mt19937 rng(31);
+  std::normal_distribution<double> g;
+  for (int trial = 0; trial < 500; ++trial) {
+    const int m = trial % 2 == 0 ? 3 : 6;
+    const int n = std::uniform_int_distribution<int>(1, 20)(rng);
+    const NnlsMatrix A = randomMatrix(rng, m, n, Kind::kUnitColumns);
+    VectorT b(m);
+    for (int i = 0; i < m; ++i) b[i] = g(rng);
+    NnlsVector x;
+    ASSERT_GE(solveNnls(A, b, &x), 0);
+    for (double s : {1e-15, 1e-9, 1e-3, 1e4, 1e8}) {
+      NnlsVector xs;
+      ASSERT_GE(solveNnls(A, VectorT(s * b), &xs), 0);
+      ASSERT_LT((xs - s * x).norm(), 1e-9 * s * std::max(1.0, x.norm()))
+          << "trial " << trial << " scale " << s;
+    }
   }
 }
 

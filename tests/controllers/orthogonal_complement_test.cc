@@ -60,8 +60,7 @@ TEST(OrthogonalComplement, RandomSetsGiveAnOrthonormalComplement) {
     if (count >= 2 && trial % 3 == 0) M.col(1) = 2.0 * M.col(0);  // a dependent column
     SlidingBasis U;
     const int k = orthogonalComplement(M.data(), dim, count, &U);
-    const Eigen::FullPivLU<Eigen::MatrixXd> lu(M);
-    const int rank = count == 0 ? 0 : static_cast<int>(lu.rank());
+    const int rank = count == 0 ? 0 : static_cast<int>(Eigen::FullPivLU<Eigen::MatrixXd>(M).rank());
     ASSERT_EQ(k, dim - rank);
     if (k == 0) continue;
     EXPECT_LT((U.transpose() * U - Eigen::MatrixXd::Identity(k, k)).norm(), 1e-10);

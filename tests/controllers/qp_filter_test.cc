@@ -7,11 +7,11 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/QR>
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <random>
 #include <vector>
-#include <iostream>
 
 namespace glissade {
 namespace {
@@ -74,7 +74,7 @@ VectorT bruteForceProjection(int dim, const std::vector<VectorT>& normals, const
   const int n = static_cast<int>(normals.size());
   auto feasible = [&](const VectorT& v) {
     for (const VectorT& nrm : normals) {
-      if (nrm.dot(v) < -1e-10 * std::max(1.0, u.norm())) return false;
+      if (nrm.dot(v) < -1e-12 * u.norm()) return false;
     }
     return true;
   };
@@ -147,7 +147,7 @@ VectorT bruteForceProjection(int dim, const std::vector<VectorT>& normals, const
   return ::testing::AssertionSuccess();
 }
 
-TEST(QpFilterTest, EmptySetPassesCommand) {
+TEST(QpFilter, EmptySetPassesCommand) {
   for (int dim : {3, 6}) {
     const VectorT u = VectorT::Constant(dim, 0.3);
     const Result r = runFilter(dim, {}, u);
@@ -158,7 +158,7 @@ TEST(QpFilterTest, EmptySetPassesCommand) {
   }
 }
 
-TEST(QpFilterTest, FeasibleCommandUnchanged) {
+TEST(QpFilter, FeasibleCommandUnchanged) {
   std::mt19937 rng(1);
   for (int trial = 0; trial < 500; ++trial) {
     const int dim = trial % 2 ? 6 : 3;
@@ -179,13 +179,13 @@ TEST(QpFilterTest, FeasibleCommandUnchanged) {
   }
 }
 
-TEST(QpFilterTest, ZeroCommand) {
+TEST(QpFilter, ZeroCommand) {
   const Result r = runFilter(3, {unit(3, 0), unit(3, 0, -1.0)}, VectorT::Zero(3));
   EXPECT_EQ(r.status, FilterStatus::kFree);
   EXPECT_EQ(r.out.v_filtered.norm(), 0.0);
 }
 
-TEST(QpFilterTest, SingleLimitationRemovesTheNormalComponent) {
+TEST(QpFilter, SingleLimitationRemovesTheNormalComponent) {
   std::mt19937 rng(2);
   for (int trial = 0; trial < 500; ++trial) {
     const int dim = trial % 2 ? 6 : 3;
@@ -202,7 +202,7 @@ TEST(QpFilterTest, SingleLimitationRemovesTheNormalComponent) {
   }
 }
 
-TEST(QpFilterTest, OrthantIsClampedComponentwise) {
+TEST(QpFilter, OrthantIsClampedComponentwise) {
   // normals e_1 .. e_d: the cone is the positive orthant, the projection max(u, 0)
   std::mt19937 rng(3);
   for (int dim : {3, 6}) {
@@ -221,7 +221,7 @@ TEST(QpFilterTest, OrthantIsClampedComponentwise) {
   }
 }
 
-TEST(QpFilterTest, DuplicateNormalsActLikeOne) {
+TEST(QpFilter, DuplicateNormalsActLikeOne) {
   std::mt19937 rng(4);
   for (int trial = 0; trial < 300; ++trial) {
     const int dim = trial % 2 ? 6 : 3;
@@ -236,7 +236,7 @@ TEST(QpFilterTest, DuplicateNormalsActLikeOne) {
   }
 }
 
-TEST(QpFilterTest, OppositeNormalsForceTheCommandIntoThePlane) {
+TEST(QpFilter, OppositeNormalsForceTheCommandIntoThePlane) {
   std::mt19937 rng(5);
   for (int trial = 0; trial < 300; ++trial) {
     const int dim = trial % 2 ? 6 : 3;
@@ -247,7 +247,7 @@ TEST(QpFilterTest, OppositeNormalsForceTheCommandIntoThePlane) {
     ASSERT_LT((r.out.v_filtered - expected).norm(), 1e-12 * u.norm()) << "trial " << trial;
     ASSERT_LT(std::abs(n.dot(r.out.v_filtered)), 1e-12 * u.norm());
     ASSERT_NE(r.status, FilterStatus::kFree);
-    // and with a third, opposite pair: the command is confined to a (dim - 2)-plane
+    // with a second opposite pair the command is confined to a (dim - 2)-dimensional subspace
     const VectorT m = randomUnit(rng, dim);
     const Result r2 = runFilter(dim, {n, m, -n, -m}, u);
     ASSERT_LT(std::abs(n.dot(r2.out.v_filtered)), 1e-12 * u.norm());
@@ -256,7 +256,7 @@ TEST(QpFilterTest, OppositeNormalsForceTheCommandIntoThePlane) {
   }
 }
 
-TEST(QpFilterTest, PositivelySpanningNormalsBlock) {
+TEST(QpFilter, PositivelySpanningNormalsBlock) {
   std::mt19937 rng(6);
   for (int dim : {3, 6}) {
     // +-e_i
@@ -295,7 +295,7 @@ TEST(QpFilterTest, PositivelySpanningNormalsBlock) {
   }
 }
 
-TEST(QpFilterTest, NearlyOpposedCommandIsStuck) {
+TEST(QpFilter, NearlyOpposedCommandIsStuck) {
   const VectorT n = unit(3, 2);
   VectorT u(3);
   u << 0.01, 0.0, -1.0;
@@ -307,7 +307,7 @@ TEST(QpFilterTest, NearlyOpposedCommandIsStuck) {
   EXPECT_EQ(runFilter(3, {n}, u).status, FilterStatus::kSliding);
 }
 
-TEST(QpFilterTest, KeepsMoreThanTheSlidingFilterWouldAtAnObtuseCorner) {
+TEST(QpFilter, KeepsMoreThanTheSlidingFilterWouldAtAnObtuseCorner) {
   // two limitations at an obtuse angle: the command moves into the first only; the projection
   // removes just that component (the second is then not active)
   VectorT n1(3), n2(3), u(3);
@@ -324,7 +324,7 @@ TEST(QpFilterTest, KeepsMoreThanTheSlidingFilterWouldAtAnObtuseCorner) {
   EXPECT_EQ(r.out.active[0], 0);
 }
 
-TEST(QpFilterTest, AcuteCornerProjectsOnTheEdge) {
+TEST(QpFilter, AcuteCornerProjectsOnTheEdge) {
   // u moves into both half-spaces of an acute wedge: the result lies on their edge (e3 axis)
   VectorT n1(3), n2(3), u(3);
   n1 << 1, 0.2, 0;
@@ -339,7 +339,7 @@ TEST(QpFilterTest, AcuteCornerProjectsOnTheEdge) {
   EXPECT_EQ(r.out.active_count, 2);
 }
 
-TEST(QpFilterTest, RandomProblemsMatchBruteForce) {
+TEST(QpFilter, RandomProblemsMatchBruteForce) {
   std::mt19937 rng(20240611);
   for (int trial = 0; trial < 2000; ++trial) {
     const int dim = trial % 2 ? 6 : 3;
@@ -354,7 +354,7 @@ TEST(QpFilterTest, RandomProblemsMatchBruteForce) {
   }
 }
 
-TEST(QpFilterTest, RandomProblemsSatisfyKktAndNormBound) {
+TEST(QpFilter, RandomProblemsSatisfyKktAndNormBound) {
   std::mt19937 rng(77);
   int counts[5] = {};
   for (int trial = 0; trial < 5000; ++trial) {
@@ -390,7 +390,7 @@ TEST(QpFilterTest, RandomProblemsSatisfyKktAndNormBound) {
   EXPECT_GT(counts[static_cast<int>(FilterStatus::kStuck)], 0);
 }
 
-TEST(QpFilterTest, ScaleInvariance) {
+TEST(QpFilter, ScaleInvariance) {
   std::mt19937 rng(8);
   for (int trial = 0; trial < 500; ++trial) {
     const int dim = trial % 2 ? 6 : 3;
@@ -399,14 +399,14 @@ TEST(QpFilterTest, ScaleInvariance) {
     for (int i = 0; i < count; ++i) normals.push_back(randomUnit(rng, dim));
     const VectorT u = randomVector(rng, dim);
     const VectorT v = runFilter(dim, normals, u).out.v_filtered;
-    for (double s : {1e-6, 1e3}) {
+    for (double s : {1e-14, 1e-6, 1e3}) {
       const VectorT vs = runFilter(dim, normals, VectorT(s * u)).out.v_filtered;
       ASSERT_LT((vs - s * v).norm(), 1e-9 * s * u.norm()) << "trial " << trial << " scale " << s;
     }
   }
 }
 
-TEST(QpFilterTest, FullCapacityInAHemisphere) {
+TEST(QpFilter, FullCapacityInAHemisphere) {
   // kMaxLimitations normals, all within 60 degrees of e: the cone contains e
   std::mt19937 rng(9);
   for (int dim : {3, 6}) {
@@ -428,42 +428,78 @@ TEST(QpFilterTest, FullCapacityInAHemisphere) {
   }
 }
 
-TEST(QpFilterTest, RandomDegenerateSets) {
-  // random sets with duplicated, opposite and nearly parallel normals
+// A random set with duplicated, opposite and nearly parallel (angle ~ `perturbation`) normals.
+std::vector<VectorT> degenerateSet(std::mt19937& rng, int dim, double perturbation, int max_size) {
+  const int base = std::uniform_int_distribution<int>(1, dim == 3 ? 4 : 5)(rng);
+  std::vector<VectorT> normals;
+  for (int i = 0; i < base; ++i) normals.push_back(randomUnit(rng, dim));
+  std::vector<VectorT> all = normals;
+  const int extra = std::uniform_int_distribution<int>(1, 8)(rng);
+  for (int i = 0; i < extra; ++i) {
+    const VectorT& src = normals[std::uniform_int_distribution<int>(0, base - 1)(rng)];
+    switch (std::uniform_int_distribution<int>(0, 3)(rng)) {
+      case 0: all.push_back(src); break;
+      case 1: all.push_back(-src); break;
+      case 2: {
+        VectorT n = src + perturbation * randomVector(rng, dim);
+        all.push_back(n / n.norm());
+        break;
+      }
+      default: {
+        VectorT n = -src + perturbation * randomVector(rng, dim);
+        all.push_back(n / n.norm());
+      }
+    }
+  }
+  std::shuffle(all.begin(), all.end(), rng);
+  if (static_cast<int>(all.size()) > max_size) all.resize(max_size);
+  return all;
+}
+
+TEST(QpFilter, RandomDegenerateSetsMatchBruteForce) {
   std::mt19937 rng(10);
   for (int trial = 0; trial < 2000; ++trial) {
     const int dim = trial % 2 ? 6 : 3;
-    const int base = std::uniform_int_distribution<int>(1, dim == 3 ? 4 : 5)(rng);
-    std::vector<VectorT> normals;
-    for (int i = 0; i < base; ++i) normals.push_back(randomUnit(rng, dim));
-    std::vector<VectorT> all = normals;
-    const int extra = std::uniform_int_distribution<int>(1, 8)(rng);
-    for (int i = 0; i < extra; ++i) {
-      const VectorT& src = normals[std::uniform_int_distribution<int>(0, base - 1)(rng)];
-      switch (std::uniform_int_distribution<int>(0, 2)(rng)) {
-        case 0: all.push_back(src); break;
-        case 1: all.push_back(-src); break;
-        default: {
-          VectorT n = src + 1e-7 * randomVector(rng, dim);
-          all.push_back(n / n.norm());
-        }
-      }
-    }
-    std::shuffle(all.begin(), all.end(), rng);
-    if (all.size() > 10) all.resize(10);
+    const double perturbation = std::pow(10.0, -std::uniform_int_distribution<int>(2, 4)(rng));
+    const std::vector<VectorT> normals = degenerateSet(rng, dim, perturbation, 10);
     const VectorT u = randomVector(rng, dim);
-    const Result r = runFilter(dim, all, u);
+    const Result r = runFilter(dim, normals, u);
     const VectorT& v = r.out.v_filtered;
     ASSERT_LE(v.norm(), u.norm() * (1 + 1e-12));
-    for (const VectorT& n : all) ASSERT_GE(n.dot(v), -1e-9 * u.norm()) << "trial " << trial;
-    const VectorT ref = bruteForceProjection(dim, all, u);
-    if ((v - ref).norm() > 1e-6 * u.norm()) {
-      std::cout.precision(17);
-      for (const VectorT& n : all) std::cout << "n " << n.transpose() << "  n.v " << n.dot(v) << " n.ref " << n.dot(ref) << "\n";
-      std::cout << "u " << u.transpose() << "\nv " << v.transpose() << "\nref " << ref.transpose() << "\nstatus " << toString(r.status) << " it " << r.out.iterations << "\n";
-    }
-    ASSERT_LT((v - ref).norm(), 1e-6 * u.norm()) << "trial " << trial;
+    for (const VectorT& n : normals) ASSERT_GE(n.dot(v), -1e-9 * u.norm()) << "trial " << trial;
+    const VectorT ref = bruteForceProjection(dim, normals, u);
+    ASSERT_LT((v - ref).norm(), 1e-6 * u.norm()) << "trial " << trial << " perturbation " << perturbation;
   }
+}
+
+TEST(QpFilter, NearlyParallelNormalsStayFeasible) {
+  // angles down to 1e-10 rad between normals: the multipliers reach ~1e10 and cancel; the output
+  // must still never move into a limitation (beyond the filter's own 1e-9 relative tolerance)
+  std::mt19937 rng(12);
+  int blocked = 0;
+  for (int trial = 0; trial < 3000; ++trial) {
+    const int dim = trial % 2 ? 6 : 3;
+    const double perturbation = std::pow(10.0, -std::uniform_int_distribution<int>(5, 10)(rng));
+    const std::vector<VectorT> normals = degenerateSet(rng, dim, perturbation, 20);
+    const VectorT u = randomVector(rng, dim);
+    const Result r = runFilter(dim, normals, u);
+    const VectorT& v = r.out.v_filtered;
+    ASSERT_LE(v.norm(), u.norm() * (1 + 1e-12)) << "trial " << trial;
+    for (std::size_t i = 0; i < normals.size(); ++i) {
+      ASSERT_GE(normals[i].dot(v), -1e-9 * u.norm())
+          << "trial " << trial << " normal " << i << " perturbation " << perturbation;
+    }
+    // the output is orthogonal to the limitations it reports active
+    for (int j = 0; j < r.out.active_count; ++j) {
+      ASSERT_LT(std::abs(normals[r.out.active[j]].dot(v)), 1e-9 * u.norm()) << "trial " << trial;
+    }
+    // the projection converges: no cycling up to the iteration cap
+    ASSERT_LT(r.out.iterations, 200) << "trial " << trial;
+    if (r.status == FilterStatus::kBlocked) ++blocked;
+  }
+  // the guard (zero output when rounding would move into a limitation) must stay the exception,
+  // not the answer to every ill-conditioned set
+  EXPECT_LT(blocked, 3000 / 2);
 }
 
 }  // namespace

@@ -171,3 +171,31 @@ TEST(SlidingFilter, RandomSetsNeverMoveInAndNeverSpeedUp) {
 
 }  // namespace
 }  // namespace glissade
+
+namespace glissade {
+namespace {
+
+TEST(SlidingFilter, MovingLimitationsAreMetAtTheirRate) {
+  // an obstacle approaching at 0.05 m/s along -x: the end effector must give way at least that
+  // fast, even when the user commands nothing or pushes towards it
+  LimitationSet set;
+  Limitation l = limitation(vec({1, 0, 0, 0, 0, 0}));
+  l.rate = 0.05;
+  set.add(l);
+  for (SlidingVariant variant : {SlidingVariant::kTrTr, SlidingVariant::kTtRr}) {
+    for (const VectorT& v : {vec({0, 0, 0, 0, 0, 0}), vec({-0.1, 0.1, 0, 0, 0, 0.2}),
+                             vec({0.2, 0, 0, 0, 0, 0})}) {
+      const FilterOutput out = run(SlidingFilter(6, variant), v, set);
+      EXPECT_GE(out.v_filtered.dot(set[0].normal), 0.05 - 1e-12);
+      if (v[0] < 0.05) {
+        EXPECT_NEAR(out.v_filtered[0], 0.05, 1e-12);  // the least motion that gives way
+        EXPECT_NEAR(out.v_filtered[1], v[1], 1e-12);  // the rest of the command is kept
+      } else {
+        EXPECT_EQ(out.v_filtered, v);  // already faster away than the obstacle
+      }
+    }
+  }
+}
+
+}  // namespace
+}  // namespace glissade

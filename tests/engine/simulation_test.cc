@@ -256,6 +256,45 @@ void expectSlidingModesComplete(const std::string& name) {
   }
 }
 
+// A scripted obstacle (a forearm, as a capsule) sweeps through where the UR5's wrist holds
+// still: with relative velocities in the limitations the sliding modes give way.
+TEST(Simulation, MovingObstacleIsAvoidedByGivingWay) {
+  Scene scene = assetScene("ch3-partial");
+  scene.obstacles.clear();
+  KinematicsData data(scene.robot);
+  forwardKinematics(scene.robot, scene.q_start, &data);
+  const Eigen::Vector3d wrist = data.X_W_L[4].translation();
+  ObstacleModel forearm;
+  forearm.name = "forearm";
+  forearm.shape = ObstacleShape::kCapsule;
+  forearm.radius = 0.04;
+  forearm.length = 0.5;
+  forearm.X_W_O.translation() = wrist + Eigen::Vector3d(0.0, 0.0, 0.45);  // above, vertical
+  scene.obstacles.push_back(forearm);
+  ObstaclePath path;
+  path.obstacle = 0;
+  path.times = {0.0, 3.0};
+  Eigen::Isometry3d end = forearm.X_W_O;
+  end.translation() = wrist + Eigen::Vector3d(0.0, 0.0, -0.05);  // down through the wrist
+  path.poses = {forearm.X_W_O, end};
+  scene.paths.push_back(path);
+  scene.limitations.singularities = false;
+  for (FilterMode mode : {FilterMode::kOff, FilterMode::kTrTr, FilterMode::kTtRr, FilterMode::kQp}) {
+    SimulationOptions options;
+    options.mode = mode;
+    Simulation sim(scene, options);
+    while (sim.time() < 3.0) sim.step(VectorT::Zero(6));
+    std::printf("moving forearm, %s: contacts %d, min clearance %.4f m\n", toString(mode),
+                sim.contacts(), sim.minClearanceProtected());
+    if (mode == FilterMode::kOff) {
+      EXPECT_GT(sim.contacts(), 0);
+    } else {
+      EXPECT_EQ(sim.contacts(), 0) << toString(mode);
+      EXPECT_GE(sim.minClearanceProtected(), 0.0) << toString(mode);
+    }
+  }
+}
+
 TEST(Simulation, OperatorCompletesCh1WaypointsInTheSlidingModes) {
   expectSlidingModesComplete("ch1-waypoints");
 }

@@ -32,8 +32,9 @@ class DampedInverse {
 
   // Moves a joint-space constraint row g (g qd >= 0 admissible) to the end effector:
   // normal = (g J^+)^T / |g J^+| (thesis eq. 1.8 / 3.11 with g = n^T J_p). Returns false if the
-  // result vanishes (the constraint cannot be influenced from the end effector).
-  bool transfer(const RowQ& g, VectorT* normal) const;
+  // result vanishes (the constraint cannot be influenced from the end effector). `norm`, if
+  // given, receives |g J^+| (a joint-space rate b becomes the end-effector rate b / norm).
+  bool transfer(const RowQ& g, VectorT* normal, double* norm = nullptr) const;
 
  private:
   DampingParameters params_;

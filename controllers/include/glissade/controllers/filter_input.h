@@ -11,9 +11,9 @@ struct FilterInput {
   const LimitationSet* limitations = nullptr;  // candidates within their activation distance
 };
 
-// Whether v moves into limitation l, with a tolerance relative to |v| [-].
+// Whether v moves into limitation l (normal . v below its rate), within `tolerance`.
 inline bool movesInto(const Limitation& l, const VectorT& v, double tolerance) {
-  return l.normal.dot(v) < -tolerance;
+  return l.normal.dot(v) < l.rate - tolerance;
 }
 
 }  // namespace glissade

@@ -20,9 +20,12 @@ enum class LimitationSource : std::uint8_t {
 const char* toString(LimitationSource source);
 
 // One limitation in end-effector velocity space. A command v moves into it when
-// normal.dot(v) < 0; the half-space normal.dot(v) >= 0 is admissible.
+// normal.dot(v) < rate; the half-space normal.dot(v) >= rate is admissible. The rate is zero
+// for a static limitation, positive when a moving obstacle approaches (the arm must give way)
+// and negative when it recedes.
 struct Limitation {
   VectorT normal;                    // unit normal in task space, world-aligned [-]
+  double rate = 0.0;                 // the least admissible normal.dot(v) [m/s or rad/s]
   double distance = 0.0;             // signed distance to the limitation [m or rad], < 0 inside
   double activation_distance = 0.0;  // the distance at which it starts to act [m or rad]
   LimitationSource source = LimitationSource::kObstacle;

@@ -3,6 +3,7 @@
 
 #include "glissade/controllers/filter_input.h"
 #include "glissade/controllers/filter_status.h"
+#include "glissade/controllers/sliding_filter.h"
 
 namespace glissade {
 
@@ -11,7 +12,9 @@ namespace glissade {
 // decomposition v = v_user + N lambda, lambda = argmin_{lambda >= 0} |v_user + N lambda|^2, a
 // non-negative least-squares problem solved exactly by Lawson-Hanson. Where the sliding filter
 // can over-constrain (it projects on the complement of every active normal), this keeps every
-// admissible component of the command.
+// admissible component of the command. With moving limitations (a nonzero rate) the admissible
+// set is no longer a cone; the filter then answers with the TR-TR projection and its rate
+// correction, which meets every rate but is not the exact optimum.
 class QpFilter {
  public:
   explicit QpFilter(int task_dim, double stuck_ratio = 0.05, double tolerance = 1e-9);
@@ -22,6 +25,7 @@ class QpFilter {
   int task_dim_;
   double stuck_ratio_;
   double tolerance_;
+  SlidingFilter moving_;  // for sets with moving limitations
 };
 
 }  // namespace glissade

@@ -25,6 +25,8 @@ struct GeometryDistance {
   Eigen::Vector3d p_W_arm = Eigen::Vector3d::Zero();       // witness point on the arm
   Eigen::Vector3d p_W_obstacle = Eigen::Vector3d::Zero();  // witness point on the obstacle
   Eigen::Vector3d n_W = Eigen::Vector3d::UnitZ();  // unit normal from the obstacle to the arm
+  Eigen::Vector3d v_W_obstacle = Eigen::Vector3d::Zero();  // velocity of the obstacle's witness
+                                                           // point (scripted obstacles) [m/s]
 };
 
 // A flat list of all link capsules of a robot, with their link.
@@ -48,6 +50,9 @@ class CollisionWorld {
   void setArmPose(const KinematicsData& kinematics);
   // Moves obstacle i (a scripted obstacle).
   void setObstaclePose(int i, const Eigen::Isometry3d& X_W_O);
+  // Sets the velocity of obstacle i: its frame origin's linear velocity and its angular
+  // velocity, both in the world [m/s, rad/s]. Zero for static obstacles.
+  void setObstacleVelocity(int i, const Eigen::Vector3d& v_W, const Eigen::Vector3d& w_W);
 
   // Signed distances of every piece of `geometry` to every obstacle within `cull_distance` of
   // it (bounding boxes grown by that distance, culled by a btDbvt: far obstacles cost almost
@@ -65,6 +70,7 @@ class CollisionWorld {
  private:
   struct Impl;
   std::vector<ObstacleModel> obstacles_;
+  std::vector<Eigen::Vector3d> v_W_obstacles_, w_W_obstacles_;
   std::vector<ArmCapsule> capsules_;
   std::unique_ptr<Impl> impl_;
 };

@@ -35,6 +35,8 @@ struct ObstaclePath {
   Eigen::Isometry3d poseAt(double t) const;
   // Linear velocity of the obstacle frame's origin at time t [m/s].
   Eigen::Vector3d velocityAt(double t) const;
+  // Angular velocity of the obstacle frame at time t, in the world [rad/s].
+  Eigen::Vector3d angularVelocityAt(double t) const;
 };
 
 // A whole scene, read once and validated.

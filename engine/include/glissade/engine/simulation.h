@@ -22,7 +22,7 @@ enum class Dynamics {
 struct SimulationOptions {
   FilterMode mode = FilterMode::kTrTr;
   Dynamics dynamics = Dynamics::kMultiBody;
-  int substeps = 1;          // physics steps per control period
+  int substeps = 2;          // physics steps per control period
   double contact_debounce = 0.1;  // a contact counts as a new onset after this long apart [s]
   VsdParameters vsd;         // spring-damper baseline parameters
 };
