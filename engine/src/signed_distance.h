@@ -15,9 +15,12 @@ struct ShapeDistance {
   bool valid = false;      // false if GJK/EPA reported nothing
 };
 
-// Runs btGjkPairDetector with btGjkEpaPenetrationDepthSolver. Shape margins are part of the
-// shapes: sphere and capsule radii are their margins and must stay; hulls, boxes and cylinders
-// must have zero margin (or a margin meant to enlarge them).
+// Runs btGjkPairDetector with btGjkEpaPenetrationDepthSolver and refines its result on the
+// shapes' cores (see signed_distance.cc): exact to rounding for points, segments and polytopes,
+// and for points and segments against cylinders. Shape margins are part of the shapes: sphere
+// and capsule radii are their margins and must stay; hulls, boxes and cylinders must have zero
+// margin (or a margin meant to enlarge them). Penetrations use thread-local buffers that grow
+// once and are then reused.
 ShapeDistance signedDistance(const btConvexShape& a, const btTransform& X_W_a,
                              const btConvexShape& b, const btTransform& X_W_b);
 
