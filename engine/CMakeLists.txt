@@ -4,6 +4,7 @@ pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
 find_package(yaml-cpp REQUIRED)
 
 add_library(glissade_engine
+  src/bullet_shapes.cc
   src/collision_world.cc
   src/command_script.cc
   src/input_error.cc

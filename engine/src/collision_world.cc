@@ -1,54 +1,14 @@
 #include "glissade/engine/collision_world.h"
 
 #include <BulletCollision/BroadphaseCollision/btDbvt.h>
-#include <BulletCollision/CollisionShapes/btBoxShape.h>
 #include <BulletCollision/CollisionShapes/btCapsuleShape.h>
-#include <BulletCollision/CollisionShapes/btConvexHullShape.h>
-#include <BulletCollision/CollisionShapes/btCylinderShape.h>
 #include <BulletCollision/CollisionShapes/btSphereShape.h>
 
+#include "bullet_shapes.h"
 #include "signed_distance.h"
 
 namespace glissade {
 namespace {
-
-btVector3 toBt(const Eigen::Vector3d& v) { return btVector3(v.x(), v.y(), v.z()); }
-Eigen::Vector3d toEigen(const btVector3& v) { return Eigen::Vector3d(v.x(), v.y(), v.z()); }
-
-btTransform toBt(const Eigen::Isometry3d& X) {
-  const Eigen::Matrix3d& R = X.linear();
-  btMatrix3x3 basis(R(0, 0), R(0, 1), R(0, 2), R(1, 0), R(1, 1), R(1, 2), R(2, 0), R(2, 1),
-                    R(2, 2));
-  return btTransform(basis, toBt(X.translation()));
-}
-
-// A Bullet shape with exactly the geometry of the obstacle: no margin is added or removed.
-std::unique_ptr<btConvexShape> makeObstacleShape(const ObstacleModel& o) {
-  switch (o.shape) {
-    case ObstacleShape::kBox: {
-      auto box = std::make_unique<btBoxShape>(toBt(o.half_extents));
-      box->setMargin(0);  // btBoxShape keeps the full half extents when the margin changes
-      return box;
-    }
-    case ObstacleShape::kSphere:
-      return std::make_unique<btSphereShape>(o.radius);  // the radius is the margin
-    case ObstacleShape::kCylinder: {
-      auto cyl = std::make_unique<btCylinderShapeZ>(btVector3(o.radius, o.radius, 0.5 * o.length));
-      cyl->setMargin(0);
-      return cyl;
-    }
-    case ObstacleShape::kCapsule:
-      return std::make_unique<btCapsuleShapeZ>(o.radius, o.length);  // the radius is the margin
-    case ObstacleShape::kHull: {
-      auto hull = std::make_unique<btConvexHullShape>();
-      for (const auto& p : o.points) hull->addPoint(toBt(p), false);
-      hull->recalcLocalAabb();
-      hull->setMargin(o.margin);  // zero unless the scan pipeline states one
-      return hull;
-    }
-  }
-  return nullptr;
-}
 
 // Pose of a capsule's own frame (origin at its centre, z along its axis) in its link frame.
 Eigen::Isometry3d capsuleFrame(const CapsuleModel& c) {

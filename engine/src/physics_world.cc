@@ -1,14 +1,12 @@
 #include "physics_world.h"
 
+#include "bullet_shapes.h"
+
 #include <BulletCollision/BroadphaseCollision/btDbvtBroadphase.h>
 #include <BulletCollision/CollisionDispatch/btCollisionDispatcher.h>
 #include <BulletCollision/CollisionDispatch/btDefaultCollisionConfiguration.h>
-#include <BulletCollision/CollisionShapes/btBoxShape.h>
 #include <BulletCollision/CollisionShapes/btCapsuleShape.h>
 #include <BulletCollision/CollisionShapes/btCompoundShape.h>
-#include <BulletCollision/CollisionShapes/btConvexHullShape.h>
-#include <BulletCollision/CollisionShapes/btCylinderShape.h>
-#include <BulletCollision/CollisionShapes/btSphereShape.h>
 #include <BulletDynamics/Featherstone/btMultiBody.h>
 #include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
 #include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
@@ -17,48 +15,6 @@
 
 namespace glissade {
 namespace {
-
-btVector3 toBt(const Eigen::Vector3d& v) { return btVector3(v.x(), v.y(), v.z()); }
-
-btQuaternion toBt(const Eigen::Quaterniond& q) { return btQuaternion(q.x(), q.y(), q.z(), q.w()); }
-
-btTransform toBt(const Eigen::Isometry3d& X) {
-  return btTransform(toBt(Eigen::Quaterniond(X.linear())), toBt(X.translation()));
-}
-
-Eigen::Isometry3d toEigen(const btTransform& X) {
-  Eigen::Isometry3d out = Eigen::Isometry3d::Identity();
-  const btQuaternion q = X.getRotation();
-  out.linear() = Eigen::Quaterniond(q.w(), q.x(), q.y(), q.z()).toRotationMatrix();
-  const btVector3& p = X.getOrigin();
-  out.translation() = Eigen::Vector3d(p.x(), p.y(), p.z());
-  return out;
-}
-
-std::unique_ptr<btCollisionShape> makeShape(const ObstacleModel& o) {
-  switch (o.shape) {
-    case ObstacleShape::kBox: {
-      auto s = std::make_unique<btBoxShape>(toBt(o.half_extents));
-      s->setMargin(0);
-      return s;
-    }
-    case ObstacleShape::kSphere: return std::make_unique<btSphereShape>(o.radius);
-    case ObstacleShape::kCylinder: {
-      auto s = std::make_unique<btCylinderShapeZ>(btVector3(o.radius, o.radius, 0.5 * o.length));
-      s->setMargin(0);
-      return s;
-    }
-    case ObstacleShape::kCapsule: return std::make_unique<btCapsuleShapeZ>(o.radius, o.length);
-    case ObstacleShape::kHull: {
-      auto s = std::make_unique<btConvexHullShape>();
-      for (const auto& p : o.points) s->addPoint(toBt(p), false);
-      s->recalcLocalAabb();
-      s->setMargin(o.margin);
-      return s;
-    }
-  }
-  return nullptr;
-}
 
 // Collision groups: links only collide with obstacles.
 constexpr int kObstacleGroup = 1;
@@ -160,7 +116,7 @@ PhysicsWorld::PhysicsWorld(const RobotModel& robot, const std::vector<ObstacleMo
 
   // obstacles: static, or kinematic when scripted
   for (const ObstacleModel& o : obstacles) {
-    auto shape = makeShape(o);
+    auto shape = makeObstacleShape(o);
     auto object = std::make_unique<btCollisionObject>();
     object->setCollisionShape(shape.get());
     object->setWorldTransform(toBt(o.X_W_O));

@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <string>
 
+#include "app/run_glissade.h"
 #include "glissade/engine/input_error.h"
 
 namespace glissade {
@@ -71,16 +72,7 @@ TEST(Inspect, BadOptionsAreInputErrors) {
   EXPECT_THROW(inspect(options), InputError);
 }
 
-// Runs the glissade binary and returns its exit code and standard error.
-std::pair<int, std::string> runGlissade(const std::string& args) {
-  const std::string cmd = std::string(GLISSADE_BINARY) + " " + args + " 2>&1 >/dev/null";
-  FILE* pipe = popen(cmd.c_str(), "r");
-  std::string err;
-  std::array<char, 256> buf;
-  while (fgets(buf.data(), buf.size(), pipe) != nullptr) err += buf.data();
-  const int status = pclose(pipe);
-  return {WEXITSTATUS(status), err};
-}
+using testing::runGlissade;
 
 TEST(InspectCli, BadArgumentsExitWithCode2AndSayWhy) {
   auto [code, err] = runGlissade("inspect --robot ur5 --q 1,2");

@@ -8,6 +8,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "app/run_glissade.h"
 #include "glissade/engine/input_error.h"
 
 namespace glissade {
@@ -118,15 +119,7 @@ TEST(Run, BadOptionsAreInputErrors) {
   EXPECT_THROW(runScene(o), InputError);
 }
 
-std::pair<int, std::string> runGlissade(const std::string& args) {
-  const std::string cmd = std::string(GLISSADE_BINARY) + " " + args + " 2>&1 >/dev/null";
-  FILE* pipe = popen(cmd.c_str(), "r");
-  std::string err;
-  std::array<char, 256> buf;
-  while (fgets(buf.data(), buf.size(), pipe) != nullptr) err += buf.data();
-  const int status = pclose(pipe);
-  return {WEXITSTATUS(status), err};
-}
+using testing::runGlissade;
 
 TEST(RunCli, BadArgumentsExitWithCode2) {
   const std::string out = outDir("cli");
