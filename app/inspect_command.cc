@@ -1,5 +1,7 @@
 #include "inspect_command.h"
 
+#include <cmath>
+
 #include "glissade/engine/input_error.h"
 #include "glissade/engine/robot_file.h"
 #include "glissade/engine/scene.h"
@@ -32,7 +34,13 @@ nlohmann::json inspect(const InspectOptions& options) {
       throw InputError("--q: " + std::to_string(options.q.size()) + " values: expected " +
                        std::to_string(n) + " joint positions for " + robot.name);
     }
-    for (int i = 0; i < n; ++i) q[i] = options.q[i];
+    for (int i = 0; i < n; ++i) {
+      if (!std::isfinite(options.q[i])) {
+        throw InputError("--q: " + std::to_string(options.q[i]) +
+                         ": expected a finite joint position [rad]");
+      }
+      q[i] = options.q[i];
+    }
   }
   FilterMode mode;
   if (!parseFilterMode(options.mode.c_str(), &mode)) {
@@ -44,7 +52,13 @@ nlohmann::json inspect(const InspectOptions& options) {
       throw InputError("--command: " + std::to_string(options.command.size()) +
                        " values: expected " + std::to_string(robot.task_dim()));
     }
-    for (int i = 0; i < robot.task_dim(); ++i) command[i] = options.command[i];
+    for (int i = 0; i < robot.task_dim(); ++i) {
+      if (!std::isfinite(options.command[i])) {
+        throw InputError("--command: " + std::to_string(options.command[i]) +
+                         ": expected a finite velocity [m/s or rad/s]");
+      }
+      command[i] = options.command[i];
+    }
   }
 
   CollisionWorld world(robot, scene.obstacles);

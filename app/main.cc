@@ -66,6 +66,10 @@ int main(int argc, char** argv) {
   } catch (const glissade::InputError& e) {
     std::cerr << "glissade: " << e.what() << "\n";
     return 2;
+  } catch (const std::exception& e) {
+    // anything else that escapes is still reported, never an abort
+    std::cerr << "glissade: " << e.what() << "\n";
+    return 2;
   }
   return 0;
 }

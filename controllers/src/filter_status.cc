@@ -9,6 +9,7 @@ const char* toString(FilterStatus status) {
     case FilterStatus::kBlocked: return "blocked";
     case FilterStatus::kStuck: return "stuck";
     case FilterStatus::kInvalidCommand: return "invalid_command";
+    case FilterStatus::kInvalidState: return "invalid_state";
   }
   return "unknown";
 }

@@ -16,6 +16,7 @@ JointVelocityResult JointVelocitySolver::solve(const MatrixTQ& J, const DampedIn
   qd->noalias() = inverse.inverse() * v;
   if (!qd->allFinite()) {
     qd->setZero(n);
+    result.non_finite = true;
     return result;
   }
   // uniform scaling keeps the direction

@@ -35,7 +35,8 @@ bool parseNumber(const std::string& s, double* v) {
 
 }  // namespace
 
-CommandScript CommandScript::load(const std::string& path, int task_dim) {
+CommandScript CommandScript::load(const std::string& path, int task_dim, double max_linear,
+                                  double max_angular) {
   std::ifstream in(path);
   if (!in) throw InputError(path, 0, "file", path, "a readable CSV file of t,vx,vy,vz,wx,wy,wz");
   static const char* names[7] = {"t", "vx", "vy", "vz", "wx", "wy", "wz"};
@@ -48,8 +49,7 @@ CommandScript CommandScript::load(const std::string& path, int task_dim) {
     ++line_no;
     if (line.find_first_not_of(" \t\r") == std::string::npos || line[0] == '#') continue;
     const std::vector<std::string> cells = splitCsv(line);
-    double probe;
-    if (first && !parseNumber(cells[0], &probe)) {
+    if (first && cells[0] == "t") {
       first = false;  // a header row
       continue;
     }
@@ -72,6 +72,14 @@ CommandScript CommandScript::load(const std::string& path, int task_dim) {
     if (values[0] < 0) throw InputError(path, line_no, "t", cells[0], "a time >= 0 s");
     VectorT v(task_dim);
     for (int i = 0; i < task_dim; ++i) v[i] = values[i + 1];
+    if (v.head<3>().norm() > max_linear) {
+      throw InputError(path, line_no, "vx,vy,vz", std::to_string(v.head<3>().norm()) + " m/s",
+                       "a speed of at most " + std::to_string(max_linear) + " m/s");
+    }
+    if (task_dim == 6 && v.tail<3>().norm() > max_angular) {
+      throw InputError(path, line_no, "wx,wy,wz", std::to_string(v.tail<3>().norm()) + " rad/s",
+                       "an angular speed of at most " + std::to_string(max_angular) + " rad/s");
+    }
     script.times_.push_back(values[0]);
     script.commands_.push_back(v);
   }

@@ -49,10 +49,14 @@ double LimitationBuilder::automaticAngle(int joint) const {
 }
 
 double LimitationBuilder::cullDistance() const {
-  if (options_.activation == ActivationMode::kFixed) return options_.activation_distance;
+  // obstacles are measured out to the clearance plus the largest activation distance
+  if (options_.activation == ActivationMode::kFixed) {
+    return options_.clearance + options_.activation_distance;
+  }
   double speed = 0.0;
   for (const JointModel& j : robot_.joints) speed += reach_ * j.qd_max;
-  return options_.automatic_floor + options_.automatic_factor * options_.period * speed;
+  return options_.clearance + options_.automatic_floor +
+         options_.automatic_factor * options_.period * speed;
 }
 
 void LimitationBuilder::addJointRow(int joint, double sign, double distance, double activation,

@@ -221,6 +221,11 @@ RobotModel loadRobotFile(const std::string& path) {
   return parseRobot(text.str(), path);
 }
 
+bool isFile(const std::string& path) {
+  std::error_code ec;
+  return std::filesystem::is_regular_file(path, ec) && !ec;
+}
+
 std::string assetDirectory() {
   if (const char* env = std::getenv("GLISSADE_ASSETS"); env != nullptr && *env != '\0') {
     return env;
@@ -229,9 +234,9 @@ std::string assetDirectory() {
 }
 
 std::string resolveRobotPath(const std::string& name_or_path) {
-  if (std::filesystem::exists(name_or_path)) return name_or_path;
+  if (isFile(name_or_path)) return name_or_path;
   const std::string candidate = assetDirectory() + "/robots/" + name_or_path + ".yaml";
-  if (std::filesystem::exists(candidate)) return candidate;
+  if (isFile(candidate)) return candidate;
   throw InputError("robot: " + name_or_path +
                    ": expected a robot file or a name in " + assetDirectory() + "/robots/");
 }

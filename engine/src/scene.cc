@@ -2,6 +2,8 @@
 
 #include <filesystem>
 
+#include <Eigen/Eigenvalues>
+
 #include "glissade/engine/input_error.h"
 #include "glissade/engine/robot_file.h"
 #include "glissade/engine/yaml_reader.h"
@@ -38,6 +40,13 @@ ObstacleModel readObstacle(const YamlField& f) {
     const YamlField pts = f["points"];
     if (pts.size() < 4) pts.fail("at least 4 points spanning a volume");
     for (std::size_t i = 0; i < pts.size(); ++i) o.points.push_back(pts.at(i).asVector3());
+    // the points must span a volume: centred, they have rank 3
+    Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+    for (const auto& p : o.points) mean += p / static_cast<double>(o.points.size());
+    Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
+    for (const auto& p : o.points) scatter += (p - mean) * (p - mean).transpose();
+    const Eigen::Vector3d spread = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(scatter).eigenvalues();
+    if (spread[0] <= 1e-12 * std::max(1e-12, spread[2])) pts.fail("at least 4 points spanning a volume (these are coplanar)");
     if (f.has("margin")) o.margin = f["margin"].asDoubleIn(0.0, 0.1, "a margin in [0, 0.1] m");
   } else {
     f["shape"].fail("box, sphere, cylinder, capsule or hull");
@@ -69,6 +78,15 @@ ObstaclePath readPath(const YamlField& f, int obstacle, const Eigen::Isometry3d&
     path.times.push_back(t);
     path.poses.push_back(X);
   }
+  if (path.loop) {
+    // a loop that does not close would jump back: an obstacle moving at jump / 0 m/s
+    const Eigen::Isometry3d& a = path.poses.front();
+    const Eigen::Isometry3d& b = path.poses.back();
+    if ((a.translation() - b.translation()).norm() > 1e-9 ||
+        Eigen::AngleAxisd(a.linear() * b.linear().transpose()).angle() > 1e-9) {
+      keys.at(keys.size() - 1).fail("a last keyframe equal to the first on a looping path");
+    }
+  }
   return path;
 }
 
@@ -81,6 +99,7 @@ ProtectionZone readZone(const YamlField& f) {
     z.region = ZoneRegion::kBox;
     z.half_extents = f.has("size") ? Eigen::Vector3d(0.5 * f["size"].asVector3())
                                    : Eigen::Vector3d(f["half_extents"].asVector3());
+    if (z.half_extents.minCoeff() <= 0) f[f.has("size") ? "size" : "half_extents"].fail("positive extents");
   } else if (region == "sphere") {
     z.region = ZoneRegion::kSphere;
     z.radius = f["radius"].asDoubleIn(1e-4, 100.0, "a positive radius in metres");
@@ -224,11 +243,11 @@ Scene loadScene(const std::string& path) {
   const YamlField robot = root["robot"];
   std::string robot_path = robot.asString();
   const std::filesystem::path relative = std::filesystem::path(path).parent_path() / robot_path;
-  if (std::filesystem::exists(relative) && std::filesystem::is_regular_file(relative)) {
+  if (isFile(relative.string())) {
     robot_path = relative.string();
   } else {
     const std::string named = assetDirectory() + "/robots/" + robot_path + ".yaml";
-    if (!std::filesystem::exists(named)) robot.fail("a robot name in assets/robots/ or a robot file");
+    if (!isFile(named)) robot.fail("a robot name in assets/robots/ or a robot file");
     robot_path = named;
   }
   scene.robot = loadRobotFile(robot_path);
@@ -280,11 +299,11 @@ Scene loadScene(const std::string& path) {
 }
 
 std::string resolveScenePath(const std::string& name_or_path) {
-  if (std::filesystem::exists(name_or_path) && std::filesystem::is_regular_file(name_or_path)) {
+  if (isFile(name_or_path)) {
     return name_or_path;
   }
   const std::string candidate = assetDirectory() + "/scenes/" + name_or_path + ".yaml";
-  if (std::filesystem::exists(candidate)) return candidate;
+  if (isFile(candidate)) return candidate;
   throw InputError("scene: " + name_or_path + ": expected a scene file or a name in " +
                    assetDirectory() + "/scenes/");
 }

@@ -55,6 +55,20 @@ const TickResult& TeleopController::tick(const VectorQ& q, const VectorT& v_user
   // kinematics and the damped inverse
   forwardKinematics(robot_, q, &kinematics_);
   endEffectorJacobian(robot_, kinematics_, &J_);
+  if (!q.allFinite() || !J_.allFinite()) {
+    // a broken measurement is answered by holding still, and counted
+    ++result_.invalid_states;
+    limitations_.clear();
+    distances_.clear();
+    result_.qd.setZero(robot_.dof());
+    result_.v_executed.setZero(robot_.task_dim());
+    result_.filter.v_filtered.setZero(robot_.task_dim());
+    result_.filter.status = FilterStatus::kInvalidState;
+    result_.filter.active_count = 0;
+    result_.joints = JointVelocityResult{};
+    result_.joints.non_finite = true;
+    return result_;
+  }
   inverse_.compute(J_);
   result_.condition_number = inverse_.conditionNumber();
 

@@ -54,14 +54,23 @@ std::size_t YamlField::size() const {
 std::vector<std::string> YamlField::keys() const {
   if (!node_.IsMap()) fail("a mapping");
   std::vector<std::string> out;
-  for (const auto& kv : node_) out.push_back(kv.first.as<std::string>());
+  for (const auto& kv : node_) {
+    if (!kv.first.IsScalar()) {
+      throw InputError(file_, kv.first.Mark().line + 1, field_, "(a mapping)", "a plain key");
+    }
+    out.push_back(kv.first.Scalar());
+  }
   return out;
 }
 
 void YamlField::expectKeys(const std::vector<std::string>& allowed) const {
   if (!node_.IsMap()) fail("a mapping");
   for (const auto& kv : node_) {
-    const std::string key = kv.first.as<std::string>();
+    if (!kv.first.IsScalar()) {
+      throw InputError(file_, kv.first.Mark().line + 1, field_.empty() ? "key" : field_,
+                       "(a mapping)", "a plain key");
+    }
+    const std::string key = kv.first.Scalar();
     bool known = false;
     for (const auto& a : allowed) known = known || a == key;
     if (!known) {

@@ -84,6 +84,9 @@ TEST(InspectCli, BadArgumentsExitWithCode2AndSayWhy) {
   std::tie(code, err) = runGlissade("inspect --mode bogus");
   EXPECT_EQ(code, 2);
   EXPECT_NE(err.find("--mode: bogus: expected"), std::string::npos) << err;
+  std::tie(code, err) = runGlissade("inspect --robot ur5 --q nan,0,0,0,0,0");
+  EXPECT_EQ(code, 2);
+  EXPECT_NE(err.find("expected a finite joint position"), std::string::npos) << err;
   std::tie(code, err) = runGlissade("frobnicate");
   EXPECT_EQ(code, 2);
   std::tie(code, err) = runGlissade("inspect --robot ur5");

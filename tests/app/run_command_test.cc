@@ -137,6 +137,10 @@ TEST(RunCli, BadArgumentsExitWithCode2) {
   EXPECT_NE(err.find("scene: missing: expected a scene file or a name"), std::string::npos) << err;
   std::tie(code, err) = runGlissade("bench --duration 0");
   EXPECT_EQ(code, 2);
+  // an absurdly long name is an error message, not an abort
+  std::tie(code, err) = runGlissade("run --scene " + std::string(300, 'x') + " --out " + out);
+  EXPECT_EQ(code, 2);
+  EXPECT_NE(err.find("expected a scene file or a name"), std::string::npos) << err;
 }
 
 }  // namespace

@@ -44,6 +44,10 @@ TEST(CommandScript, MistakesNameLineColumnAndValue) {
   EXPECT_EQ(errorOf("0,0.1,0\n", 3), "commands.csv:1: row: 3 columns: expected 4 columns (t,vx,vy,vz)");
   EXPECT_EQ(errorOf("0,nan,0,0\n", 3), "commands.csv:1: vx: nan: expected a finite number");
   EXPECT_EQ(errorOf("t,vx\n", 3), "commands.csv:1: rows: (missing): expected at least one command row");
+  // out of range rows are refused at the boundary, not every tick
+  EXPECT_EQ(errorOf("0,9,0,0\n", 3), "commands.csv:1: vx,vy,vz: 9.000000 m/s: expected a speed of at most 2.000000 m/s");
+  // a first row is a header only if it names the columns: a typo is an error, not a header
+  EXPECT_EQ(errorOf("0x,0.1,0,0\n", 3), "commands.csv:1: t: 0x: expected a finite number");
 }
 
 }  // namespace

@@ -10,6 +10,7 @@
 
 #include "engine/test_robots.h"
 #include "glissade/controllers/sliding_filter.h"
+#include "glissade/engine/teleop_controller.h"
 
 namespace glissade {
 namespace {
@@ -330,6 +331,37 @@ TEST(LimitationBuilder, AutomaticActivationCoversOnePeriodAtFullSpeed) {
     EXPECT_GT(fast.automaticDistance(J), slow.automaticDistance(J) - 1e-15);
     EXPECT_LE(fast.automaticDistance(J), fast.cullDistance());
   }
+}
+
+TEST(LimitationBuilder, ClearanceLargerThanTheActivationDistanceStillActs) {
+  // an obstacle 0.12 m below the wrist with a 0.2 m clearance is already inside: it must be
+  // culled in
+  const RobotModel robot = loadAssetRobot("ur5");
+  VectorQ q(6);
+  q << 0.2, -0.3, 1.6, -1.5, -1.5, 0.0;  // upper arm level, forearm and wrist hanging down
+  KinematicsData data(robot);
+  forwardKinematics(robot, q, &data);
+  ObstacleModel floor;
+  floor.half_extents = Eigen::Vector3d(2, 2, 0.05);
+  double lowest = 1e9;
+  for (const ArmCapsule& c : armCapsules(robot)) {
+    for (const Eigen::Vector3d& p : {c.capsule.p_L_a, c.capsule.p_L_b}) {
+      lowest = std::min(lowest, (data.X_W_L[c.link] * p).z() - c.capsule.radius);
+    }
+  }
+  floor.X_W_O.translation() = Eigen::Vector3d(0, 0, lowest - 0.12 - 0.05);
+  CollisionWorld world(robot, {floor});
+  TeleopConfig config;
+  config.limitations.clearance = 0.2;
+  config.limitations.activation_distance = 0.05;
+  TeleopController controller(robot, &world, {}, config);
+  controller.tick(q, VectorT::Zero(6));
+  int inside = 0;
+  for (int i = 0; i < controller.limitations().count; ++i) {
+    const Limitation& l = controller.limitations()[i];
+    if (l.source == LimitationSource::kObstacle && l.distance < 0.0) ++inside;  // in the clearance
+  }
+  EXPECT_GT(inside, 0);
 }
 
 TEST(LimitationBuilder, ConditioningLimitationRefusesLosingRank) {

@@ -86,6 +86,21 @@ TEST(Scene, MistakesAreReportedWithLineAndField) {
             "scene_under_test.yaml:8: task[0].orientation: (a mapping): expected no orientation for a translation-only robot");
 }
 
+TEST(Scene, MoreMistakes) {
+  // a looping path must close, or the obstacle would jump
+  EXPECT_EQ(errorOf(replaced(kScene, "protected: false}", "protected: false, path: {loop: true, keyframes: [{t: 0, xyz: [0, 0, 0]}, {t: 1, xyz: [1, 0, 0]}]}}")),
+            "scene_under_test.yaml:6: obstacles[1].path.keyframes[1]: (a mapping): expected a last keyframe equal to the first on a looping path");
+  // a zone needs positive extents
+  EXPECT_EQ(errorOf(std::string(kScene) + "zones:\n  - {name: z, region: box, half_extents: [0.1, -0.1, 0.1], forbid: [wx]}\n"),
+            "scene_under_test.yaml:10: zones[0].half_extents: (a sequence): expected positive extents");
+  // a hull must span a volume
+  EXPECT_NE(errorOf(replaced(kScene, "shape: box, size: [0.1, 0.1, 0.1]", "shape: hull, points: [[0, 0, 0], [1, 0, 0], [0, 1, 0], [1, 1, 0]]"))
+                .find("expected at least 4 points spanning a volume (these are coplanar)"),
+            std::string::npos);
+  // a key that is not a plain name
+  EXPECT_NE(errorOf(std::string(kScene) + "{a: 1}: 2\n").find("expected a plain key"), std::string::npos);
+}
+
 TEST(Scene, ZonesAndPaths) {
   const Scene s = loadScene([] {
     const std::string path = ::testing::TempDir() + "/scene_zones.yaml";

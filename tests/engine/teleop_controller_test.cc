@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <random>
 
 #include "engine/test_robots.h"
@@ -126,6 +127,23 @@ TEST(TeleopController, Ur5TrTrTicksWithTheThesisPointsAreSafe) {
 }
 TEST(TeleopController, JacoTicksWithTheThesisPointsAreSafe) {
   expectSafeTicks("jaco3", FilterMode::kTrTr, 7, ArmGeometry::kPoints);
+}
+
+TEST(TeleopController, NonFiniteStateHoldsStillAndIsCounted) {
+  const RobotModel robot = loadAssetRobot("ur5");
+  CollisionWorld world(robot, {});
+  TeleopController controller(robot, &world, {}, TeleopConfig{});
+  VectorQ q = VectorQ::Zero(6);
+  q[2] = std::numeric_limits<double>::quiet_NaN();
+  VectorT v = VectorT::Zero(6);
+  v[0] = 0.1;
+  const TickResult& r = controller.tick(q, v);
+  EXPECT_EQ(r.filter.status, FilterStatus::kInvalidState);
+  EXPECT_EQ(r.qd, VectorQ::Zero(6));
+  EXPECT_EQ(r.invalid_states, 1);
+  q[2] = 0.5;
+  controller.tick(q, v);
+  EXPECT_NE(controller.result().filter.status, FilterStatus::kInvalidState);
 }
 
 // A wall ahead of the UR5's wrist, turned 30 degrees about z, and the command

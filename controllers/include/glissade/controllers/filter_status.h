@@ -15,9 +15,10 @@ enum class FilterStatus : std::uint8_t {
   kBlocked,  // nothing of the command is admissible: the output is zero
   kStuck,    // the admissible part is under `stuck_ratio` of the command: barely moving
   kInvalidCommand,  // the command was NaN, infinite or out of range: holding still
+  kInvalidState,    // the measured state (q, or the Jacobian from it) was not finite: holding still
 };
 
-// Returns "free", "sliding", "blocked", "stuck" or "invalid_command".
+// Returns "free", "sliding", "blocked", "stuck", "invalid_command" or "invalid_state".
 const char* toString(FilterStatus status);
 
 // The result of one filter update.

@@ -16,6 +16,7 @@ struct JointLimits {
 struct JointVelocityResult {
   double speed_scale = 1.0;  // uniform factor applied for the speed limits (<= 1) [-]
   int clamped_joints = 0;    // joints stopped at a position limit within this period
+  bool non_finite = false;   // J^+ v was not finite: the joints were held still
 };
 
 // qd = J^+ v (damped least squares), scaled uniformly so no joint exceeds its speed limit

@@ -14,7 +14,9 @@ class CommandScript {
   // Reads FILE.csv. Rows are `t,vx,vy,vz[,wx,wy,wz]` (SI units); a first row of names is a
   // header; times must increase; a 3-D robot takes 4 columns, a 6-D robot 7 (or 4, rotation 0).
   // Errors name the file, line, column and value (InputError).
-  static CommandScript load(const std::string& path, int task_dim);
+  // Rows faster than `max_linear` [m/s] or `max_angular` [rad/s] are rejected too.
+  static CommandScript load(const std::string& path, int task_dim, double max_linear = 2.0,
+                            double max_angular = 6.0);
 
   // The command in force at time t (zero before the first row).
   VectorT at(double t) const;

@@ -21,4 +21,7 @@ std::string resolveRobotPath(const std::string& name_or_path);
 // The assets/ directory: $GLISSADE_ASSETS if set, else the source tree's assets/.
 std::string assetDirectory();
 
+// True if `path` names a regular file (false, never an exception, for any odd path).
+bool isFile(const std::string& path);
+
 }  // namespace glissade

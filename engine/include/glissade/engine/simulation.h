@@ -36,7 +36,7 @@ struct SimulationStep {
   FilterStatus status = FilterStatus::kFree;
   int active_limitations = 0;
   Eigen::Isometry3d X_W_E = Eigen::Isometry3d::Identity();
-  double min_clearance = 1e9;            // signed, arm to every obstacle within 1 m [m]
+  double min_clearance = 1e9;            // signed, arm to every obstacle, capped at 0.25 m [m]
   double min_clearance_protected = 1e9;  // signed, to protected obstacles only [m]
   bool in_contact = false;               // a link touches an obstacle (Bullet's pipeline)
   int contact_onsets = 0;                // new contacts with protected obstacles this tick

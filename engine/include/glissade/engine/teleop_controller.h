@@ -26,6 +26,7 @@ struct TickResult {
   JointVelocityResult joints; // speed scaling and joint-limit clamps
   double condition_number = 1.0;
   double min_clearance = 1e9; // smallest signed distance to a protected obstacle [m]
+  long invalid_states = 0;    // ticks held still because q or J was not finite, so far
 };
 
 // The control tick: q and the user's command in, joint velocities out.
