@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <fstream>
 
 #include "glissade/engine/input_error.h"
@@ -10,8 +11,16 @@
 namespace glissade {
 namespace {
 
+// A directory of this test's own: ctest runs tests in parallel processes.
+std::string testDirectory() {
+  const std::string dir = ::testing::TempDir() + "/" +
+                          ::testing::UnitTest::GetInstance()->current_test_info()->name();
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
 std::string writeCsv(const std::string& text) {
-  const std::string path = ::testing::TempDir() + "/commands.csv";
+  const std::string path = testDirectory() + "/commands.csv";
   std::ofstream(path) << text;
   return path;
 }

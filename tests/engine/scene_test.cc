@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 
 #include "glissade/engine/input_error.h"
@@ -15,9 +16,17 @@ std::string assetScene(const std::string& name) {
   return std::string(GLISSADE_TEST_ASSET_DIR) + "/scenes/" + name + ".yaml";
 }
 
+// A directory of this test's own: ctest runs tests in parallel processes.
+std::string testDirectory() {
+  const std::string dir = ::testing::TempDir() + "/" +
+                          ::testing::UnitTest::GetInstance()->current_test_info()->name();
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
 // Writes `text` to a temporary scene file and returns the load error (empty if it loaded).
 std::string errorOf(const std::string& text) {
-  const std::string path = ::testing::TempDir() + "/scene_under_test.yaml";
+  const std::string path = testDirectory() + "/scene_under_test.yaml";
   std::ofstream(path) << text;
   try {
     loadScene(path);
@@ -103,7 +112,7 @@ TEST(Scene, MoreMistakes) {
 
 TEST(Scene, ZonesAndPaths) {
   const Scene s = loadScene([] {
-    const std::string path = ::testing::TempDir() + "/scene_zones.yaml";
+    const std::string path = testDirectory() + "/scene_zones.yaml";
     std::ofstream(path) << kScene
                         << "zones:\n  - {name: upright, region: sphere, radius: 0.2, forbid: [vx, wz]}\n";
     return path;

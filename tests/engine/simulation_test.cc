@@ -250,6 +250,11 @@ void expectSlidingModesComplete(const std::string& name) {
       const SimulationStep& s = sim.last();
       sim.step(person.command(s.t, s.X_W_E, s.target));
     }
+    std::printf("%-14s %-6s completed %-3s time %7.3f s  contacts %d  unprotected %d  "
+                "min clearance %.4f m\n",
+                name.c_str(), toString(mode), sim.completed() ? "yes" : "no",
+                sim.completionTime(), sim.contacts(), sim.contactsUnprotected(),
+                sim.minClearanceProtected());
     EXPECT_TRUE(sim.completed()) << name << " " << toString(mode);
     EXPECT_EQ(sim.contacts(), 0) << name << " " << toString(mode);
     EXPECT_LE(sim.maxPenetration(), 1e-3) << name << " " << toString(mode);
