@@ -3,6 +3,7 @@
 // a KKT certificate on seeded random problems. (The cross-check against ALGLIB's QP solver is
 // tests/extra/qp_alglib_test.cc.)
 #include "glissade/controllers/qp_filter.h"
+#include "controllers/qp_problems.h"
 
 #include <gtest/gtest.h>
 
@@ -16,6 +17,16 @@
 namespace glissade {
 namespace {
 
+using testing::makeSet;
+using testing::randomUnit;
+using testing::randomVector;
+using Result = testing::QpResult;
+
+// Runs QpFilter once.
+Result runFilter(int dim, const std::vector<VectorT>& normals, const VectorT& u) {
+  return testing::runQp(dim, normals, u);
+}
+
 using Dense = Eigen::MatrixXd;
 using DenseVec = Eigen::VectorXd;
 
@@ -23,47 +34,6 @@ VectorT unit(int dim, int axis, double sign = 1.0) {
   VectorT v = VectorT::Zero(dim);
   v[axis] = sign;
   return v;
-}
-
-VectorT randomVector(std::mt19937& rng, int dim) {
-  std::normal_distribution<double> g;
-  VectorT v(dim);
-  for (int i = 0; i < dim; ++i) v[i] = g(rng);
-  return v;
-}
-
-VectorT randomUnit(std::mt19937& rng, int dim) {
-  VectorT v = randomVector(rng, dim);
-  return v / v.norm();
-}
-
-// The set is large (kMaxLimitations entries): keep it off the stack.
-std::unique_ptr<LimitationSet> makeSet(const std::vector<VectorT>& normals) {
-  auto set = std::make_unique<LimitationSet>();
-  for (std::size_t i = 0; i < normals.size(); ++i) {
-    Limitation l;
-    l.normal = normals[i];
-    l.distance = 0.01 * static_cast<double>(i);
-    l.activation_distance = 1.0;
-    l.index = static_cast<int>(i);
-    set->add(l);
-  }
-  return set;
-}
-
-struct Result {
-  FilterStatus status;
-  FilterOutput out;
-};
-
-Result runFilter(int dim, const std::vector<VectorT>& normals, const VectorT& u) {
-  const auto set = makeSet(normals);
-  FilterInput in;
-  in.v_user = u;
-  in.limitations = set.get();
-  Result r;
-  r.status = QpFilter(dim).update(in, &r.out);
-  return r;
 }
 
 // Projection on a polyhedral cone, by enumeration: the projection is the projection of u on the

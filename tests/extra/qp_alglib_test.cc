@@ -13,20 +13,18 @@
 #include <vector>
 
 #include "glissade/controllers/qp_filter.h"
+#include "controllers/qp_problems.h"
 
 namespace glissade {
 namespace {
 
-VectorT randomVector(std::mt19937& rng, int dim) {
-  std::normal_distribution<double> g;
-  VectorT v(dim);
-  for (int i = 0; i < dim; ++i) v[i] = g(rng);
-  return v;
-}
+using testing::randomUnit;
+using testing::randomVector;
+using Result = testing::QpResult;
 
-VectorT randomUnit(std::mt19937& rng, int dim) {
-  VectorT v = randomVector(rng, dim);
-  return v / v.norm();
+// Runs QpFilter once.
+Result runFilter(int dim, const std::vector<VectorT>& normals, const VectorT& u) {
+  return testing::runQp(dim, normals, u);
 }
 
 // kBleic: the active-set BLEIC method started at u (from its default start, the origin, where
@@ -82,26 +80,6 @@ VectorT alglibProjection(int dim, const std::vector<VectorT>& normals, const Vec
   VectorT v(dim);
   for (int i = 0; i < dim; ++i) v[i] = x[i];
   return v;
-}
-
-struct Result {
-  FilterStatus status;
-  FilterOutput out;
-};
-
-Result runFilter(int dim, const std::vector<VectorT>& normals, const VectorT& u) {
-  auto set = std::make_unique<LimitationSet>();
-  for (const VectorT& n : normals) {
-    Limitation l;
-    l.normal = n;
-    set->add(l);
-  }
-  FilterInput in;
-  in.v_user = u;
-  in.limitations = set.get();
-  Result r;
-  r.status = QpFilter(dim).update(in, &r.out);
-  return r;
 }
 
 // Checks one problem against ALGLIB and the projection's own properties.
