@@ -1,14 +1,97 @@
 # app/: the glissade executable.
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
+find_package(PkgConfig REQUIRED)
+find_package(Threads REQUIRED)
+pkg_check_modules(SDL2 REQUIRED IMPORTED_TARGET sdl2)
+pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+pkg_check_modules(PNG REQUIRED IMPORTED_TARGET libpng)
+find_program(GLAD_EXECUTABLE glad REQUIRED)
+
+# The OpenGL 3.3 core loader, generated at build time by glad2 (Debian's python3-glad). It loads
+# through the context's get-proc-address function: libGL is never linked.
+set(glad_dir ${CMAKE_CURRENT_BINARY_DIR}/glad)
+add_custom_command(
+  OUTPUT ${glad_dir}/src/gl.c ${glad_dir}/include/glad/gl.h
+  COMMAND ${GLAD_EXECUTABLE} --quiet --api gl:core=3.3 --extensions= --reproducible
+          --out-path ${glad_dir} c
+  COMMENT "Generating the OpenGL 3.3 core loader with glad2"
+  VERBATIM)
+add_library(glissade_glad STATIC ${glad_dir}/src/gl.c)
+target_include_directories(glissade_glad SYSTEM PUBLIC ${glad_dir}/include)
+target_link_libraries(glissade_glad PUBLIC ${CMAKE_DL_LIBS})
+
+# Dear ImGui: the core and SDL2 backend from Debian's libimgui.a; its OpenGL3 backend built from
+# the source of the same Debian package (scripts/fetch-imgui-source) with the glad loader.
+set(GLISSADE_IMGUI_SOURCE_DIR ${PROJECT_SOURCE_DIR}/.deps/imgui CACHE PATH
+    "Debian's imgui source (scripts/fetch-imgui-source fetches it)")
+set(imgui_gl3_source ${GLISSADE_IMGUI_SOURCE_DIR}/backends/imgui_impl_opengl3.cpp)
+if(NOT EXISTS ${imgui_gl3_source})
+  message(FATAL_ERROR "${imgui_gl3_source}: not found: expected Debian's imgui source; "
+                      "run scripts/install-deps (or scripts/fetch-imgui-source)")
+endif()
+add_library(glissade_imgui_gl3 STATIC ${imgui_gl3_source})
+target_compile_definitions(glissade_imgui_gl3 PRIVATE IMGUI_IMPL_OPENGL_LOADER_CUSTOM)
+target_compile_options(glissade_imgui_gl3 PRIVATE -include glad/gl.h -w)
+pkg_get_variable(IMGUI_INCLUDEDIR imgui includedir)
+target_include_directories(glissade_imgui_gl3 SYSTEM PUBLIC ${IMGUI_INCLUDEDIR}
+                           ${IMGUI_INCLUDEDIR}/backends)
+target_link_libraries(glissade_imgui_gl3 PUBLIC glissade_glad PkgConfig::IMGUI)
+
+# Input: gamepad and keyboard state to a user command (no SDL, no GL).
+add_library(glissade_app_input
+  input/gamepad_mapping.cc
+  input/gamepad_state.cc
+  input/pad_teleop.cc
+  input/virtual_gamepad_script.cc)
+target_include_directories(glissade_app_input PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(glissade_app_input PUBLIC glissade::engine)
+
+# Rendering: the 3-D view and the panel over OpenGL 3.3 core, in a window or headless.
+add_library(glissade_render
+  render/camera.cc
+  render/gpu_mesh.cc
+  render/headless_context.cc
+  render/offscreen_framebuffer.cc
+  render/osmesa_context.cc
+  render/png_writer.cc
+  render/scene_renderer.cc
+  render/shader_program.cc
+  render/view_snapshot.cc)
+target_include_directories(glissade_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(glissade_render PUBLIC glissade::engine glissade_glad
+                      PRIVATE PkgConfig::OSMESA PkgConfig::PNG)
+
+# What a run writes: trace.csv and summary.json.
+add_library(glissade_app_output
+  run_summary.cc
+  trace_writer.cc)
+target_include_directories(glissade_app_output PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(glissade_app_output PUBLIC glissade::engine nlohmann_json::nlohmann_json)
+
+# The panel and the GUI session (SDL2 window, control thread, gamepads).
+add_library(glissade_gui
+  gui/control_loop.cc
+  gui/gamepad_devices.cc
+  gui/gui_session.cc
+  gui/keyboard_teleop.cc
+  gui/panel.cc
+  gui/panel_history.cc
+  gui/panel_snapshot.cc)
+target_include_directories(glissade_gui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(glissade_gui PUBLIC glissade_render glissade_app_input glissade_app_output
+                      glissade_imgui_gl3 PkgConfig::SDL2 Threads::Threads)
 
 add_library(glissade_app_commands
   bench_command.cc
+  frame_recorder.cc
   inspect_command.cc
-  run_command.cc
-  trace_writer.cc)
+  render_command.cc
+  run_command.cc)
 target_include_directories(glissade_app_commands PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(glissade_app_commands PUBLIC glissade::engine nlohmann_json::nlohmann_json)
+target_link_libraries(glissade_app_commands PUBLIC glissade::engine glissade_gui
+                      nlohmann_json::nlohmann_json)
 
 add_executable(glissade main.cc)
 target_link_libraries(glissade PRIVATE glissade_app_commands CLI11::CLI11)

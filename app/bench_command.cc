@@ -3,10 +3,14 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <thread>
 
+#include <unistd.h>
+
+#include "frame_recorder.h"
 #include "glissade/engine/simulation.h"
 #include "glissade/engine/synthetic_operator.h"
 
@@ -74,6 +78,38 @@ std::vector<double> tickLatencies(const Scene& scene, const BenchOptions& option
   return us;
 }
 
+// Headless frames (view and panel) along an operator-driven run of ch3-zones: draw and
+// read-back time, and PNG encoding, per frame [ms].
+nlohmann::json renderTimes(const BenchOptions& options) {
+  const Scene scene = loadScene(resolveScenePath("ch3-zones"));
+  Simulation sim(scene, SimulationOptions{});
+  SyntheticOperator person(scene, OperatorParameters{}, options.seed);
+  FrameRecorder recorder(scene, options.render_width, options.render_height, true);
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("glissade-bench-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  std::vector<double> draw, encode, total;
+  for (int frame = 0; frame < options.render_frames; ++frame) {
+    for (int k = 0; k < 10; ++k) {
+      const SimulationStep& s = sim.last();
+      sim.step(person.command(s.t, s.X_W_E, s.target));
+    }
+    const FrameTiming t = recorder.write(sim, (dir / "frame.png").string());
+    draw.push_back(t.draw_ms);
+    encode.push_back(t.encode_ms);
+    total.push_back(t.draw_ms + t.encode_ms);
+  }
+  std::filesystem::remove_all(dir);
+  nlohmann::json out;
+  out["size"] = std::to_string(options.render_width) + "x" + std::to_string(options.render_height);
+  out["frames"] = options.render_frames;
+  out["draw_ms_p50"] = percentile(draw, 0.5);
+  out["encode_ms_p50"] = percentile(encode, 0.5);
+  out["frame_ms_p50"] = percentile(total, 0.5);
+  out["frame_ms_p95"] = percentile(total, 0.95);
+  return out;
+}
+
 }  // namespace
 
 nlohmann::json bench(const BenchOptions& options) {
@@ -106,6 +142,7 @@ nlohmann::json bench(const BenchOptions& options) {
   }
   const double wall = std::chrono::duration<double>(Clock::now() - t0).count();
   out["realtime_factor"] = sim.time() / wall;
+  if (options.render) out["headless_png"] = renderTimes(options);
   return out;
 }
 
@@ -127,6 +164,16 @@ std::string benchTable(const nlohmann::json& r) {
   std::snprintf(line, sizeof line, "headless real-time factor with dynamics: %.1fx (target >= 50x)\n",
                 r["realtime_factor"].get<double>());
   s << line;
+  if (r.contains("headless_png")) {
+    const nlohmann::json& p = r["headless_png"];
+    std::snprintf(line, sizeof line,
+                  "headless PNG %s (view + panel): p50 %.1f ms (draw %.1f + encode %.1f), "
+                  "p95 %.1f ms (target <= 30 ms)\n",
+                  p["size"].get<std::string>().c_str(), p["frame_ms_p50"].get<double>(),
+                  p["draw_ms_p50"].get<double>(), p["encode_ms_p50"].get<double>(),
+                  p["frame_ms_p95"].get<double>());
+    s << line;
+  }
   return s.str();
 }
 

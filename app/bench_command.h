@@ -11,13 +11,17 @@ namespace glissade {
 struct BenchOptions {
   double duration = 20.0;  // simulated seconds per scene [s]
   unsigned seed = 1;
+  bool render = false;      // also time headless frames
+  int render_width = 640;   // [px]
+  int render_height = 480;  // [px]
+  int render_frames = 60;
 };
 
 // Measures, on ch3-zones and ch1-waypoints driven by the synthetic operator, the control tick
 // (limitations + filter + joint velocities, every limitation kind on) p50 / p99, the same with
 // 100 far obstacles added, and the real-time factor of the headless simulation with dynamics.
 // Returns {"tick_us": {SCENE: {"p50", "p99"}, ...}, "far_obstacles_ratio", "realtime_factor",
-// "machine"}.
+// "machine"}, and with `render`, "headless_png": {"frame_ms_p50", ...}.
 nlohmann::json bench(const BenchOptions& options);
 
 // The same as a table for the terminal.

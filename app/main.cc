@@ -5,12 +5,36 @@
 
 #include "glissade/engine/input_error.h"
 #include "bench_command.h"
+#include "gui/gui_session.h"
 #include "inspect_command.h"
+#include "render_command.h"
 #include "run_command.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"glissade: shared-control teleoperation that slides along limitations"};
-  app.require_subcommand(1);
+  app.require_subcommand(0, 1);
+
+  glissade::GuiOptions gui;
+  bool gui_no_vsync = false;
+  CLI::App* gui_cmd = app.add_subcommand(
+      "gui", "open the desktop app (the default with no subcommand)");
+  gui_cmd->add_option("--scene", gui.scene, "scene name in assets/scenes/ or a file");
+  gui_cmd->add_option("--mode", gui.mode, "initial filter mode: off, stop, vsd, tr-tr, tt-rr, qp");
+  gui_cmd->add_option("--mapping", gui.mapping, "gamepad mapping file (assets/input/*.yaml)");
+  gui_cmd->add_option("--controller-db", gui.controller_db,
+                      "SDL game controller database for unknown pads (gamecontrollerdb.txt)");
+  gui_cmd->add_option("--virtual-gamepad", gui.virtual_gamepad,
+                      "CSV that drives a virtual game controller (t, SDL axis and button names)");
+  gui_cmd->add_option("--exit-after", gui.exit_after, "quit after this much simulated time [s]");
+  gui_cmd->add_option("--screenshot", gui.screenshot, "write the last frame to this PNG");
+  gui_cmd->add_option("--out", gui.out, "directory for summary.json and trace.csv");
+  gui_cmd->add_option("--width", gui.width, "window width [px]");
+  gui_cmd->add_option("--height", gui.height, "window height [px]");
+  gui_cmd->add_flag("--kinematic", gui.kinematic, "integrate joint velocities exactly");
+  gui_cmd->add_flag("--no-vsync", gui_no_vsync, "draw frames as fast as possible");
+  gui_cmd->add_option("--msaa", gui.msaa,
+                      "multisamples for anti-aliasing (0: none; default 4, none in software)")
+      ->check(CLI::IsMember({0, 2, 4, 8}));
 
   glissade::InspectOptions inspect;
   CLI::App* inspect_cmd =
@@ -43,6 +67,23 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0.1, 3600.0));
   bench_cmd->add_option("--seed", bench.seed, "seed of the synthetic operator");
   bench_cmd->add_flag("--json", bench_json, "print JSON instead of a table");
+  bench_cmd->add_flag("--render", bench.render, "also time headless PNG frames (view + panel)");
+  bench_cmd->add_option("--render-width", bench.render_width, "headless frame width [px]")
+      ->check(CLI::Range(16, 8192));
+  bench_cmd->add_option("--render-height", bench.render_height, "headless frame height [px]")
+      ->check(CLI::Range(16, 8192));
+
+  glissade::RenderCommandOptions render;
+  bool render_no_panel = false;
+  CLI::App* render_cmd =
+      app.add_subcommand("render", "draw one frame of a scene headless (OSMesa) into a PNG");
+  render_cmd->add_option("--scene", render.scene, "scene name in assets/scenes/ or a file");
+  render_cmd->add_option("--q", render.q, "joint positions [rad], comma separated (default: start)")
+      ->delimiter(',');
+  render_cmd->add_option("--out", render.out, "PNG file to write")->required();
+  render_cmd->add_option("--width", render.width, "image width [px]");
+  render_cmd->add_option("--height", render.height, "image height [px]");
+  render_cmd->add_flag("--no-panel", render_no_panel, "the 3-D view only, without the panel");
 
   try {
     app.parse(argc, argv);
@@ -51,11 +92,17 @@ int main(int argc, char** argv) {
     return code == 0 ? 0 : 2;
   }
   try {
-    if (*inspect_cmd) {
+    if (app.get_subcommands().empty() || *gui_cmd) {
+      gui.vsync = !gui_no_vsync;
+      return glissade::runGui(gui);
+    } else if (*inspect_cmd) {
       std::cout << glissade::inspect(inspect).dump(2) << "\n";
     } else if (*bench_cmd) {
       const nlohmann::json result = glissade::bench(bench);
       std::cout << (bench_json ? result.dump(2) + "\n" : glissade::benchTable(result));
+    } else if (*render_cmd) {
+      render.panel = !render_no_panel;
+      glissade::renderFrame(render);
     } else if (*run_cmd) {
       if (run.compare) {
         std::cout << glissade::compareModes(run);

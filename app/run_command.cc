@@ -11,32 +11,10 @@
 #include "glissade/engine/input_error.h"
 #include "glissade/engine/simulation.h"
 #include "glissade/engine/synthetic_operator.h"
+#include "run_summary.h"
 #include "trace_writer.h"
 
 namespace glissade {
-namespace {
-
-// JSON has no infinity: far clearances read as null.
-nlohmann::json finiteOrNull(double v) {
-  return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
-}
-
-void writeJson(const std::string& path, const nlohmann::json& j) {
-  std::ofstream out(path);
-  if (!out) throw InputError(path, 0, "--out", path, "a writable directory");
-  out << j.dump(2) << "\n";
-}
-
-void makeDirectory(const std::string& dir) {
-  std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (ec || !std::filesystem::is_directory(dir)) {
-    throw InputError("--out: " + dir + ": expected a directory that can be created (" +
-                     ec.message() + ")");
-  }
-}
-
-}  // namespace
 
 nlohmann::json runScene(const RunOptions& options) {
   FilterMode mode;
@@ -72,34 +50,16 @@ nlohmann::json runScene(const RunOptions& options) {
     const SimulationStep& before = sim.last();
     const VectorT v = use_operator ? person.command(before.t, before.X_W_E, before.target)
                                    : script->at(before.t);
-    trace.write(sim.step(v));
+    trace.write(sim.step(v), mode);
     if (use_operator && sim.completed()) break;
   }
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
 
-  nlohmann::json summary;
-  summary["scene"] = scene.name;
-  summary["robot"] = scene.robot.name;
-  summary["mode"] = toString(mode);
+  nlohmann::json summary = summarize(sim, wall);
   summary["seed"] = options.seed;
   summary["input"] = use_operator ? "operator" : options.input;
   summary["dynamics"] = options.kinematic ? "kinematic" : "multibody";
-  summary["completed"] = sim.completed();
-  summary["completion_time_s"] = sim.completed() ? nlohmann::json(sim.completionTime())
-                                                 : nlohmann::json(nullptr);
-  summary["targets_reached"] = sim.targetsReached();
-  summary["targets_total"] = scene.task.size();
-  summary["target_times_s"] = sim.targetTimes();
-  summary["contacts"] = sim.contacts();
-  summary["contacts_unprotected"] = sim.contactsUnprotected();
-  summary["max_penetration_m"] = sim.maxPenetration();
-  summary["min_clearance_m"] = finiteOrNull(sim.minClearanceProtected());
-  summary["ticks"] = sim.ticks();
-  summary["control_period_s"] = sim.period();
-  summary["simulated_time_s"] = sim.time();
-  summary["realtime_factor"] = wall > 0 ? sim.time() / wall : 0.0;
-  summary["invalid_commands"] = sim.controller().filter().invalidCommands();
   writeJson(options.out + "/summary.json", summary);
   return summary;
 }

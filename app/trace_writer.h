@@ -9,7 +9,7 @@
 namespace glissade {
 
 // Writes the columns t, q*, qd*, user twist, executed twist, end-effector position and
-// quaternion, min_clearance, active_limitations, in_contact, status.
+// quaternion, min_clearance, active_limitations, in_contact, status, mode.
 class TraceWriter {
  public:
   // Opens `path` and writes the header; throws InputError if it cannot be created.
@@ -18,7 +18,8 @@ class TraceWriter {
   TraceWriter(const TraceWriter&) = delete;
   TraceWriter& operator=(const TraceWriter&) = delete;
 
-  void write(const SimulationStep& step);
+  // Writes one tick, run in filter mode `mode`.
+  void write(const SimulationStep& step, FilterMode mode);
 
  private:
   std::FILE* file_ = nullptr;

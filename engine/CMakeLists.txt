@@ -17,6 +17,7 @@ add_library(glissade_engine
   src/simulation.cc
   src/synthetic_operator.cc
   src/teleop_controller.cc
+  src/triangle_mesh.cc
   src/yaml_reader.cc)
 add_library(glissade::engine ALIAS glissade_engine)
 target_include_directories(glissade_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include

@@ -34,6 +34,12 @@ foreach(src ${app_tests})
   glissade_test(${name} ${src} LIBS glissade_app_commands)
 endforeach()
 
+file(GLOB app_input_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/input/*_test.cc)
+foreach(src ${app_input_tests})
+  get_filename_component(name ${src} NAME_WE)
+  glissade_test(${name} ${src} LIBS glissade_app_input)
+endforeach()
+
 add_subdirectory(extra)
 
 # the controllers package, installed and used from a project of its own

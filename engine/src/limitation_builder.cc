@@ -1,6 +1,8 @@
 #include "glissade/engine/limitation_builder.h"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include <Eigen/SVD>
 
@@ -131,6 +133,34 @@ void LimitationBuilder::addJointLimits(const KinematicsData& kinematics, const M
   }
 }
 
+bool singularityPlaneOffset(const KinematicsData& kinematics, const SingularityModel& s,
+                            double* offset, Eigen::Vector3d* n_W) {
+  const int a = s.joint;
+  const Eigen::Vector3d z_a = kinematics.X_W_L[a].linear().col(2);
+  const Eigen::Vector3d z_b = kinematics.X_W_L[a + 1].linear().col(2);
+  *n_W = z_a.cross(z_b);
+  if (n_W->norm() < 1e-9) return false;
+  n_W->normalize();
+  const Eigen::Vector3d p_W = kinematics.X_W_L[s.link] * s.p_L;
+  *offset = n_W->dot(p_W - kinematics.X_W_L[a].translation());
+  return true;
+}
+
+double singularityDistance(const RobotModel& robot, const KinematicsData& kinematics, int k) {
+  const SingularityModel& s = robot.singularities[k];
+  if (s.kind == SingularityModel::Kind::kJointValue) {
+    double nearest = std::numeric_limits<double>::infinity();
+    for (double value : s.values) {
+      nearest = std::min(nearest, std::abs(wrappedDifference(kinematics.q[s.joint], value)));
+    }
+    return nearest - s.tolerance;
+  }
+  double offset = 0.0;
+  Eigen::Vector3d n_W;
+  if (!singularityPlaneOffset(kinematics, s, &offset, &n_W)) return -s.tolerance;
+  return std::abs(offset) - s.tolerance;
+}
+
 void LimitationBuilder::addSingularities(const KinematicsData& kinematics, const MatrixTQ& J,
                                          const DampedInverse& inverse, LimitationSet* out) const {
   Matrix6Q J_WP;
@@ -153,13 +183,10 @@ void LimitationBuilder::addSingularities(const KinematicsData& kinematics, const
     }
     // the point's signed distance to the plane of the axes of joints a and a + 1
     const int a = s.joint;
-    const Eigen::Vector3d z_a = kinematics.X_W_L[a].linear().col(2);
-    const Eigen::Vector3d z_b = kinematics.X_W_L[a + 1].linear().col(2);
-    Eigen::Vector3d n_W = z_a.cross(z_b);
-    if (n_W.norm() < 1e-9) continue;
-    n_W.normalize();
+    Eigen::Vector3d n_W;
+    double offset = 0.0;
+    if (!singularityPlaneOffset(kinematics, s, &offset, &n_W)) continue;
     const Eigen::Vector3d p_W = kinematics.X_W_L[s.link] * s.p_L;
-    const double offset = n_W.dot(p_W - kinematics.X_W_L[a].translation());
     pointJacobian(robot_, kinematics, s.link, p_W, &J_WP);
     const double activation = options_.activation == ActivationMode::kFixed
                                   ? options_.activation_distance

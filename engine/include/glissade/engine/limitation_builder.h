@@ -89,6 +89,16 @@ class LimitationBuilder {
   KinematicsData scratch_;         // for the conditioning gradient
 };
 
+// The signed distance of configuration `kinematics` to singularity k of `robot`, beyond its
+// tolerance band: the nearest singular joint value [rad] or the point's distance to the axes'
+// plane [m], minus the tolerance; < 0 inside the band.
+double singularityDistance(const RobotModel& robot, const KinematicsData& kinematics, int k);
+
+// The signed offset [m] of singularity s's point (kPointPlane) from the plane of the axes of
+// joints s.joint and s.joint + 1, and that plane's unit normal; false if the axes are parallel.
+bool singularityPlaneOffset(const KinematicsData& kinematics, const SingularityModel& s,
+                            double* offset, Eigen::Vector3d* n_W);
+
 // Smallest singular value of the end-effector Jacobian at q.
 double smallestSingularValue(const RobotModel& robot, const VectorQ& q, KinematicsData* scratch);
 

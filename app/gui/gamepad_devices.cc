@@ -1,0 +1,172 @@
+#include "gui/gamepad_devices.h"
+
+#include <algorithm>
+
+namespace glissade {
+
+double scaleAxis(Sint16 value, bool trigger) {
+  // SDL's range is [-32768, 32767]: full deflection one way reads -1.00003
+  const double v = std::max(-1.0, value / 32767.0);
+  return trigger ? std::max(0.0, v) : v;
+}
+
+GamepadDevices::~GamepadDevices() {
+  if (pad_ != nullptr) SDL_GameControllerClose(pad_);
+  if (six_axis_ != nullptr) SDL_JoystickClose(six_axis_);
+  detachVirtual();
+}
+
+void GamepadDevices::openPresent() {
+  for (int i = 0; i < SDL_NumJoysticks(); ++i) {
+    if (SDL_IsGameController(i)) {
+      openController(i);
+    } else {
+      openSixAxis(i);
+    }
+  }
+}
+
+void GamepadDevices::openController(int device_index) {
+  if (pad_ != nullptr) return;  // one controller drives the arm; others wait
+  pad_ = SDL_GameControllerOpen(device_index);
+  if (pad_ != nullptr) {
+    pad_id_ = SDL_JoystickInstanceID(SDL_GameControllerGetJoystick(pad_));
+  }
+}
+
+void GamepadDevices::openSixAxis(int device_index) {
+  if (six_axis_ != nullptr || SDL_IsGameController(device_index)) return;
+  SDL_Joystick* joystick = SDL_JoystickOpen(device_index);
+  if (joystick == nullptr) return;
+  if (SDL_JoystickNumAxes(joystick) >= kSixAxisCount) {
+    six_axis_ = joystick;
+    six_axis_id_ = SDL_JoystickInstanceID(joystick);
+  } else {
+    SDL_JoystickClose(joystick);
+  }
+}
+
+bool GamepadDevices::handleEvent(const SDL_Event& event) {
+  switch (event.type) {
+    case SDL_CONTROLLERDEVICEADDED:
+      if (pad_ == nullptr) {
+        openController(event.cdevice.which);
+        return true;
+      }
+      return false;
+    case SDL_CONTROLLERDEVICEREMOVED:
+      if (pad_ != nullptr && event.cdevice.which == pad_id_) {
+        SDL_GameControllerClose(pad_);
+        pad_ = nullptr;
+        pad_id_ = -1;
+        // another controller still plugged in takes over
+        for (int i = 0; i < SDL_NumJoysticks() && pad_ == nullptr; ++i) {
+          if (SDL_IsGameController(i)) openController(i);
+        }
+        return true;
+      }
+      return false;
+    case SDL_JOYDEVICEADDED:
+      if (!SDL_IsGameController(event.jdevice.which)) {
+        openSixAxis(event.jdevice.which);
+        return six_axis_ != nullptr;
+      }
+      return false;
+    case SDL_JOYDEVICEREMOVED:
+      if (six_axis_ != nullptr && event.jdevice.which == six_axis_id_) {
+        SDL_JoystickClose(six_axis_);
+        six_axis_ = nullptr;
+        six_axis_id_ = -1;
+        return true;
+      }
+      return false;
+    default:
+      return false;
+  }
+}
+
+GamepadState GamepadDevices::padState() const {
+  GamepadState state;
+  if (pad_ == nullptr) return state;
+  state.connected = true;
+  for (int a = 0; a < kPadAxisCount; ++a) {
+    state.axes[a] = scaleAxis(
+        SDL_GameControllerGetAxis(pad_, static_cast<SDL_GameControllerAxis>(a)),
+        isTrigger(static_cast<PadAxis>(a)));
+  }
+  for (int b = 0; b < kPadButtonCount && b < SDL_CONTROLLER_BUTTON_MAX; ++b) {
+    state.buttons[b] =
+        SDL_GameControllerGetButton(pad_, static_cast<SDL_GameControllerButton>(b)) != 0;
+  }
+  return state;
+}
+
+SixAxisState GamepadDevices::sixAxisState() const {
+  SixAxisState state;
+  if (six_axis_ == nullptr) return state;
+  state.connected = true;
+  for (int a = 0; a < kSixAxisCount; ++a) {
+    state.axes[a] = scaleAxis(SDL_JoystickGetAxis(six_axis_, a), false);
+  }
+  const int buttons = std::min(SDL_JoystickNumButtons(six_axis_), kSixAxisButtonCount);
+  for (int b = 0; b < buttons; ++b) state.buttons[b] = SDL_JoystickGetButton(six_axis_, b) != 0;
+  return state;
+}
+
+std::string GamepadDevices::padName() const {
+  if (pad_ == nullptr) return "";
+  const char* name = SDL_GameControllerName(pad_);
+  return name != nullptr ? name : "game controller";
+}
+
+bool GamepadDevices::attachVirtual(std::string* error) {
+  if (virtual_index_ >= 0) return true;
+  SDL_VirtualJoystickDesc desc;
+  SDL_zero(desc);
+  desc.version = SDL_VIRTUAL_JOYSTICK_DESC_VERSION;
+  desc.type = SDL_JOYSTICK_TYPE_GAMECONTROLLER;
+  desc.naxes = SDL_CONTROLLER_AXIS_MAX;
+  desc.nbuttons = SDL_CONTROLLER_BUTTON_MAX;
+  desc.name = "glissade virtual gamepad";
+  const int index = SDL_JoystickAttachVirtualEx(&desc);
+  if (index < 0) {
+    *error = SDL_GetError();
+    return false;
+  }
+  virtual_ = SDL_JoystickOpen(index);
+  if (virtual_ == nullptr) {
+    *error = SDL_GetError();
+    SDL_JoystickDetachVirtual(index);
+    return false;
+  }
+  virtual_index_ = index;
+  return true;
+}
+
+void GamepadDevices::detachVirtual() {
+  if (virtual_index_ < 0) return;
+  // the device index may have moved as devices came and went: find ours by instance
+  const SDL_JoystickID id = SDL_JoystickInstanceID(virtual_);
+  SDL_JoystickClose(virtual_);
+  virtual_ = nullptr;
+  for (int i = 0; i < SDL_NumJoysticks(); ++i) {
+    if (SDL_JoystickGetDeviceInstanceID(i) == id) {
+      SDL_JoystickDetachVirtual(i);
+      break;
+    }
+  }
+  virtual_index_ = -1;
+}
+
+void GamepadDevices::setVirtual(const GamepadState& state) {
+  if (virtual_ == nullptr) return;
+  for (int a = 0; a < kPadAxisCount; ++a) {
+    const double v = std::clamp(state.axes[a], -1.0, 1.0);
+    SDL_JoystickSetVirtualAxis(virtual_, a, static_cast<Sint16>(v * 32767.0));
+  }
+  for (int b = 0; b < kPadButtonCount && b < SDL_CONTROLLER_BUTTON_MAX; ++b) {
+    SDL_JoystickSetVirtualButton(virtual_, b, state.buttons[b] ? 1 : 0);
+  }
+}
+
+}  // namespace glissade

@@ -1,0 +1,521 @@
+#include "gui/gui_session.h"
+
+#include <SDL.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <stdexcept>
+#include <thread>
+
+#include <imgui.h>
+#include <imgui_impl_opengl3.h>
+#include <imgui_impl_sdl.h>
+
+#include "glissade/engine/input_error.h"
+#include "glissade/engine/robot_file.h"
+#include "gui/control_loop.h"
+#include "gui/gamepad_devices.h"
+#include "gui/keyboard_teleop.h"
+#include "gui/panel.h"
+#include "input/pad_teleop.h"
+#include "input/virtual_gamepad_script.h"
+#include "render/offscreen_framebuffer.h"
+#include "render/png_writer.h"
+#include "render/scene_renderer.h"
+#include "run_summary.h"
+
+namespace glissade {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+constexpr FilterMode kModeCycle[] = {FilterMode::kTrTr, FilterMode::kTtRr, FilterMode::kQp,
+                                     FilterMode::kVsd,  FilterMode::kStop, FilterMode::kOff};
+
+FilterMode nextMode(FilterMode mode) {
+  for (int i = 0; i < 6; ++i) {
+    if (kModeCycle[i] == mode) return kModeCycle[(i + 1) % 6];
+  }
+  return FilterMode::kTrTr;
+}
+
+// The scenes under assets/scenes/, sorted by name, with their robots.
+void listScenes(std::vector<std::string>* names, std::vector<std::string>* robots) {
+  const std::filesystem::path dir = std::filesystem::path(assetDirectory()) / "scenes";
+  std::error_code ec;
+  for (const auto& entry : std::filesystem::directory_iterator(dir, ec)) {
+    if (entry.path().extension() == ".yaml") names->push_back(entry.path().stem().string());
+  }
+  std::sort(names->begin(), names->end());
+  for (const std::string& name : *names) {
+    try {
+      robots->push_back(loadScene(resolveScenePath(name)).robot.name);
+    } catch (const std::exception&) {
+      robots->push_back("?");
+    }
+  }
+}
+
+// The SDL library, initialised for video and controllers, released at the end.
+struct SdlLibrary {
+  SdlLibrary() {
+    // a window without focus (under Xvfb, in CI) still gets controller events
+    SDL_SetHint(SDL_HINT_JOYSTICK_ALLOW_BACKGROUND_EVENTS, "1");
+    if (SDL_Init(SDL_INIT_VIDEO | SDL_INIT_GAMECONTROLLER | SDL_INIT_JOYSTICK) != 0) {
+      throw std::runtime_error(std::string("SDL could not start (is there a display?): ") +
+                               SDL_GetError());
+    }
+  }
+  ~SdlLibrary() { SDL_Quit(); }
+};
+
+// A window with a current OpenGL 3.3 core context, GL functions loaded through SDL.
+struct GlWindow {
+  SDL_Window* window = nullptr;
+  SDL_GLContext context = nullptr;
+
+  GlWindow(const std::string& title, int width, int height, bool vsync, int msaa) {
+    SDL_GL_SetAttribute(SDL_GL_CONTEXT_PROFILE_MASK, SDL_GL_CONTEXT_PROFILE_CORE);
+    SDL_GL_SetAttribute(SDL_GL_CONTEXT_MAJOR_VERSION, 3);
+    SDL_GL_SetAttribute(SDL_GL_CONTEXT_MINOR_VERSION, 3);
+    SDL_GL_SetAttribute(SDL_GL_DOUBLEBUFFER, 1);
+    SDL_GL_SetAttribute(SDL_GL_DEPTH_SIZE, 24);
+    SDL_GL_SetAttribute(SDL_GL_STENCIL_SIZE, 8);
+    SDL_GL_SetAttribute(SDL_GL_MULTISAMPLEBUFFERS, msaa > 0 ? 1 : 0);
+    SDL_GL_SetAttribute(SDL_GL_MULTISAMPLESAMPLES, msaa);
+    const Uint32 flags = SDL_WINDOW_OPENGL | SDL_WINDOW_RESIZABLE | SDL_WINDOW_ALLOW_HIGHDPI;
+    window = SDL_CreateWindow(title.c_str(), SDL_WINDOWPOS_CENTERED, SDL_WINDOWPOS_CENTERED, width,
+                              height, flags);
+    if (window == nullptr) {
+      // no multisampling on this display: try without
+      SDL_GL_SetAttribute(SDL_GL_MULTISAMPLEBUFFERS, 0);
+      SDL_GL_SetAttribute(SDL_GL_MULTISAMPLESAMPLES, 0);
+      window = SDL_CreateWindow(title.c_str(), SDL_WINDOWPOS_CENTERED, SDL_WINDOWPOS_CENTERED,
+                                width, height, flags);
+    }
+    if (window == nullptr) {
+      throw std::runtime_error(std::string("SDL could not open a window: ") + SDL_GetError());
+    }
+    context = SDL_GL_CreateContext(window);
+    if (context == nullptr) {
+      SDL_DestroyWindow(window);
+      throw std::runtime_error(std::string("no OpenGL 3.3 core context: ") + SDL_GetError());
+    }
+    if (gladLoadGL(reinterpret_cast<GLADloadfunc>(SDL_GL_GetProcAddress)) == 0) {
+      SDL_GL_DeleteContext(context);
+      SDL_DestroyWindow(window);
+      throw std::runtime_error("could not load the OpenGL 3.3 functions");
+    }
+    SDL_GL_SetSwapInterval(vsync ? 1 : 0);
+  }
+  ~GlWindow() {
+    SDL_GL_DeleteContext(context);
+    SDL_DestroyWindow(window);
+  }
+};
+
+// True if the current context rasterises in software (Mesa's llvmpipe, softpipe or swrast).
+bool softwareRenderer() {
+  const char* renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+  const std::string r = renderer != nullptr ? renderer : "";
+  return r.find("llvmpipe") != std::string::npos || r.find("softpipe") != std::string::npos ||
+         r.find("swrast") != std::string::npos;
+}
+
+// The window: with 4x multisampling unless asked otherwise, or none on a software rasteriser
+// when left to choose.
+std::unique_ptr<GlWindow> openWindow(const GuiOptions& o) {
+  auto window = std::make_unique<GlWindow>("glissade", o.width, o.height, o.vsync,
+                                           o.msaa < 0 ? 4 : o.msaa);
+  if (o.msaa < 0 && softwareRenderer()) {
+    window.reset();
+    window = std::make_unique<GlWindow>("glissade", o.width, o.height, o.vsync, 0);
+  }
+  return window;
+}
+
+// ImGui's context with its SDL2 and OpenGL3 backends.
+struct ImGuiLayer {
+  explicit ImGuiLayer(const GlWindow& w) {
+    IMGUI_CHECKVERSION();
+    ImGui::CreateContext();
+    ImGui::GetIO().IniFilename = nullptr;
+    ImGui::StyleColorsDark();
+    ImGui_ImplSDL2_InitForOpenGL(w.window, w.context);
+    ImGui_ImplOpenGL3_Init("#version 330 core");
+  }
+  ~ImGuiLayer() {
+    ImGui_ImplOpenGL3_Shutdown();
+    ImGui_ImplSDL2_Shutdown();
+    ImGui::DestroyContext();
+  }
+};
+
+// The panel's settings as the control loop and the pad teleop take them.
+ControlSettings controlSettings(const PanelSettings& s, const ControlSettings& base) {
+  ControlSettings c = base;
+  c.mode = s.mode;
+  c.limitations.activation = s.automatic_activation ? ActivationMode::kAutomatic
+                                                    : ActivationMode::kFixed;
+  c.limitations.activation_distance = s.activation_distance;
+  c.limitations.activation_angle = s.activation_angle;
+  c.vsd.mass = s.vsd_mass;
+  c.vsd.stiffness = s.vsd_stiffness;
+  c.vsd.damping = s.vsd_damping;
+  return c;
+}
+
+GamepadMapping shapedMapping(GamepadMapping m, const PanelSettings& s) {
+  m.dead_zone = s.dead_zone;
+  m.expo = s.expo;
+  m.max_linear_speed = s.max_linear_speed;
+  m.max_angular_speed = s.max_angular_speed;
+  return m;
+}
+
+double percentile(std::vector<double> v, double p) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  const std::size_t i = std::min(v.size() - 1, static_cast<std::size_t>(p * (v.size() - 1) + 0.5));
+  return v[i];
+}
+
+// Everything one GUI run holds: the window and its layers, the loop, input and view state.
+class GuiSession {
+ public:
+  explicit GuiSession(const GuiOptions& options);
+  int run();
+
+ private:
+  void loadScene(const std::string& name, FilterMode mode);
+  void handleEvents();
+  void updateInput();
+  void applyPanel();
+  void drawFrame();
+  void writeOutputs();
+
+  GuiOptions options_;
+  SdlLibrary sdl_;
+  std::unique_ptr<GlWindow> window_;
+  ImGuiLayer imgui_;
+  GamepadDevices devices_;
+  std::optional<VirtualGamepadScript> script_;
+  GamepadMapping mapping_;
+  std::unique_ptr<PadTeleop> teleop_;
+  std::unique_ptr<ControlLoop> loop_;
+  std::unique_ptr<SceneRenderer> renderer_;
+  OrbitCamera camera_;
+  PanelState panel_;
+  PanelSettings applied_panel_;
+  PanelInfo info_;
+  ViewSnapshot view_;
+  PanelSnapshot panel_snapshot_;
+  PanelHistory history_{1};
+  ControlStats stats_;
+  bool quit_ = false;
+  bool paused_ = false;
+  bool pad_was_connected_ = false;
+  long mode_switches_ = 0;
+  std::vector<double> frame_ms_;
+  Clock::time_point start_ = Clock::now();
+  Clock::time_point first_frame_, last_frame_;  // starts of the first and last frames
+};
+
+GuiSession::GuiSession(const GuiOptions& options)
+    : options_(options),
+      window_(openWindow(options)),
+      imgui_(*window_) {
+  // input: the mapping, SDL's controller database, the virtual pad's script
+  mapping_ = options.mapping.empty()
+                 ? loadGamepadMapping(assetDirectory() + "/input/default.yaml")
+                 : loadGamepadMapping(options.mapping);
+  if (!options.controller_db.empty() &&
+      SDL_GameControllerAddMappingsFromFile(options.controller_db.c_str()) < 0) {
+    throw InputError(options.controller_db, 0, "--controller-db", options.controller_db,
+                     std::string("an SDL game controller database (") + SDL_GetError() + ")");
+  }
+  if (!options.virtual_gamepad.empty()) {
+    script_ = VirtualGamepadScript::load(options.virtual_gamepad);
+  }
+  FilterMode mode;
+  if (!parseFilterMode(options.mode.c_str(), &mode)) {
+    throw InputError("--mode: " + options.mode + ": expected off, stop, vsd, tr-tr, tt-rr or qp");
+  }
+  if (!options.out.empty()) makeDirectory(options.out);
+  listScenes(&info_.scenes, &info_.scene_robots);
+  loadScene(options.scene, mode);
+  devices_.openPresent();
+}
+
+void GuiSession::loadScene(const std::string& name, FilterMode mode) {
+  const Scene scene = glissade::loadScene(resolveScenePath(name));
+  // the outputs of a scene left behind are kept under its name
+  if (loop_ && !options_.out.empty()) {
+    loop_->stop();
+    const std::string old = loop_->scene().name;
+    writeJson(options_.out + "/summary." + old + ".json", loop_->summary());
+    loop_.reset();
+    std::error_code ec;
+    std::filesystem::rename(options_.out + "/trace.csv", options_.out + "/trace." + old + ".csv", ec);
+  }
+  loop_.reset();
+  SimulationOptions sim_options;
+  sim_options.mode = mode;
+  sim_options.dynamics = options_.kinematic ? Dynamics::kKinematic : Dynamics::kMultiBody;
+  const std::string trace = options_.out.empty() ? "" : options_.out + "/trace.csv";
+  loop_ = std::make_unique<ControlLoop>(scene, sim_options, trace, options_.exit_after);
+  renderer_ = std::make_unique<SceneRenderer>(loop_->scene());
+  camera_ = defaultCamera(loop_->scene());
+  history_ = PanelHistory(scene.robot.dof());
+
+  // the panel starts from what the loop runs
+  const ControlSettings c = loop_->settings();
+  panel_.settings.mode = c.mode;
+  panel_.settings.automatic_activation = c.limitations.activation == ActivationMode::kAutomatic;
+  panel_.settings.activation_distance = static_cast<float>(c.limitations.activation_distance);
+  panel_.settings.activation_angle = static_cast<float>(c.limitations.activation_angle);
+  panel_.settings.vsd_mass = static_cast<float>(c.vsd.mass);
+  panel_.settings.vsd_stiffness = static_cast<float>(c.vsd.stiffness);
+  panel_.settings.vsd_damping = static_cast<float>(c.vsd.damping);
+  panel_.settings.dead_zone = static_cast<float>(mapping_.dead_zone);
+  panel_.settings.expo = static_cast<float>(mapping_.expo);
+  panel_.settings.max_linear_speed = static_cast<float>(mapping_.max_linear_speed);
+  panel_.settings.max_angular_speed = static_cast<float>(mapping_.max_angular_speed);
+  applied_panel_ = panel_.settings;
+  teleop_ = std::make_unique<PadTeleop>(mapping_);
+  info_.scene_name = scene.name;
+  info_.robot_name = scene.robot.name;
+  info_.control_rate = scene.control_rate;
+  info_.current_scene = static_cast<int>(
+      std::find(info_.scenes.begin(), info_.scenes.end(), scene.name) - info_.scenes.begin());
+  paused_ = false;
+  loop_->start();
+}
+
+void GuiSession::handleEvents() {
+  // the virtual pad first: its new values arrive through this frame's event pump
+  if (script_) {
+    const GamepadState wanted = script_->at(view_.t);
+    if (wanted.connected && !devices_.virtualAttached()) {
+      std::string error;
+      if (!devices_.attachVirtual(&error)) {
+        throw std::runtime_error("SDL refused the virtual game controller: " + error);
+      }
+    } else if (!wanted.connected && devices_.virtualAttached()) {
+      devices_.detachVirtual();
+    }
+    if (devices_.virtualAttached()) devices_.setVirtual(wanted);
+  }
+
+  const ImGuiIO& io = ImGui::GetIO();
+  SDL_Event event;
+  while (SDL_PollEvent(&event)) {
+    ImGui_ImplSDL2_ProcessEvent(&event);
+    devices_.handleEvent(event);
+    switch (event.type) {
+      case SDL_QUIT:
+        quit_ = true;
+        break;
+      case SDL_MOUSEMOTION:
+        if (io.WantCaptureMouse) break;
+        if (event.motion.state & SDL_BUTTON_LMASK) {
+          camera_.orbit(-0.008 * event.motion.xrel, 0.008 * event.motion.yrel);
+        } else if (event.motion.state & (SDL_BUTTON_RMASK | SDL_BUTTON_MMASK)) {
+          const double h = std::max(1.0f, io.DisplaySize.y);
+          camera_.pan(-event.motion.xrel / h, event.motion.yrel / h);
+        }
+        break;
+      case SDL_MOUSEWHEEL:
+        if (!io.WantCaptureMouse) camera_.zoom(std::pow(0.9, event.wheel.y));
+        break;
+      case SDL_KEYDOWN:
+        if (io.WantCaptureKeyboard) break;
+        if (event.key.keysym.scancode == SDL_SCANCODE_ESCAPE) quit_ = true;
+        if (event.key.keysym.scancode == SDL_SCANCODE_C) camera_ = defaultCamera(loop_->scene());
+        if (event.key.keysym.scancode == SDL_SCANCODE_F) {
+          panel_.settings.follow_tool = !panel_.settings.follow_tool;
+        }
+        if (event.key.keysym.scancode == SDL_SCANCODE_N && paused_) loop_->singleStep();
+        break;
+      default:
+        break;
+    }
+  }
+}
+
+void GuiSession::updateInput() {
+  // the pad if there is one, else the keyboard (unless the panel has the keyboard)
+  const bool pad = devices_.padConnected();
+  GamepadState state;
+  if (pad) {
+    state = devices_.padState();
+  } else if (!ImGui::GetIO().WantCaptureKeyboard && !script_) {
+    state = keyboardPadState(SDL_GetKeyboardState(nullptr));
+  }
+  const SixAxisState six = devices_.sixAxisState();
+  const PadCommand& command = teleop_->update(state, six);
+  loop_->setCommand(command.V_W_user);  // zero when halted: the next tick holds still
+
+  // the buttons' actions
+  if (command.next_mode_pressed) {
+    panel_.settings.mode = nextMode(panel_.settings.mode);
+    ++mode_switches_;
+  }
+  if (command.reset_pressed) panel_.requests.reset = true;
+  if (command.pause_pressed) panel_.requests.toggle_pause = true;
+
+  // what the panel says about the input
+  info_.pad_connected = pad;
+  info_.device = pad ? devices_.padName() : (six.connected ? "6-axis joystick" : "keyboard");
+  if (pad_was_connected_ && !pad) {
+    info_.banner = "Gamepad unplugged: the arm is halted. Plug it back in to resume.";
+  } else if (pad) {
+    info_.banner.clear();
+  }
+  pad_was_connected_ = pad;
+  info_.space = command.space;
+  info_.speed_scale = command.speed_scale;
+  info_.invalid_axis_values = command.invalid_values;
+}
+
+void GuiSession::applyPanel() {
+  PanelRequests& r = panel_.requests;
+  if (r.scene >= 0 && r.scene < static_cast<int>(info_.scenes.size())) {
+    loadScene(info_.scenes[r.scene], panel_.settings.mode);
+  }
+  if (r.reset) {
+    loop_->reset();
+    teleop_->reset();
+    history_.clear();
+  }
+  if (r.toggle_pause) {
+    paused_ = !paused_;
+    loop_->setPaused(paused_);
+  }
+  if (r.single_step) {
+    if (!paused_) {
+      paused_ = true;
+      loop_->setPaused(true);
+    }
+    loop_->singleStep();
+  }
+  if (r.reset_camera) camera_ = defaultCamera(loop_->scene());
+  r = PanelRequests{};
+
+  if (!(panel_.settings == applied_panel_)) {
+    loop_->setSettings(controlSettings(panel_.settings, loop_->settings()));
+    if (panel_.settings.dead_zone != applied_panel_.dead_zone ||
+        panel_.settings.expo != applied_panel_.expo ||
+        panel_.settings.max_linear_speed != applied_panel_.max_linear_speed ||
+        panel_.settings.max_angular_speed != applied_panel_.max_angular_speed) {
+      teleop_->setMapping(shapedMapping(mapping_, panel_.settings));
+    }
+    applied_panel_ = panel_.settings;
+  }
+}
+
+void GuiSession::drawFrame() {
+  const Clock::time_point frame_start = Clock::now();
+  if (frame_ms_.empty()) first_frame_ = frame_start;
+  last_frame_ = frame_start;
+  loop_->read(&view_, &panel_snapshot_, &history_, &stats_);
+  info_.achieved_rate = stats_.achieved_rate;
+  info_.overruns = stats_.overruns;
+  info_.paused = stats_.paused;
+  if (panel_.settings.follow_tool) camera_.p_W_target = view_.X_W_E.translation();
+
+  int width = 0, height = 0;
+  SDL_GL_GetDrawableSize(window_->window, &width, &height);
+  int window_width = 0, window_height = 0;
+  SDL_GetWindowSize(window_->window, &window_width, &window_height);
+  const double pixel_ratio = window_width > 0 ? static_cast<double>(width) / window_width : 1.0;
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  renderer_->draw(view_, camera_, width, height,
+                  static_cast<int>(panel_.width * pixel_ratio), panel_.settings.view);
+
+  ImGui_ImplOpenGL3_NewFrame();
+  ImGui_ImplSDL2_NewFrame();
+  ImGui::NewFrame();
+  drawPanel(loop_->scene().robot, panel_snapshot_, history_, info_, &panel_);
+  ImGui::Render();
+  glViewport(0, 0, width, height);
+  ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+
+  // the last frame, on request, before it is shown
+  if (!options_.screenshot.empty() && (quit_ || stats_.finished)) {
+    glFinish();
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
+    glReadBuffer(GL_BACK);
+    std::vector<std::uint8_t> rgba;
+    readFramebuffer(width, height, &rgba);
+    writePng(options_.screenshot, width, height, rgba);
+  }
+  SDL_GL_SwapWindow(window_->window);
+  const double ms =
+      std::chrono::duration<double, std::milli>(Clock::now() - frame_start).count();
+  frame_ms_.push_back(ms);
+  info_.frame_ms = ms;
+  // with vsync, never faster than 60 fps even where the display does not block (Xvfb): the
+  // control thread keeps a core
+  if (options_.vsync) std::this_thread::sleep_until(frame_start + std::chrono::microseconds(16667));
+}
+
+void GuiSession::writeOutputs() {
+  if (options_.out.empty()) return;
+  nlohmann::json summary = loop_->summary();
+  summary["input"] = script_ ? "virtual-gamepad " + options_.virtual_gamepad
+                             : (pad_was_connected_ ? "gamepad" : "keyboard");
+  summary["dynamics"] = options_.kinematic ? "kinematic" : "multibody";
+  summary["mode_switches"] = mode_switches_;
+  summary["invalid_axis_values"] = info_.invalid_axis_values;
+  const double wall = std::chrono::duration<double>(Clock::now() - start_).count();
+  nlohmann::json gui;
+  gui["frames"] = frame_ms_.size();
+  gui["wall_s"] = wall;
+  const double drawing =
+      std::chrono::duration<double>(last_frame_ - first_frame_).count();
+  gui["fps"] = drawing > 0 && frame_ms_.size() > 1 ? (frame_ms_.size() - 1) / drawing : 0.0;
+  gui["frame_ms_p50"] = percentile(frame_ms_, 0.5);
+  gui["frame_ms_p95"] = percentile(frame_ms_, 0.95);
+  gui["control_rate_hz"] = loop_->scene().control_rate;
+  gui["control_rate_achieved_hz"] = stats_.achieved_rate;
+  gui["overruns"] = stats_.overruns;
+  gui["max_tick_lateness_ms"] = stats_.max_lateness_ms;
+  summary["gui"] = gui;
+  writeJson(options_.out + "/summary.json", summary);
+}
+
+int GuiSession::run() {
+  while (!quit_) {
+    handleEvents();
+    updateInput();
+    applyPanel();
+    drawFrame();
+    if (stats_.finished) break;
+  }
+  loop_->stop();
+  writeOutputs();
+  return 0;
+}
+
+}  // namespace
+
+int runGui(const GuiOptions& options) {
+  if (options.exit_after < 0 || !std::isfinite(options.exit_after)) {
+    throw InputError("--exit-after: " + std::to_string(options.exit_after) +
+                     ": expected a time >= 0 s");
+  }
+  if (options.width < 320 || options.height < 240 || options.width > 8192 ||
+      options.height > 8192) {
+    throw InputError("--width/--height: " + std::to_string(options.width) + "x" +
+                     std::to_string(options.height) + ": expected 320x240 to 8192x8192 px");
+  }
+  GuiSession session(options);
+  return session.run();
+}
+
+}  // namespace glissade

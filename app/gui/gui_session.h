@@ -1,0 +1,32 @@
+// `glissade gui`: the desktop app. An SDL2 window with an OpenGL 3.3 core context, the 3-D view
+// and the Dear ImGui panel at the display rate, the control loop at the scene's rate on its
+// own thread, and the gamepad (hot-plug), a 6-axis joystick or the keyboard as input.
+#pragma once
+
+#include <string>
+
+namespace glissade {
+
+// Arguments of `glissade gui`.
+struct GuiOptions {
+  std::string scene = "ch3-zones";  // scene name or file
+  std::string mode = "tr-tr";       // initial filter mode
+  std::string mapping;              // pad mapping file (default: assets/input/default.yaml)
+  std::string controller_db;        // an SDL game controller database (gamecontrollerdb.txt)
+  std::string virtual_gamepad;      // CSV feeding a virtual controller (tests, CI)
+  double exit_after = 0.0;          // quit after this much simulated time [s]; 0: never
+  std::string screenshot;           // PNG of the last frame, written on exit
+  std::string out;                  // directory for summary.json and trace.csv
+  int width = 1280;                 // window size [px]
+  int height = 720;
+  bool kinematic = false;           // exact integration instead of dynamics
+  bool vsync = true;                // sync to the display (and cap at 60 fps); false: uncapped
+  int msaa = -1;                    // multisamples of the window; -1: 4, or none on a
+                                    // software rasteriser (llvmpipe) where they cost 2.5x
+};
+
+// Runs the app until the window closes or `exit_after` passes. Throws InputError for bad
+// arguments and std::runtime_error when SDL or OpenGL cannot start; returns the exit code.
+int runGui(const GuiOptions& options);
+
+}  // namespace glissade
