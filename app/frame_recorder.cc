@@ -1,5 +1,6 @@
 #include "frame_recorder.h"
 
+#include <algorithm>
 #include <chrono>
 
 #include "render/png_writer.h"
@@ -23,7 +24,11 @@ FrameRecorder::FrameRecorder(const Scene& scene, int width, int height, bool pan
       renderer_(std::make_unique<SceneRenderer>(scene)),
       camera_(defaultCamera(scene)),
       history_(scene.robot.dof()) {
-  if (panel) panel_ = std::make_unique<HeadlessPanel>(width, height);
+  if (panel) {
+    // small frames get a narrower panel with smaller text
+    state_.width = std::clamp(0.32f * static_cast<float>(width), 230.0f, 380.0f);
+    panel_ = std::make_unique<HeadlessPanel>(width, height, state_.width / 380.0f);
+  }
   info_.scene_name = scene.name;
   info_.robot_name = scene.robot.name;
   info_.control_rate = scene.control_rate;
@@ -35,6 +40,13 @@ FrameRecorder::~FrameRecorder() {
   // GL objects go while the context is current
   panel_.reset();
   renderer_.reset();
+}
+
+void FrameRecorder::observe(Simulation& sim) {
+  if (!panel_ || sim.time() < last_observed_ + 0.02 - 1e-9) return;
+  last_observed_ = sim.time();
+  takePanelSnapshot(sim, &panel_snapshot_);
+  history_.add(panel_snapshot_);
 }
 
 void FrameRecorder::draw(Simulation& sim) {

@@ -27,6 +27,8 @@ class FrameRecorder {
   FrameRecorder(const Scene& scene, int width, int height, bool panel);
   ~FrameRecorder();
 
+  // Records the simulation's state in the panel's plots (call every tick; samples at 50 Hz).
+  void observe(Simulation& sim);
   // Draws the simulation's current state into pixels().
   void draw(Simulation& sim);
   // Draws and writes `path`; returns how long each stage took.
@@ -51,6 +53,7 @@ class FrameRecorder {
   ViewSnapshot view_;
   PanelSnapshot panel_snapshot_;
   std::vector<std::uint8_t> rgba_;
+  double last_observed_ = -1e18;  // [s]
 };
 
 }  // namespace glissade

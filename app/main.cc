@@ -59,6 +59,12 @@ int main(int argc, char** argv) {
   run_cmd->add_flag("--compare", run.compare, "run every mode on the same scene and seed");
   run_cmd->add_flag("--kinematic", run.kinematic, "integrate joint velocities exactly (no dynamics)");
   run_cmd->add_flag("--one-axis", run.one_axis, "the operator drives one axis at a time");
+  run_cmd->add_option("--render-every", run.render_every,
+                      "write OUT/frames/TICK.png (view and panel) every N ticks, headless");
+  run_cmd->add_option("--render-width", run.render_width, "frame width [px]")
+      ->check(CLI::Range(16, 8192));
+  run_cmd->add_option("--render-height", run.render_height, "frame height [px]")
+      ->check(CLI::Range(16, 8192));
 
   glissade::BenchOptions bench;
   bool bench_json = false;

@@ -11,6 +11,7 @@
 #include "glissade/engine/input_error.h"
 #include "glissade/engine/simulation.h"
 #include "glissade/engine/synthetic_operator.h"
+#include "frame_recorder.h"
 #include "run_summary.h"
 #include "trace_writer.h"
 
@@ -44,13 +45,35 @@ nlohmann::json runScene(const RunOptions& options) {
                           : use_operator         ? op_params.timeout
                                                  : script->endTime() + 1.0;
   TraceWriter trace(options.out + "/trace.csv", scene.robot);
+  if (options.render_every < 0) {
+    throw InputError("--render-every: " + std::to_string(options.render_every) +
+                     ": expected a number of ticks >= 1 (or 0: no frames)");
+  }
+  std::unique_ptr<FrameRecorder> recorder;
+  if (options.render_every > 0) {
+    makeDirectory(options.out + "/frames");
+    recorder = std::make_unique<FrameRecorder>(scene, options.render_width,
+                                               options.render_height, true);
+  }
+  int frames = 0;
+  auto render = [&] {
+    char name[32];
+    std::snprintf(name, sizeof name, "/frames/%07ld.png", sim.ticks());
+    recorder->write(sim, options.out + name);
+    ++frames;
+  };
 
   const auto wall_start = std::chrono::steady_clock::now();
+  if (recorder) render();
   while (sim.time() + 0.5 * sim.period() < duration) {
     const SimulationStep& before = sim.last();
     const VectorT v = use_operator ? person.command(before.t, before.X_W_E, before.target)
                                    : script->at(before.t);
     trace.write(sim.step(v), mode);
+    if (recorder) {
+      recorder->observe(sim);
+      if (sim.ticks() % options.render_every == 0) render();
+    }
     if (use_operator && sim.completed()) break;
   }
   const double wall =
@@ -60,6 +83,7 @@ nlohmann::json runScene(const RunOptions& options) {
   summary["seed"] = options.seed;
   summary["input"] = use_operator ? "operator" : options.input;
   summary["dynamics"] = options.kinematic ? "kinematic" : "multibody";
+  if (recorder) summary["frames"] = frames;
   writeJson(options.out + "/summary.json", summary);
   return summary;
 }

@@ -18,9 +18,13 @@ struct RunOptions {
   bool compare = false;         // every mode on the same scene and seed
   bool kinematic = false;       // integrate joint velocities exactly instead of dynamics
   bool one_axis = false;        // the operator drives one axis at a time
+  int render_every = 0;         // > 0: a PNG (view and panel) every N ticks in OUT/frames/
+  int render_width = 640;       // [px]
+  int render_height = 480;      // [px]
 };
 
-// Runs one mode; writes OUT/trace.csv and OUT/summary.json; returns the summary.
+// Runs one mode; writes OUT/trace.csv and OUT/summary.json (and OUT/frames/TICK.png with
+// render_every); returns the summary.
 nlohmann::json runScene(const RunOptions& options);
 
 // Runs every mode into OUT/<mode>/, writes OUT/compare.json, returns the printed table.

@@ -40,6 +40,14 @@ foreach(src ${app_input_tests})
   glissade_test(${name} ${src} LIBS glissade_app_input)
 endforeach()
 
+# the renderer and the GUI's pieces (OSMesa and SDL's virtual joystick need no display)
+file(GLOB app_view_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/render/*_test.cc
+     ${CMAKE_CURRENT_SOURCE_DIR}/app/gui/*_test.cc)
+foreach(src ${app_view_tests})
+  get_filename_component(name ${src} NAME_WE)
+  glissade_test(${name} ${src} LIBS glissade_app_commands)
+endforeach()
+
 add_subdirectory(extra)
 
 # the controllers package, installed and used from a project of its own

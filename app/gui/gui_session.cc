@@ -69,6 +69,17 @@ struct SdlLibrary {
       throw std::runtime_error(std::string("SDL could not start (is there a display?): ") +
                                SDL_GetError());
     }
+    // with no display SDL falls back to drivers that show nothing: say so instead, unless
+    // that driver was asked for by name
+    const char* driver = SDL_GetCurrentVideoDriver();
+    const std::string name = driver != nullptr ? driver : "";
+    if ((name == "offscreen" || name == "dummy" || name == "evdev") &&
+        SDL_getenv("SDL_VIDEODRIVER") == nullptr) {
+      SDL_Quit();
+      throw std::runtime_error("SDL found no display (video driver '" + name +
+                               "'): set DISPLAY, run under xvfb-run, or use `glissade run` "
+                               "and `glissade render` headless");
+    }
   }
   ~SdlLibrary() { SDL_Quit(); }
 };
@@ -184,14 +195,42 @@ double percentile(std::vector<double> v, double p) {
   return v[i];
 }
 
+// What the arguments name, read and validated before any window opens.
+struct GuiInputs {
+  Scene scene;
+  FilterMode mode = FilterMode::kTrTr;
+  GamepadMapping mapping;
+  std::optional<VirtualGamepadScript> script;
+};
+
+GuiInputs loadGuiInputs(const GuiOptions& options) {
+  GuiInputs in;
+  if (!parseFilterMode(options.mode.c_str(), &in.mode)) {
+    throw InputError("--mode: " + options.mode + ": expected off, stop, vsd, tr-tr, tt-rr or qp");
+  }
+  in.scene = loadScene(resolveScenePath(options.scene));
+  in.mapping = options.mapping.empty()
+                   ? loadGamepadMapping(assetDirectory() + "/input/default.yaml")
+                   : loadGamepadMapping(options.mapping);
+  if (!options.virtual_gamepad.empty()) {
+    in.script = VirtualGamepadScript::load(options.virtual_gamepad);
+  }
+  if (!options.controller_db.empty() && !isFile(options.controller_db)) {
+    throw InputError(options.controller_db, 0, "--controller-db", options.controller_db,
+                     "an SDL game controller database file (gamecontrollerdb.txt)");
+  }
+  if (!options.out.empty()) makeDirectory(options.out);
+  return in;
+}
+
 // Everything one GUI run holds: the window and its layers, the loop, input and view state.
 class GuiSession {
  public:
-  explicit GuiSession(const GuiOptions& options);
+  GuiSession(const GuiOptions& options, GuiInputs inputs);
   int run();
 
  private:
-  void loadScene(const std::string& name, FilterMode mode);
+  void startScene(const Scene& scene, FilterMode mode);
   void handleEvents();
   void updateInput();
   void applyPanel();
@@ -225,34 +264,23 @@ class GuiSession {
   Clock::time_point first_frame_, last_frame_;  // starts of the first and last frames
 };
 
-GuiSession::GuiSession(const GuiOptions& options)
+GuiSession::GuiSession(const GuiOptions& options, GuiInputs inputs)
     : options_(options),
       window_(openWindow(options)),
-      imgui_(*window_) {
-  // input: the mapping, SDL's controller database, the virtual pad's script
-  mapping_ = options.mapping.empty()
-                 ? loadGamepadMapping(assetDirectory() + "/input/default.yaml")
-                 : loadGamepadMapping(options.mapping);
+      imgui_(*window_),
+      script_(std::move(inputs.script)),
+      mapping_(inputs.mapping) {
   if (!options.controller_db.empty() &&
       SDL_GameControllerAddMappingsFromFile(options.controller_db.c_str()) < 0) {
     throw InputError(options.controller_db, 0, "--controller-db", options.controller_db,
                      std::string("an SDL game controller database (") + SDL_GetError() + ")");
   }
-  if (!options.virtual_gamepad.empty()) {
-    script_ = VirtualGamepadScript::load(options.virtual_gamepad);
-  }
-  FilterMode mode;
-  if (!parseFilterMode(options.mode.c_str(), &mode)) {
-    throw InputError("--mode: " + options.mode + ": expected off, stop, vsd, tr-tr, tt-rr or qp");
-  }
-  if (!options.out.empty()) makeDirectory(options.out);
   listScenes(&info_.scenes, &info_.scene_robots);
-  loadScene(options.scene, mode);
+  startScene(inputs.scene, inputs.mode);
   devices_.openPresent();
 }
 
-void GuiSession::loadScene(const std::string& name, FilterMode mode) {
-  const Scene scene = glissade::loadScene(resolveScenePath(name));
+void GuiSession::startScene(const Scene& scene, FilterMode mode) {
   // the outputs of a scene left behind are kept under its name
   if (loop_ && !options_.out.empty()) {
     loop_->stop();
@@ -385,7 +413,7 @@ void GuiSession::updateInput() {
 void GuiSession::applyPanel() {
   PanelRequests& r = panel_.requests;
   if (r.scene >= 0 && r.scene < static_cast<int>(info_.scenes.size())) {
-    loadScene(info_.scenes[r.scene], panel_.settings.mode);
+    startScene(glissade::loadScene(resolveScenePath(info_.scenes[r.scene])), panel_.settings.mode);
   }
   if (r.reset) {
     loop_->reset();
@@ -514,7 +542,8 @@ int runGui(const GuiOptions& options) {
     throw InputError("--width/--height: " + std::to_string(options.width) + "x" +
                      std::to_string(options.height) + ": expected 320x240 to 8192x8192 px");
   }
-  GuiSession session(options);
+  GuiInputs inputs = loadGuiInputs(options);
+  GuiSession session(options, std::move(inputs));
   return session.run();
 }
 

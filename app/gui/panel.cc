@@ -1,6 +1,7 @@
 #include "gui/panel.h"
 
 #include <algorithm>
+#include <cfloat>
 #include <cmath>
 #include <cstdio>
 
@@ -98,8 +99,9 @@ void drawPanel(const RobotModel& robot, const PanelSnapshot& snapshot, const Pan
 
   // the filter
   if (ImGui::CollapsingHeader("Mode", ImGuiTreeNodeFlags_DefaultOpen)) {
-    for (FilterMode mode : kModes) {
-      if (ImGui::RadioButton(modeLabel(mode), s.mode == mode)) s.mode = mode;
+    for (int i = 0; i < 6; ++i) {
+      if (i % 2 == 1) ImGui::SameLine(state->width * 0.5f);
+      if (ImGui::RadioButton(modeLabel(kModes[i]), s.mode == kModes[i])) s.mode = kModes[i];
     }
   }
   if (ImGui::CollapsingHeader("Parameters")) {
@@ -115,6 +117,28 @@ void drawPanel(const RobotModel& robot, const PanelSnapshot& snapshot, const Pan
     ImGui::SliderFloat("VSD mass [kg]", &s.vsd_mass, 0.1f, 20.0f, "%.1f");
     ImGui::SliderFloat("VSD stiffness [N/m]", &s.vsd_stiffness, 10.0f, 4000.0f, "%.0f");
     ImGui::SliderFloat("VSD damping [N s/m]", &s.vsd_damping, 1.0f, 400.0f, "%.0f");
+  }
+
+  // plots
+  if (ImGui::CollapsingHeader("Plots", ImGuiTreeNodeFlags_DefaultOpen)) {
+    ImGui::PushItemWidth(-1.0f);  // plots span the panel
+    const std::vector<float>& clearance = history.clearance();
+    char overlay[64];
+    std::snprintf(overlay, sizeof overlay, "min clearance %.1f mm",
+                  clearance.empty() ? 0.0 : 1000.0 * clearance.back());
+    ImGui::PlotLines("##clearance", clearance.data(), static_cast<int>(clearance.size()), 0,
+                     overlay, 0.0f, 0.25f, ImVec2(0.0f, 50.0f));
+    for (int i = 0; i < history.dof(); ++i) {
+      const std::vector<float>& series = history.joint(i);
+      std::snprintf(overlay, sizeof overlay, "q%d %.2f rad", i + 1,
+                    series.empty() ? 0.0 : static_cast<double>(series.back()));
+      char id[16];
+      std::snprintf(id, sizeof id, "##q%d", i);
+      // autoscaled: the motion shows, whatever the joint's range
+      ImGui::PlotLines(id, series.data(), static_cast<int>(series.size()), 0, overlay, FLT_MAX,
+                       FLT_MAX, ImVec2(0.0f, 28.0f));
+    }
+    ImGui::PopItemWidth();
   }
 
   // the invisible limits made visible
@@ -148,28 +172,6 @@ void drawPanel(const RobotModel& robot, const PanelSnapshot& snapshot, const Pan
       ImGui::PopStyleColor();
     }
     ImGui::Text("Jacobian condition number %.1f", snapshot.condition_number);
-  }
-
-  // plots
-  if (ImGui::CollapsingHeader("Plots", ImGuiTreeNodeFlags_DefaultOpen)) {
-    const std::vector<float>& clearance = history.clearance();
-    char overlay[64];
-    std::snprintf(overlay, sizeof overlay, "min clearance %.1f mm",
-                  clearance.empty() ? 0.0 : 1000.0 * clearance.back());
-    ImGui::PlotLines("##clearance", clearance.data(), static_cast<int>(clearance.size()), 0,
-                     overlay, 0.0f, 0.25f, ImVec2(-1.0f, 50.0f));
-    for (int i = 0; i < history.dof(); ++i) {
-      const std::vector<float>& series = history.joint(i);
-      const JointModel& j = robot.joints[i];
-      const float lo = j.continuous ? static_cast<float>(-2 * M_PI) : static_cast<float>(j.q_min);
-      const float hi = j.continuous ? static_cast<float>(2 * M_PI) : static_cast<float>(j.q_max);
-      std::snprintf(overlay, sizeof overlay, "q%d %.2f rad", i + 1,
-                    series.empty() ? 0.0 : static_cast<double>(series.back()));
-      char id[16];
-      std::snprintf(id, sizeof id, "##q%d", i);
-      ImGui::PlotLines(id, series.data(), static_cast<int>(series.size()), 0, overlay, lo, hi,
-                       ImVec2(-1.0f, 28.0f));
-    }
   }
 
   if (ImGui::CollapsingHeader("Active limitations")) {
@@ -216,7 +218,7 @@ struct HeadlessPanel::Context {
   ImGuiContext* imgui = nullptr;
 };
 
-HeadlessPanel::HeadlessPanel(int width, int height)
+HeadlessPanel::HeadlessPanel(int width, int height, float font_scale)
     : context_(std::make_unique<Context>()), width_(width), height_(height) {
   IMGUI_CHECKVERSION();
   context_->imgui = ImGui::CreateContext();
@@ -225,7 +227,9 @@ HeadlessPanel::HeadlessPanel(int width, int height)
   io.IniFilename = nullptr;
   io.DisplaySize = ImVec2(static_cast<float>(width), static_cast<float>(height));
   io.DeltaTime = 1.0f / 60.0f;
+  io.FontGlobalScale = font_scale;
   ImGui::StyleColorsDark();
+  ImGui::GetStyle().ScaleAllSizes(font_scale);
   ImGui_ImplOpenGL3_Init("#version 330 core");
 }
 

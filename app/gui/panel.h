@@ -79,7 +79,8 @@ const char* modeLabel(FilterMode mode);
 // `run --render-every`. Needs the headless GL context current for its whole life.
 class HeadlessPanel {
  public:
-  HeadlessPanel(int width, int height);
+  // A panel in a width x height frame [px], its text scaled by `font_scale` [-].
+  HeadlessPanel(int width, int height, float font_scale = 1.0f);
   ~HeadlessPanel();
   HeadlessPanel(const HeadlessPanel&) = delete;
   HeadlessPanel& operator=(const HeadlessPanel&) = delete;

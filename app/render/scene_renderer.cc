@@ -225,7 +225,7 @@ void SceneRenderer::draw(const ViewSnapshot& snapshot, const OrbitCamera& camera
 
   // the arm's shadow, each pixel darkened once (stencil)
   lit_->use();
-  if (options.shadows) {
+  if (options.shadows && options.arm) {
     glEnable(GL_STENCIL_TEST);
     glStencilFunc(GL_EQUAL, 0, 0xff);
     glStencilOp(GL_KEEP, GL_KEEP, GL_INCR);
@@ -241,7 +241,7 @@ void SceneRenderer::draw(const ViewSnapshot& snapshot, const OrbitCamera& camera
   }
 
   // the arm and the targets, opaque
-  drawArm(snapshot, nullptr);
+  if (options.arm) drawArm(snapshot, nullptr);
   for (int i = 0; i < static_cast<int>(scene_.task.size()); ++i) {
     const TaskTarget& target = scene_.task[i];
     Eigen::Matrix4d M = Eigen::Matrix4d::Identity();

@@ -16,6 +16,7 @@ class ShaderProgram;
 
 // What the view shows, switched from the panel.
 struct RenderOptions {
+  bool arm = true;                 // the arm itself
   bool shadows = true;             // the arm's shadow on the floor
   bool distance_lines = true;      // arm to nearest obstacle
   bool limitation_normals = true;  // active limitations at the tool

@@ -1,0 +1,162 @@
+// `glissade gui` for real, under Xvfb: a virtual game controller fed from a CSV through SDL's
+// event path moves the arm as the file says, a detach halts it, a button switches the filter,
+// and the last frame and the run's files are written.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "run_glissade.h"
+
+namespace glissade {
+namespace {
+
+std::string testDirectory() {
+  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  const std::string dir = ::testing::TempDir() + "/gui_" + info->name();
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
+// trace.csv as columns by name (numbers; the text columns status and mode apart).
+struct Trace {
+  std::map<std::string, std::vector<double>> numbers;
+  std::vector<std::string> mode;
+  std::size_t rows() const { return mode.size(); }
+};
+
+Trace readTrace(const std::string& path) {
+  std::ifstream in(path);
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::string> names;
+  std::stringstream header(line);
+  for (std::string cell; std::getline(header, cell, ',');) names.push_back(cell);
+  Trace trace;
+  while (std::getline(in, line)) {
+    std::stringstream row(line);
+    std::string cell;
+    for (std::size_t c = 0; c < names.size() && std::getline(row, cell, ','); ++c) {
+      if (names[c] == "mode") {
+        trace.mode.push_back(cell);
+      } else if (names[c] != "status") {
+        trace.numbers[names[c]].push_back(std::stod(cell));
+      }
+    }
+  }
+  return trace;
+}
+
+// The width and height stored in a PNG's header.
+std::pair<int, int> pngSize(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  unsigned char b[24] = {0};
+  in.read(reinterpret_cast<char*>(b), 24);
+  if (!in || b[1] != 'P' || b[2] != 'N' || b[3] != 'G') return {0, 0};
+  return {b[16] << 24 | b[17] << 16 | b[18] << 8 | b[19], b[20] << 24 | b[21] << 16 | b[22] << 8 | b[23]};
+}
+
+// Runs glissade with an X server of its own (xvfb-run picks a free display).
+int runUnderXvfb(const std::string& args) {
+  const std::string cmd = "xvfb-run -a -s '-screen 0 1280x720x24' " + std::string(GLISSADE_BINARY) +
+                          " " + args + " > /dev/null 2>&1";
+  const int status = std::system(cmd.c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+TEST(GuiCommand, VirtualPadMovesTheArmDetachHaltsItAndAButtonSwitchesTheMode) {
+  const std::string dir = testDirectory();
+  // full right on the left stick (+x) from 0.3 s; unplugged at 1.5 s; back at 2.0 s;
+  // button x (next mode) pressed at 2.2 s
+  std::ofstream(dir + "/pad.csv") << "t,leftx,lefty,x,connected\n"
+                                     "0,0,0,0,1\n"
+                                     "0.3,1,0,0,1\n"
+                                     "1.5,0,0,0,0\n"
+                                     "2.0,0,0,0,1\n"
+                                     "2.2,0,0,1,1\n"
+                                     "2.4,0,0,0,1\n";
+  ASSERT_EQ(runUnderXvfb("gui --scene ch1-waypoints --virtual-gamepad " + dir +
+                         "/pad.csv --exit-after 2.8 --screenshot " + dir + "/last.png --out " + dir),
+            0);
+
+  // every tick of 2.8 s at the scene's 500 Hz was traced
+  const Trace trace = readTrace(dir + "/trace.csv");
+  ASSERT_EQ(trace.rows(), 1400u);
+  const std::vector<double>& t = trace.numbers.at("t");
+  const std::vector<double>& vx = trace.numbers.at("user_vx");
+  const std::vector<double>& vy = trace.numbers.at("user_vy");
+  const std::vector<double>& x = trace.numbers.at("ee_x");
+
+  // the stick commands +x at the mapping's full speed, and the tool goes that way; the delay
+  // of a frame or two (SDL's events come with the frames) is allowed
+  double x_start = 0, x_end = 0;
+  for (std::size_t i = 0; i < trace.rows(); ++i) {
+    if (t[i] < 0.25) EXPECT_EQ(vx[i], 0.0) << "t " << t[i];
+    if (t[i] > 0.45 && t[i] < 1.45) {
+      EXPECT_NEAR(vx[i], 0.15, 1e-6) << "t " << t[i];
+      EXPECT_NEAR(vy[i], 0.0, 1e-9) << "t " << t[i];
+    }
+    if (std::abs(t[i] - 0.3) < 1e-3) x_start = x[i];
+    if (std::abs(t[i] - 1.5) < 1e-3) x_end = x[i];
+  }
+  EXPECT_GT(x_end - x_start, 0.05);
+
+  // unplugged: the command is zero from the next frame and the arm comes to rest
+  for (std::size_t i = 0; i < trace.rows(); ++i) {
+    if (t[i] > 1.65 && t[i] < 2.0) {
+      EXPECT_EQ(vx[i], 0.0) << "t " << t[i];
+      double qd = 0;
+      for (int j = 1; j <= 3; ++j) qd = std::max(qd, std::abs(trace.numbers.at("qd" + std::to_string(j))[i]));
+      if (t[i] > 1.8) EXPECT_LT(qd, 0.02) << "t " << t[i];
+    }
+  }
+
+  // the button switched TR-TR to the next mode, once
+  for (std::size_t i = 0; i < trace.rows(); ++i) {
+    if (t[i] < 2.15) EXPECT_EQ(trace.mode[i], "tr-tr") << "t " << t[i];
+    if (t[i] > 2.45) EXPECT_EQ(trace.mode[i], "tt-rr") << "t " << t[i];
+  }
+  std::ifstream summary_file(dir + "/summary.json");
+  const nlohmann::json summary = nlohmann::json::parse(summary_file);
+  EXPECT_EQ(summary["mode"], "tt-rr");
+  EXPECT_EQ(summary["mode_switches"], 1);
+  EXPECT_EQ(summary["ticks"], 1400);
+  EXPECT_EQ(summary["invalid_axis_values"], 0);
+  EXPECT_GT(summary["gui"]["frames"].get<int>(), 10);
+
+  // the last frame, at the window's size
+  EXPECT_EQ(pngSize(dir + "/last.png"), std::make_pair(1280, 720));
+}
+
+TEST(GuiCommand, BadPadScriptIsRejectedBeforeAnyWindowOpens) {
+  const std::string dir = testDirectory();
+  std::ofstream(dir + "/pad.csv") << "t,leftx\n0,0\n0.5,1.7\n";
+  // no display needed: the script is read first
+  const auto [code, err] = testing::runGlissade("gui --virtual-gamepad " + dir + "/pad.csv");
+  EXPECT_EQ(code, 2);
+  EXPECT_NE(err.find(dir + "/pad.csv:3"), std::string::npos) << err;
+  EXPECT_NE(err.find("leftx"), std::string::npos) << err;
+  EXPECT_NE(err.find("1.7"), std::string::npos) << err;
+}
+
+TEST(GuiCommand, NoDisplayIsAClearErrorNotACrash) {
+  const auto [code, err] = testing::runGlissade("gui --exit-after 0.1 --scene ch3-zones");
+  // the test environment has no X display unless one was given to it
+  if (std::getenv("DISPLAY") == nullptr || std::string(std::getenv("DISPLAY")).empty()) {
+    EXPECT_EQ(code, 2);
+    EXPECT_NE(err.find("SDL"), std::string::npos) << err;
+  } else {
+    EXPECT_EQ(code, 0) << err;
+  }
+}
+
+}  // namespace
+}  // namespace glissade
