@@ -139,15 +139,12 @@ void ControlLoop::tick() {
     controller.filter().vsd().setParameters(settings_.vsd);
     applied_ = settings_;
   }
-  const Vector6d V_W_user = V_W_user_;
-  lock.unlock();
-
-  // the tick itself, outside the lock
+  // the tick itself, under the lock: it takes microseconds, and the main thread only copies
+  // snapshots, so neither waits long and the simulation is never read mid-step
   const int task_dim = scene_.robot.task_dim();
-  const SimulationStep& step = sim_->step(V_W_user.head(task_dim));
+  const SimulationStep& step = sim_->step(V_W_user_.head(task_dim));
   if (trace_) trace_->write(step, sim_->controller().mode());
 
-  lock.lock();
   const int decimation = std::max(1, static_cast<int>(scene_.control_rate / 100.0));
   if (sim_->ticks() % decimation == 0) publish();
   ++stats_.ticks;

@@ -69,7 +69,7 @@ class ControlLoop {
   // Copies the latest snapshots and statistics.
   void read(ViewSnapshot* view, PanelSnapshot* panel, PanelHistory* history,
             ControlStats* stats) const;
-  // The summary of the current attempt (call after stop(), or at any time for a glance).
+  // The summary of the current attempt so far.
   nlohmann::json summary() const;
   const Scene& scene() const { return scene_; }
 

@@ -201,6 +201,20 @@ void drawPanel(const RobotModel& robot, const PanelSnapshot& snapshot, const Pan
   }
   if (ImGui::CollapsingHeader("Scene") && !info.scenes.empty()) {
     const int current = std::clamp(info.current_scene, 0, static_cast<int>(info.scenes.size()) - 1);
+    const std::string robot =
+        current < static_cast<int>(info.scene_robots.size()) ? info.scene_robots[current] : "";
+    // a robot: its first scene
+    if (ImGui::BeginCombo("robot", robot.c_str())) {
+      for (int i = 0; i < static_cast<int>(info.scene_robots.size()); ++i) {
+        const std::string& name = info.scene_robots[i];
+        if (std::find(info.scene_robots.begin(), info.scene_robots.begin() + i, name) !=
+            info.scene_robots.begin() + i) {
+          continue;  // listed already
+        }
+        if (ImGui::Selectable(name.c_str(), name == robot) && name != robot) r.scene = i;
+      }
+      ImGui::EndCombo();
+    }
     if (ImGui::BeginCombo("scene", info.scenes[current].c_str())) {
       for (int i = 0; i < static_cast<int>(info.scenes.size()); ++i) {
         char label[160];

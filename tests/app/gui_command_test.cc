@@ -76,13 +76,14 @@ TEST(GuiCommand, VirtualPadMovesTheArmDetachHaltsItAndAButtonSwitchesTheMode) {
   const std::string dir = testDirectory();
   // full right on the left stick (+x) from 0.3 s; unplugged at 1.5 s; back at 2.0 s;
   // button x (next mode) pressed at 2.2 s
+  // then the left stick forward (+y) from 2.4 s: the replugged pad drives again
   std::ofstream(dir + "/pad.csv") << "t,leftx,lefty,x,connected\n"
                                      "0,0,0,0,1\n"
                                      "0.3,1,0,0,1\n"
                                      "1.5,0,0,0,0\n"
                                      "2.0,0,0,0,1\n"
                                      "2.2,0,0,1,1\n"
-                                     "2.4,0,0,0,1\n";
+                                     "2.4,0,-1,0,1\n";
   ASSERT_EQ(runUnderXvfb("gui --scene ch1-waypoints --virtual-gamepad " + dir +
                          "/pad.csv --exit-after 2.8 --screenshot " + dir + "/last.png --out " + dir),
             0);
@@ -117,6 +118,11 @@ TEST(GuiCommand, VirtualPadMovesTheArmDetachHaltsItAndAButtonSwitchesTheMode) {
       for (int j = 1; j <= 3; ++j) qd = std::max(qd, std::abs(trace.numbers.at("qd" + std::to_string(j))[i]));
       if (t[i] > 1.8) EXPECT_LT(qd, 0.02) << "t " << t[i];
     }
+  }
+
+  // replugged, it drives again
+  for (std::size_t i = 0; i < trace.rows(); ++i) {
+    if (t[i] > 2.55) EXPECT_NEAR(vy[i], 0.15, 1e-6) << "t " << t[i];
   }
 
   // the button switched TR-TR to the next mode, once
