@@ -26,6 +26,10 @@ nlohmann::json runScene(const RunOptions& options) {
   if (options.duration < 0 || !std::isfinite(options.duration)) {
     throw InputError("--duration: " + std::to_string(options.duration) + ": expected a time >= 0 s");
   }
+  if (options.render_every < 0) {
+    throw InputError("--render-every: " + std::to_string(options.render_every) +
+                     ": expected a number of ticks >= 1 (or 0: no frames)");
+  }
   const Scene scene = loadScene(resolveScenePath(options.scene));
   const bool use_operator = options.input == "operator";
   std::unique_ptr<CommandScript> script;
@@ -45,10 +49,6 @@ nlohmann::json runScene(const RunOptions& options) {
                           : use_operator         ? op_params.timeout
                                                  : script->endTime() + 1.0;
   TraceWriter trace(options.out + "/trace.csv", scene.robot);
-  if (options.render_every < 0) {
-    throw InputError("--render-every: " + std::to_string(options.render_every) +
-                     ": expected a number of ticks >= 1 (or 0: no frames)");
-  }
   std::unique_ptr<FrameRecorder> recorder;
   if (options.render_every > 0) {
     makeDirectory(options.out + "/frames");
