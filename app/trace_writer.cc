@@ -34,4 +34,8 @@ void TraceWriter::write(const SimulationStep& s, FilterMode mode) {
                s.in_contact ? 1 : 0, toString(s.status), toString(mode));
 }
 
+void TraceWriter::flush() {
+  if (file_ != nullptr) std::fflush(file_);
+}
+
 }  // namespace glissade

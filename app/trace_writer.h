@@ -20,6 +20,8 @@ class TraceWriter {
 
   // Writes one tick, run in filter mode `mode`.
   void write(const SimulationStep& step, FilterMode mode);
+  // Writes what is buffered to the file.
+  void flush();
 
  private:
   std::FILE* file_ = nullptr;

@@ -50,6 +50,8 @@ void ControlLoop::start() {
 void ControlLoop::stop() {
   running_ = false;
   if (thread_.joinable()) thread_.join();
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (trace_) trace_->flush();  // every row traced so far is on disk
 }
 
 void ControlLoop::setCommand(const Vector6d& V_W_user) {
@@ -146,7 +148,8 @@ void ControlLoop::tick() {
   if (trace_) trace_->write(step, sim_->controller().mode());
 
   const int decimation = std::max(1, static_cast<int>(scene_.control_rate / 100.0));
-  if (sim_->ticks() % decimation == 0) publish();
+  // the panel's rate, and every single step while paused
+  if (sim_->ticks() % decimation == 0 || paused_) publish();
   ++stats_.ticks;
 }
 

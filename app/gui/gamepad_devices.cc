@@ -1,6 +1,8 @@
 #include "gui/gamepad_devices.h"
 
 #include <algorithm>
+#include <cmath>
+#include <string>
 
 namespace glissade {
 
@@ -133,6 +135,21 @@ bool GamepadDevices::attachVirtual(std::string* error) {
     *error = SDL_GetError();
     return false;
   }
+  // SDL's own mapping of a virtual controller leaves out the touchpad button: give it a full
+  // one-to-one mapping (the GUID's CRC characters zeroed, or SDL ignores the mapping)
+  char guid[64];
+  SDL_JoystickGetGUIDString(SDL_JoystickGetDeviceGUID(index), guid, sizeof guid);
+  for (int i = 4; i < 8; ++i) guid[i] = '0';
+  std::string mapping = std::string(guid) + "," + desc.name + ",";
+  for (int b = 0; b < SDL_CONTROLLER_BUTTON_MAX; ++b) {
+    mapping += std::string(SDL_GameControllerGetStringForButton(
+                   static_cast<SDL_GameControllerButton>(b))) + ":b" + std::to_string(b) + ",";
+  }
+  for (int a = 0; a < SDL_CONTROLLER_AXIS_MAX; ++a) {
+    mapping += std::string(SDL_GameControllerGetStringForAxis(
+                   static_cast<SDL_GameControllerAxis>(a))) + ":a" + std::to_string(a) + ",";
+  }
+  SDL_GameControllerAddMapping(mapping.c_str());
   virtual_ = SDL_JoystickOpen(index);
   if (virtual_ == nullptr) {
     *error = SDL_GetError();
@@ -161,8 +178,12 @@ void GamepadDevices::detachVirtual() {
 void GamepadDevices::setVirtual(const GamepadState& state) {
   if (virtual_ == nullptr) return;
   for (int a = 0; a < kPadAxisCount; ++a) {
-    const double v = std::clamp(state.axes[a], -1.0, 1.0);
-    SDL_JoystickSetVirtualAxis(virtual_, a, static_cast<Sint16>(v * 32767.0));
+    // SDL maps a trigger's whole joystick range [-32768, 32767] onto [0, 1]
+    const Sint16 raw =
+        isTrigger(static_cast<PadAxis>(a))
+            ? static_cast<Sint16>(std::lround(std::clamp(state.axes[a], 0.0, 1.0) * 65535.0) - 32768)
+            : static_cast<Sint16>(std::lround(std::clamp(state.axes[a], -1.0, 1.0) * 32767.0));
+    SDL_JoystickSetVirtualAxis(virtual_, a, raw);
   }
   for (int b = 0; b < kPadButtonCount && b < SDL_CONTROLLER_BUTTON_MAX; ++b) {
     SDL_JoystickSetVirtualButton(virtual_, b, state.buttons[b] ? 1 : 0);
