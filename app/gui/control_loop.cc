@@ -5,6 +5,7 @@
 #include <deque>
 #include <filesystem>
 
+#include "glissade/engine/input_error.h"
 #include "run_summary.h"
 #include "trace_writer.h"
 
@@ -25,11 +26,12 @@ bool ControlSettings::operator==(const ControlSettings& o) const {
 }
 
 ControlLoop::ControlLoop(const Scene& scene, const SimulationOptions& options,
-                         std::string trace_path, double stop_at)
+                         std::string trace_path, double stop_at, bool lock_step)
     : scene_(scene),
       options_(options),
       trace_path_(std::move(trace_path)),
       stop_at_(stop_at),
+      lock_step_(lock_step),
       history_(scene.robot.dof()) {
   sim_ = std::make_unique<Simulation>(scene_, options_);
   if (!trace_path_.empty()) trace_ = std::make_unique<TraceWriter>(trace_path_, scene_.robot);
@@ -49,14 +51,39 @@ void ControlLoop::start() {
 
 void ControlLoop::stop() {
   running_ = false;
+  changed_.notify_all();
   if (thread_.joinable()) thread_.join();
   std::lock_guard<std::mutex> lock(mutex_);
   if (trace_) trace_->flush();  // every row traced so far is on disk
+  if (failure_) {
+    std::exception_ptr failure = failure_;
+    failure_ = nullptr;
+    std::rethrow_exception(failure);
+  }
 }
 
 void ControlLoop::setCommand(const Vector6d& V_W_user) {
   std::lock_guard<std::mutex> lock(mutex_);
   V_W_user_ = V_W_user;
+  command_time_ = Clock::now();
+}
+
+bool ControlLoop::atHorizon() const {
+  return sim_->time() + 0.5 * scene_.period() >= horizon_;
+}
+
+void ControlLoop::setHorizon(double t) {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    horizon_ = t;
+  }
+  changed_.notify_all();
+}
+
+bool ControlLoop::waitForHorizon(std::chrono::milliseconds timeout) {
+  std::unique_lock<std::mutex> lock(mutex_);
+  return changed_.wait_for(lock, timeout,
+                           [this] { return atHorizon() || stats_.finished || !running_; });
 }
 
 void ControlLoop::setSettings(const ControlSettings& settings) {
@@ -72,7 +99,7 @@ ControlSettings ControlLoop::settings() const {
 void ControlLoop::setPaused(bool paused) {
   std::lock_guard<std::mutex> lock(mutex_);
   paused_ = paused;
-  stats_.paused = paused;
+  if (!paused) stats_.paused = false;  // a pause is reported once the loop holds
 }
 
 void ControlLoop::singleStep() {
@@ -116,9 +143,14 @@ void ControlLoop::tick() {
     reset_requested_ = false;
     if (trace_) {
       trace_.reset();
+      const std::string kept = trace_path_ + ".attempt" + std::to_string(stats_.attempts);
       std::error_code ec;
-      std::filesystem::rename(trace_path_,
-                              trace_path_ + ".attempt" + std::to_string(stats_.attempts), ec);
+      std::filesystem::rename(trace_path_, kept, ec);
+      if (ec) {
+        // never overwrite what was recorded: the loop stops and stop() reports it
+        throw InputError(trace_path_, 0, "--out", trace_path_,
+                         "a trace that can be renamed to " + kept + " (" + ec.message() + ")");
+      }
       trace_ = std::make_unique<TraceWriter>(trace_path_, scene_.robot);
     }
     sim_ = std::make_unique<Simulation>(scene_, options_);
@@ -127,6 +159,7 @@ void ControlLoop::tick() {
     applied_.limitations.activation_distance = -1.0;  // forces the settings below through
     ++stats_.attempts;
     wall_s_ = 0.0;
+    if (lock_step_) horizon_ = 0.0;  // the script starts again with the attempt
     history_.clear();
   }
   // settings changed on the panel take effect now
@@ -144,7 +177,13 @@ void ControlLoop::tick() {
   // the tick itself, under the lock: it takes microseconds, and the main thread only copies
   // snapshots, so neither waits long and the simulation is never read mid-step
   const int task_dim = scene_.robot.task_dim();
-  const SimulationStep& step = sim_->step(V_W_user_.head(task_dim));
+  Vector6d V_W_user = V_W_user_;
+  if (!lock_step_ && std::chrono::duration<double>(Clock::now() - command_time_).count() >
+                         kCommandTimeout) {
+    V_W_user.setZero();
+    ++stats_.stale_ticks;
+  }
+  const SimulationStep& step = sim_->step(V_W_user.head(task_dim));
   if (trace_) trace_->write(step, sim_->controller().mode());
 
   const int decimation = std::max(1, static_cast<int>(scene_.control_rate / 100.0));
@@ -154,28 +193,55 @@ void ControlLoop::tick() {
 }
 
 void ControlLoop::run() {
+  try {
+    loop();
+  } catch (...) {
+    // handed to the main thread by stop(); the loop ends as if finished
+    std::lock_guard<std::mutex> lock(mutex_);
+    failure_ = std::current_exception();
+    stats_.finished = true;
+    changed_.notify_all();
+  }
+}
+
+void ControlLoop::loop() {
   const auto period = std::chrono::duration_cast<Clock::duration>(
       std::chrono::duration<double>(scene_.period()));
   Clock::time_point next = Clock::now();
   std::deque<Clock::time_point> recent;  // tick start times within the last second
   Clock::time_point previous_start{};     // of the last tick run in real time
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    command_time_ = Clock::now();
+  }
   while (running_) {
-    bool paused, step_once = false;
+    bool hold = false, step_once = false, paused = false;
     {
-      std::lock_guard<std::mutex> lock(mutex_);
-      paused = paused_;
-      if (paused && steps_requested_ > 0) {
-        --steps_requested_;
-        step_once = true;
-      }
+      std::unique_lock<std::mutex> lock(mutex_);
       if (stop_at_ > 0 && sim_->time() >= stop_at_ - 0.5 * scene_.period()) {
         stats_.finished = true;
         publish();
+        changed_.notify_all();
         break;
       }
+      if (paused_ && steps_requested_ > 0) {
+        --steps_requested_;
+        step_once = true;
+      }
+      paused = paused_;
+      stats_.paused = paused;
+      hold = paused && !step_once;
+      if (!hold && !step_once && lock_step_ && atHorizon()) {
+        // lock-step: show where we stand and wait for the main thread
+        publish();
+        changed_.notify_all();
+        changed_.wait_for(lock, std::chrono::milliseconds(20),
+                          [this] { return !atHorizon() || !running_ || paused_; });
+        hold = true;
+      }
     }
-    if (paused && !step_once) {
-      std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    if (hold) {
+      if (paused) std::this_thread::sleep_for(std::chrono::milliseconds(2));
       next = Clock::now();  // the schedule restarts on resume
       previous_start = Clock::time_point{};
       continue;

@@ -1,9 +1,13 @@
 // The control loop of the GUI: the simulation stepped at the scene's fixed rate on a thread of
 // its own, so that a slow frame never slows or skips a tick. The main thread hands it the
-// user's command and settings and reads back snapshots.
+// user's command and settings and reads back snapshots. For scripted input (the virtual pad)
+// it can run in lock-step instead: it ticks only up to a horizon the main thread moves on once
+// it has applied the script up to there, so every row takes effect at its own tick.
 #pragma once
 
 #include <atomic>
+#include <condition_variable>
+#include <exception>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -25,9 +29,10 @@ struct ControlStats {
   long overruns = 0;           // ticks that started more than one period late
   double max_lateness_ms = 0;  // the latest a tick started after its time [ms]
   long ticks = 0;              // since the start (all attempts)
+  long stale_ticks = 0;        // ticks held still because the command had not been renewed
   int attempts = 1;            // 1 + the number of resets
-  bool paused = false;
-  bool finished = false;       // reached the stop time
+  bool paused = false;         // the loop has seen the pause and is holding
+  bool finished = false;       // reached the stop time, or failed (see ControlLoop::stop)
 };
 
 // Tuning the panel may change while the loop runs.
@@ -43,23 +48,35 @@ struct ControlSettings {
 class ControlLoop {
  public:
   // Builds the simulation of `scene`. `trace_path` (if not empty) receives one row per tick;
-  // `stop_at` > 0 stops the loop once the simulated time reaches it [s].
+  // `stop_at` > 0 stops the loop once the simulated time reaches it [s]; `lock_step` makes it
+  // wait for setHorizon() (starting at 0) instead of holding still on a stale command.
   ControlLoop(const Scene& scene, const SimulationOptions& options, std::string trace_path,
-              double stop_at);
+              double stop_at, bool lock_step = false);
   ~ControlLoop();
   ControlLoop(const ControlLoop&) = delete;
   ControlLoop& operator=(const ControlLoop&) = delete;
 
   // Starts ticking in real time.
   void start();
-  // Stops the thread (idempotent); the simulation stays readable.
+  // Stops the thread (idempotent) and flushes the trace; the simulation stays readable. If the
+  // thread failed (a trace that cannot be written, say), rethrows its exception here.
   void stop();
 
-  // The user's command for the next ticks, world-aligned [m/s, rad/s].
+  // The user's command for the next ticks, world-aligned [m/s, rad/s]. In real time, a command
+  // not renewed within `kCommandTimeout` is replaced by zero (a stalled main thread must not
+  // keep the arm moving).
   void setCommand(const Vector6d& V_W_user);
+  // Lock-step: lets the loop tick while the simulated time is below t [s].
+  void setHorizon(double t);
+  // Lock-step: waits until the loop stands at its horizon, has finished, or `timeout` passes;
+  // true unless it timed out.
+  bool waitForHorizon(std::chrono::milliseconds timeout);
+
   // Settings applied at the start of the next tick.
   void setSettings(const ControlSettings& settings);
+  // The settings last given (or the scene's).
   ControlSettings settings() const;
+  // Holds the simulation still (true) or resumes real time (false).
   void setPaused(bool paused);
   // While paused: runs exactly one tick.
   void singleStep();
@@ -71,10 +88,16 @@ class ControlLoop {
             ControlStats* stats) const;
   // The summary of the current attempt so far.
   nlohmann::json summary() const;
+  // The scene it runs (fixed for the loop's life).
   const Scene& scene() const { return scene_; }
 
+  // How long a command stays valid in real time [s].
+  static constexpr double kCommandTimeout = 0.05;
+
  private:
+  bool atHorizon() const;
   void run();
+  void loop();
   void tick();
   void publish();
 
@@ -85,8 +108,14 @@ class ControlLoop {
   std::unique_ptr<Simulation> sim_;
   std::unique_ptr<TraceWriter> trace_;
 
+  bool lock_step_;
+
   mutable std::mutex mutex_;  // guards everything below
+  std::condition_variable changed_;  // horizon moved, or reached
   Vector6d V_W_user_ = Vector6d::Zero();
+  std::chrono::steady_clock::time_point command_time_;  // when V_W_user_ was set
+  double horizon_ = 0.0;  // lock-step: simulated time up to which ticks may run [s]
+  std::exception_ptr failure_;
   ControlSettings settings_, applied_;
   bool paused_ = false;
   int steps_requested_ = 0;

@@ -36,8 +36,22 @@ void GamepadDevices::openController(int device_index) {
   }
 }
 
+namespace {
+
+// True for 3Dconnexion's devices (SpaceMouse, SpaceNavigator): their own vendor ID, or
+// Logitech's with the product range 3Dconnexion used. An unknown game pad with six axes is not
+// one: its triggers rest at -1 and would command a full twist.
+bool isSixAxisDevice(int device_index) {
+  const Uint16 vendor = SDL_JoystickGetDeviceVendor(device_index);
+  const Uint16 product = SDL_JoystickGetDeviceProduct(device_index);
+  return vendor == 0x256f || (vendor == 0x046d && product >= 0xc603 && product <= 0xc640);
+}
+
+}  // namespace
+
 void GamepadDevices::openSixAxis(int device_index) {
   if (six_axis_ != nullptr || SDL_IsGameController(device_index)) return;
+  if (!isSixAxisDevice(device_index)) return;
   SDL_Joystick* joystick = SDL_JoystickOpen(device_index);
   if (joystick == nullptr) return;
   if (SDL_JoystickNumAxes(joystick) >= kSixAxisCount) {

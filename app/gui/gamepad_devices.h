@@ -1,6 +1,7 @@
 // The game controllers SDL sees, with hot-plug: the first game controller drives the arm, a
-// joystick with at least 6 axes that SDL does not know as a controller (a SpaceMouse) gives a
-// full twist, and a virtual controller can be attached for tests (fed from a CSV script).
+// 3Dconnexion 6-axis joystick (SpaceMouse, SpaceNavigator: recognised by its vendor, since an
+// unknown pad's resting triggers would read as a full twist) gives a full twist, and a virtual
+// controller can be attached for tests (fed from a CSV script).
 #pragma once
 
 #include <SDL.h>

@@ -73,8 +73,7 @@ struct SdlLibrary {
     // that driver was asked for by name
     const char* driver = SDL_GetCurrentVideoDriver();
     const std::string name = driver != nullptr ? driver : "";
-    if ((name == "offscreen" || name == "dummy" || name == "evdev") &&
-        SDL_getenv("SDL_VIDEODRIVER") == nullptr) {
+    if (name != "x11" && name != "wayland" && SDL_getenv("SDL_VIDEODRIVER") == nullptr) {
       SDL_Quit();
       throw std::runtime_error("SDL found no display (video driver '" + name +
                                "'): set DISPLAY, run under xvfb-run, or use `glissade run` "
@@ -188,6 +187,16 @@ GamepadMapping shapedMapping(GamepadMapping m, const PanelSettings& s) {
   return m;
 }
 
+// Renames a finished run's file out of the way of the next; never silently overwrites it.
+void keepAside(const std::string& from, const std::string& to) {
+  std::error_code ec;
+  std::filesystem::rename(from, to, ec);
+  if (ec && std::filesystem::exists(from)) {
+    throw InputError(from, 0, "--out", from, "a file that can be renamed to " + to + " (" +
+                                                 ec.message() + ")");
+  }
+}
+
 double percentile(std::vector<double> v, double p) {
   if (v.empty()) return 0.0;
   std::sort(v.begin(), v.end());
@@ -234,6 +243,7 @@ class GuiSession {
   void handleEvents();
   void updateInput();
   void applyPanel();
+  void advanceHorizon();
   void drawFrame();
   void writeOutputs();
 
@@ -257,6 +267,8 @@ class GuiSession {
   ControlStats stats_;
   bool quit_ = false;
   bool paused_ = false;
+  double horizon_ = 0.0;     // lock-step: how far the loop may run [s]
+  bool script_due_ = false;  // the script was applied this frame
   bool pad_was_connected_ = false;
   long mode_switches_ = 0;
   std::vector<double> frame_ms_;
@@ -281,21 +293,24 @@ GuiSession::GuiSession(const GuiOptions& options, GuiInputs inputs)
 }
 
 void GuiSession::startScene(const Scene& scene, FilterMode mode) {
+  renderer_.reset();  // it refers to the loop's scene
   // the outputs of a scene left behind are kept under its name
   if (loop_ && !options_.out.empty()) {
     loop_->stop();
     const std::string old = loop_->scene().name;
     writeJson(options_.out + "/summary." + old + ".json", loop_->summary());
     loop_.reset();
-    std::error_code ec;
-    std::filesystem::rename(options_.out + "/trace.csv", options_.out + "/trace." + old + ".csv", ec);
+    keepAside(options_.out + "/trace.csv", options_.out + "/trace." + old + ".csv");
   }
   loop_.reset();
   SimulationOptions sim_options;
   sim_options.mode = mode;
   sim_options.dynamics = options_.kinematic ? Dynamics::kKinematic : Dynamics::kMultiBody;
   const std::string trace = options_.out.empty() ? "" : options_.out + "/trace.csv";
-  loop_ = std::make_unique<ControlLoop>(scene, sim_options, trace, options_.exit_after);
+  // a scripted pad runs in lock-step with the loop: each row takes effect at its own tick
+  loop_ = std::make_unique<ControlLoop>(scene, sim_options, trace, options_.exit_after,
+                                        script_.has_value());
+  horizon_ = 0.0;
   renderer_ = std::make_unique<SceneRenderer>(loop_->scene());
   camera_ = defaultCamera(loop_->scene());
   history_ = PanelHistory(scene.robot.dof());
@@ -325,9 +340,17 @@ void GuiSession::startScene(const Scene& scene, FilterMode mode) {
 }
 
 void GuiSession::handleEvents() {
-  // the virtual pad first: its new values arrive through this frame's event pump
+  // the virtual pad first, once the loop stands at its horizon: its new values arrive through
+  // this frame's event pump and drive the ticks from there on
+  script_due_ = false;
   if (script_) {
-    const GamepadState wanted = script_->at(view_.t);
+    loop_->waitForHorizon(std::chrono::milliseconds(50));
+    loop_->read(&view_, nullptr, nullptr, &stats_);
+    script_due_ = view_.t + 0.5 * loop_->scene().period() >= horizon_;
+  }
+  if (script_due_) {
+    const double t = view_.t + 0.5 * loop_->scene().period();
+    const GamepadState wanted = script_->at(t);
     if (wanted.connected && !devices_.virtualAttached()) {
       std::string error;
       if (!devices_.attachVirtual(&error)) {
@@ -410,10 +433,25 @@ void GuiSession::updateInput() {
   info_.invalid_axis_values = command.invalid_values;
 }
 
+void GuiSession::advanceHorizon() {
+  // lock-step: with the command and settings in place, the loop may run on to the script's
+  // next row, or a frame's worth
+  if (!script_due_) return;
+  const double t = view_.t + 0.5 * loop_->scene().period();
+  horizon_ = std::min(view_.t + 1.0 / 60.0, script_->nextRowAfter(t));
+  loop_->setHorizon(horizon_);
+}
+
 void GuiSession::applyPanel() {
   PanelRequests& r = panel_.requests;
   if (r.scene >= 0 && r.scene < static_cast<int>(info_.scenes.size())) {
-    startScene(glissade::loadScene(resolveScenePath(info_.scenes[r.scene])), panel_.settings.mode);
+    // a scene that does not load is reported, and the current one stays
+    try {
+      const Scene next = glissade::loadScene(resolveScenePath(info_.scenes[r.scene]));
+      startScene(next, panel_.settings.mode);
+    } catch (const InputError& e) {
+      info_.banner = e.what();
+    }
   }
   if (r.reset) {
     loop_->reset();
@@ -458,6 +496,10 @@ void GuiSession::drawFrame() {
 
   int width = 0, height = 0;
   SDL_GL_GetDrawableSize(window_->window, &width, &height);
+  if (width < 16 || height < 16) {  // minimised: nothing to draw
+    SDL_Delay(16);
+    return;
+  }
   int window_width = 0, window_height = 0;
   SDL_GetWindowSize(window_->window, &window_width, &window_height);
   const double pixel_ratio = window_width > 0 ? static_cast<double>(width) / window_width : 1.0;
@@ -522,6 +564,7 @@ int GuiSession::run() {
     handleEvents();
     updateInput();
     applyPanel();
+    advanceHorizon();
     drawFrame();
     if (stats_.finished) break;
   }

@@ -1,6 +1,7 @@
 #include "input/virtual_gamepad_script.h"
 
 #include <algorithm>
+#include <limits>
 #include <cmath>
 #include <fstream>
 
@@ -182,6 +183,11 @@ GamepadState VirtualGamepadScript::at(double t) const {
     return rest;
   }
   return states_[static_cast<std::size_t>(it - times_.begin()) - 1];
+}
+
+double VirtualGamepadScript::nextRowAfter(double t) const {
+  const auto it = std::upper_bound(times_.begin(), times_.end(), t);
+  return it == times_.end() ? std::numeric_limits<double>::infinity() : *it;
 }
 
 }  // namespace glissade

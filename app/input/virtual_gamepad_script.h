@@ -32,6 +32,8 @@ class VirtualGamepadScript {
   // everything at rest. Axes and buttons without a column stay at rest; without a `connected`
   // column the pad is always connected.
   GamepadState at(double t) const;
+  // The time of the first row after t, or +infinity [s].
+  double nextRowAfter(double t) const;
   // The time of the last row [s].
   double endTime() const { return times_.back(); }
   // The axes the file has columns for, in file order.

@@ -64,9 +64,11 @@ std::pair<int, int> pngSize(const std::string& path) {
   return {b[16] << 24 | b[17] << 16 | b[18] << 8 | b[19], b[20] << 24 | b[21] << 16 | b[22] << 8 | b[23]};
 }
 
-// Runs glissade with an X server of its own (xvfb-run picks a free display).
+// Runs glissade with an X server of its own (xvfb-run picks a free display); a hang is killed
+// after two minutes rather than holding CI.
 int runUnderXvfb(const std::string& args) {
-  const std::string cmd = "xvfb-run -a -s '-screen 0 1280x720x24' " + std::string(GLISSADE_BINARY) +
+  const std::string cmd = "timeout 120 xvfb-run -a -s '-screen 0 1280x720x24' " +
+                          std::string(GLISSADE_BINARY) +
                           " " + args + " > /dev/null 2>&1";
   const int status = std::system(cmd.c_str());
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
@@ -96,39 +98,36 @@ TEST(GuiCommand, VirtualPadMovesTheArmDetachHaltsItAndAButtonSwitchesTheMode) {
   const std::vector<double>& vy = trace.numbers.at("user_vy");
   const std::vector<double>& x = trace.numbers.at("ee_x");
 
-  // the stick commands +x at the mapping's full speed, and the tool goes that way; the delay
-  // of a frame or two (SDL's events come with the frames) is allowed
+  // the virtual pad runs in lock-step with the control loop, so every row of the file takes
+  // effect at the tick that starts at its time: the stick commands +x at the mapping's full
+  // speed from the tick after 0.3 s, and the tool goes that way
+  const double eps = 1e-6;
   double x_start = 0, x_end = 0;
   for (std::size_t i = 0; i < trace.rows(); ++i) {
-    if (t[i] < 0.25) EXPECT_EQ(vx[i], 0.0) << "t " << t[i];
-    if (t[i] > 0.45 && t[i] < 1.45) {
-      EXPECT_NEAR(vx[i], 0.15, 1e-6) << "t " << t[i];
-      EXPECT_NEAR(vy[i], 0.0, 1e-9) << "t " << t[i];
-    }
-    if (std::abs(t[i] - 0.3) < 1e-3) x_start = x[i];
-    if (std::abs(t[i] - 1.5) < 1e-3) x_end = x[i];
+    const bool pushed = t[i] > 0.3 + eps && t[i] < 1.5 + eps;
+    EXPECT_NEAR(vx[i], pushed ? 0.15 : 0.0, 1e-9) << "t " << t[i];
+    if (std::abs(t[i] - 0.3) < eps) x_start = x[i];
+    if (std::abs(t[i] - 1.5) < eps) x_end = x[i];
   }
   EXPECT_GT(x_end - x_start, 0.05);
 
-  // unplugged: the command is zero from the next frame and the arm comes to rest
+  // unplugged at 1.5 s: the command is zero from the next tick, and the arm comes to rest
   for (std::size_t i = 0; i < trace.rows(); ++i) {
-    if (t[i] > 1.65 && t[i] < 2.0) {
-      EXPECT_EQ(vx[i], 0.0) << "t " << t[i];
+    if (t[i] > 1.8 && t[i] < 2.0) {
       double qd = 0;
       for (int j = 1; j <= 3; ++j) qd = std::max(qd, std::abs(trace.numbers.at("qd" + std::to_string(j))[i]));
-      if (t[i] > 1.8) EXPECT_LT(qd, 0.02) << "t " << t[i];
+      EXPECT_LT(qd, 0.02) << "t " << t[i];
     }
   }
 
-  // replugged, it drives again
+  // replugged, it drives again: forward (+y) from the tick after 2.4 s
   for (std::size_t i = 0; i < trace.rows(); ++i) {
-    if (t[i] > 2.55) EXPECT_NEAR(vy[i], 0.15, 1e-6) << "t " << t[i];
+    EXPECT_NEAR(vy[i], t[i] > 2.4 + eps ? 0.15 : 0.0, 1e-9) << "t " << t[i];
   }
 
-  // the button switched TR-TR to the next mode, once
+  // the button (pressed at 2.2 s) switched TR-TR to the next mode, once
   for (std::size_t i = 0; i < trace.rows(); ++i) {
-    if (t[i] < 2.15) EXPECT_EQ(trace.mode[i], "tr-tr") << "t " << t[i];
-    if (t[i] > 2.45) EXPECT_EQ(trace.mode[i], "tt-rr") << "t " << t[i];
+    EXPECT_EQ(trace.mode[i], t[i] > 2.2 + eps ? "tt-rr" : "tr-tr") << "t " << t[i];
   }
   std::ifstream summary_file(dir + "/summary.json");
   const nlohmann::json summary = nlohmann::json::parse(summary_file);
@@ -156,7 +155,10 @@ TEST(GuiCommand, BadPadScriptIsRejectedBeforeAnyWindowOpens) {
 TEST(GuiCommand, NoDisplayIsAClearErrorNotACrash) {
   const auto [code, err] = testing::runGlissade("gui --exit-after 0.1 --scene ch3-zones");
   // the test environment has no X display unless one was given to it
-  if (std::getenv("DISPLAY") == nullptr || std::string(std::getenv("DISPLAY")).empty()) {
+  auto unset = [](const char* name) {
+    return std::getenv(name) == nullptr || std::string(std::getenv(name)).empty();
+  };
+  if (unset("DISPLAY") && unset("WAYLAND_DISPLAY")) {
     EXPECT_EQ(code, 2);
     EXPECT_NE(err.find("SDL"), std::string::npos) << err;
   } else {

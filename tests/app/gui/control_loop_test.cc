@@ -13,6 +13,7 @@
 #include <thread>
 #include <vector>
 
+#include "glissade/engine/input_error.h"
 #include "glissade/engine/scene.h"
 
 namespace glissade {
@@ -58,10 +59,10 @@ bool waitFor(const ControlLoop& loop, const std::function<bool(const ControlStat
   return done(statsOf(loop));
 }
 
-// Pauses the loop and waits out a tick that may have been running.
+// Pauses the loop and waits until the loop reports it holds (no tick is then in flight).
 void pauseAndSettle(ControlLoop* loop) {
   loop->setPaused(true);
-  std::this_thread::sleep_for(100ms);
+  ASSERT_TRUE(waitFor(*loop, [](const ControlStats& s) { return s.paused; }));
 }
 
 // trace.csv as a header and rows of fields.
@@ -167,11 +168,13 @@ TEST(ControlLoop, CommandMovesTheToolAlongIt) {
   V_W_user[0] = 0.05;  // +x [m/s]
   Eigen::Vector3d p_W_start, p_W_end;
   {
-    ControlLoop loop(zones(), kinematic(), trace, 0.2);
+    // in lock-step, so that the one command given stays valid however the threads run
+    ControlLoop loop(zones(), kinematic(), trace, 0.2, true);
     ViewSnapshot view;
     loop.read(&view, nullptr, nullptr, nullptr);
     p_W_start = view.X_W_E.translation();
     loop.setCommand(V_W_user);
+    loop.setHorizon(1.0);
     loop.start();
     ASSERT_TRUE(waitFor(loop, [](const ControlStats& s) { return s.finished; }));
     loop.stop();
@@ -387,6 +390,66 @@ TEST(ControlLoop, StopWithoutStartAndDestroyWhileRunning) {
     loop.start();  // a second start is ignored
     ASSERT_TRUE(waitFor(loop, [](const ControlStats& s) { return s.ticks >= 5; }));
   }  // the destructor stops the thread
+}
+
+}  // namespace
+}  // namespace glissade
+
+namespace glissade {
+namespace {
+
+TEST(ControlLoop, LockStepTicksExactlyToTheHorizonAndWaits) {
+  ControlLoop loop(zones(), kinematic(), "", 0.0, true);
+  loop.start();
+  // nothing runs before the first horizon
+  std::this_thread::sleep_for(30ms);
+  EXPECT_EQ(statsOf(loop).ticks, 0);
+  loop.setHorizon(0.1);
+  ASSERT_TRUE(loop.waitForHorizon(10s));
+  ViewSnapshot view;
+  loop.read(&view, nullptr, nullptr, nullptr);
+  EXPECT_NEAR(view.t, 0.1, 1e-9);  // published where it stands
+  std::this_thread::sleep_for(30ms);
+  EXPECT_EQ(statsOf(loop).ticks, 50);  // and waits there
+  loop.setHorizon(0.15);
+  ASSERT_TRUE(loop.waitForHorizon(10s));
+  EXPECT_EQ(statsOf(loop).ticks, 75);
+  loop.stop();
+}
+
+TEST(ControlLoop, ACommandNotRenewedIsHeldStill) {
+  const std::string trace = testDir() + "/trace.csv";
+  Vector6d V_W_user = Vector6d::Zero();
+  V_W_user[0] = 0.05;
+  ControlLoop loop(zones(), kinematic(), trace, 0.5);
+  loop.setCommand(V_W_user);  // once, then never again: as if the main thread had stalled
+  loop.start();
+  ASSERT_TRUE(waitFor(loop, [](const ControlStats& s) { return s.finished; }));
+  loop.stop();
+  EXPECT_GT(statsOf(loop).stale_ticks, 0);
+  // the last ticks, long after the command's time ran out, commanded nothing
+  const Csv csv = readCsv(trace);
+  ASSERT_EQ(csv.rows.size(), 250u);
+  EXPECT_EQ(csv.number(249, "user_vx"), 0.0);
+  EXPECT_EQ(csv.number(249, "exec_vx"), 0.0);
+}
+
+TEST(ControlLoop, AFailureOnTheControlThreadReachesStopNotTerminate) {
+  const std::string dir = testDir();
+  ControlLoop loop(zones(), kinematic(), dir + "/trace.csv", 0.0);
+  loop.start();
+  ASSERT_TRUE(waitFor(loop, [](const ControlStats& s) { return s.ticks > 10; }));
+  // the output directory goes away: the reset cannot keep the old trace
+  std::filesystem::remove_all(dir);
+  loop.reset();
+  ASSERT_TRUE(waitFor(loop, [](const ControlStats& s) { return s.finished; }));
+  try {
+    loop.stop();
+    FAIL() << "stop() did not report the failure";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(dir + "/trace.csv"), std::string::npos) << e.what();
+  }
+  loop.stop();  // reported once; stopping again is quiet
 }
 
 }  // namespace
