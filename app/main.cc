@@ -25,6 +25,9 @@ int main(int argc, char** argv) {
                       "SDL game controller database for unknown pads (gamecontrollerdb.txt)");
   gui_cmd->add_option("--virtual-gamepad", gui.virtual_gamepad,
                       "CSV that drives a virtual game controller (t, SDL axis and button names)");
+  gui_cmd->add_flag("--operator", gui.synthetic_operator,
+                    "let the synthetic operator drive (a demo; a load for timing)");
+  gui_cmd->add_option("--seed", gui.seed, "seed of the synthetic operator");
   gui_cmd->add_option("--exit-after", gui.exit_after, "quit after this much simulated time [s]");
   gui_cmd->add_option("--screenshot", gui.screenshot, "write the last frame to this PNG");
   gui_cmd->add_option("--out", gui.out, "directory for summary.json and trace.csv");

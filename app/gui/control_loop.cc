@@ -44,6 +44,12 @@ ControlLoop::ControlLoop(const Scene& scene, const SimulationOptions& options,
 
 ControlLoop::~ControlLoop() { stop(); }
 
+void ControlLoop::driveWithOperator(unsigned seed) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  operator_seed_ = seed;
+  operator_ = std::make_unique<SyntheticOperator>(scene_, OperatorParameters{}, seed);
+}
+
 void ControlLoop::start() {
   if (running_.exchange(true)) return;
   thread_ = std::thread([this] { run(); });
@@ -154,6 +160,9 @@ void ControlLoop::tick() {
       trace_ = std::make_unique<TraceWriter>(trace_path_, scene_.robot);
     }
     sim_ = std::make_unique<Simulation>(scene_, options_);
+    if (operator_) {
+      operator_ = std::make_unique<SyntheticOperator>(scene_, OperatorParameters{}, operator_seed_);
+    }
     applied_ = ControlSettings{};
     applied_.mode = sim_->controller().mode();
     applied_.limitations.activation_distance = -1.0;  // forces the settings below through
@@ -178,8 +187,13 @@ void ControlLoop::tick() {
   // snapshots, so neither waits long and the simulation is never read mid-step
   const int task_dim = scene_.robot.task_dim();
   Vector6d V_W_user = V_W_user_;
-  if (!lock_step_ && std::chrono::duration<double>(Clock::now() - command_time_).count() >
-                         kCommandTimeout) {
+  if (operator_) {
+    const SimulationStep& last = sim_->last();
+    V_W_user.setZero();
+    V_W_user.head(task_dim) = operator_->command(last.t, last.X_W_E, last.target);
+  } else if (!lock_step_ &&
+             std::chrono::duration<double>(Clock::now() - command_time_).count() >
+                 kCommandTimeout) {
     V_W_user.setZero();
     ++stats_.stale_ticks;
   }

@@ -15,6 +15,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "glissade/engine/synthetic_operator.h"
 #include "gui/panel_history.h"
 #include "gui/panel_snapshot.h"
 #include "render/view_snapshot.h"
@@ -55,6 +56,10 @@ class ControlLoop {
   ~ControlLoop();
   ControlLoop(const ControlLoop&) = delete;
   ControlLoop& operator=(const ControlLoop&) = delete;
+
+  // Lets the synthetic operator drive instead of setCommand() (a demo, or a benchmark of the
+  // app under load); call before start().
+  void driveWithOperator(unsigned seed);
 
   // Starts ticking in real time.
   void start();
@@ -107,6 +112,8 @@ class ControlLoop {
   double stop_at_;
   std::unique_ptr<Simulation> sim_;
   std::unique_ptr<TraceWriter> trace_;
+  std::unique_ptr<SyntheticOperator> operator_;
+  unsigned operator_seed_ = 0;
 
   bool lock_step_;
 

@@ -222,6 +222,9 @@ GuiInputs loadGuiInputs(const GuiOptions& options) {
                    ? loadGamepadMapping(assetDirectory() + "/input/default.yaml")
                    : loadGamepadMapping(options.mapping);
   if (!options.virtual_gamepad.empty()) {
+    if (options.synthetic_operator) {
+      throw InputError("--operator: expected either --operator or --virtual-gamepad, not both");
+    }
     in.script = VirtualGamepadScript::load(options.virtual_gamepad);
   }
   if (!options.controller_db.empty() && !isFile(options.controller_db)) {
@@ -274,6 +277,7 @@ class GuiSession {
   std::vector<double> frame_ms_;
   Clock::time_point start_ = Clock::now();
   Clock::time_point first_frame_, last_frame_;  // starts of the first and last frames
+  Clock::time_point next_frame_ = Clock::now();  // the 60 fps cap's schedule
 };
 
 GuiSession::GuiSession(const GuiOptions& options, GuiInputs inputs)
@@ -311,6 +315,7 @@ void GuiSession::startScene(const Scene& scene, FilterMode mode) {
   loop_ = std::make_unique<ControlLoop>(scene, sim_options, trace, options_.exit_after,
                                         script_.has_value());
   horizon_ = 0.0;
+  if (options_.synthetic_operator) loop_->driveWithOperator(options_.seed);
   renderer_ = std::make_unique<SceneRenderer>(loop_->scene());
   camera_ = defaultCamera(loop_->scene());
   history_ = PanelHistory(scene.robot.dof());
@@ -421,7 +426,10 @@ void GuiSession::updateInput() {
 
   // what the panel says about the input
   info_.pad_connected = pad;
-  info_.device = pad ? devices_.padName() : (six.connected ? "6-axis joystick" : "keyboard");
+  info_.device = options_.synthetic_operator ? "synthetic operator"
+                 : pad                         ? devices_.padName()
+                 : six.connected               ? "6-axis joystick"
+                                               : "keyboard";
   if (pad_was_connected_ && !pad) {
     info_.banner = "Gamepad unplugged: the arm is halted. Plug it back in to resume.";
   } else if (pad) {
@@ -531,14 +539,20 @@ void GuiSession::drawFrame() {
   info_.frame_ms = ms;
   // with vsync, never faster than 60 fps even where the display does not block (Xvfb): the
   // control thread keeps a core
-  if (options_.vsync) std::this_thread::sleep_until(frame_start + std::chrono::microseconds(16667));
+  if (options_.vsync) {
+    next_frame_ += std::chrono::microseconds(16667);
+    const Clock::time_point now = Clock::now();
+    if (next_frame_ < now) next_frame_ = now;  // behind: no burst of frames to catch up
+    std::this_thread::sleep_until(next_frame_);
+  }
 }
 
 void GuiSession::writeOutputs() {
   if (options_.out.empty()) return;
   nlohmann::json summary = loop_->summary();
-  summary["input"] = script_ ? "virtual-gamepad " + options_.virtual_gamepad
-                             : (pad_was_connected_ ? "gamepad" : "keyboard");
+  summary["input"] = options_.synthetic_operator ? "operator"
+                     : script_ ? "virtual-gamepad " + options_.virtual_gamepad
+                               : (pad_was_connected_ ? "gamepad" : "keyboard");
   summary["dynamics"] = options_.kinematic ? "kinematic" : "multibody";
   summary["mode_switches"] = mode_switches_;
   summary["invalid_axis_values"] = info_.invalid_axis_values;

@@ -14,6 +14,8 @@ struct GuiOptions {
   std::string mapping;              // pad mapping file (default: assets/input/default.yaml)
   std::string controller_db;        // an SDL game controller database (gamecontrollerdb.txt)
   std::string virtual_gamepad;      // CSV feeding a virtual controller (tests, CI)
+  bool synthetic_operator = false;  // the synthetic operator drives (a demo; a benchmark)
+  unsigned seed = 1;                // its seed
   double exit_after = 0.0;          // quit after this much simulated time [s]; 0: never
   std::string screenshot;           // PNG of the last frame, written on exit
   std::string out;                  // directory for summary.json and trace.csv
