@@ -72,8 +72,10 @@ target_link_libraries(glissade_app_output PUBLIC glissade::engine nlohmann_json:
 
 # The panel and the GUI session (SDL2 window, control thread, gamepads).
 add_library(glissade_gui
+  gui/camera_input.cc
   gui/control_loop.cc
   gui/gamepad_devices.cc
+  gui/gl_window.cc
   gui/gui_session.cc
   gui/keyboard_teleop.cc
   gui/panel.cc

@@ -17,7 +17,9 @@
 
 #include "glissade/engine/input_error.h"
 #include "glissade/engine/robot_file.h"
+#include "gui/camera_input.h"
 #include "gui/control_loop.h"
+#include "gui/gl_window.h"
 #include "gui/gamepad_devices.h"
 #include "gui/keyboard_teleop.h"
 #include "gui/panel.h"
@@ -32,16 +34,6 @@ namespace glissade {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-constexpr FilterMode kModeCycle[] = {FilterMode::kTrTr, FilterMode::kTtRr, FilterMode::kQp,
-                                     FilterMode::kVsd,  FilterMode::kStop, FilterMode::kOff};
-
-FilterMode nextMode(FilterMode mode) {
-  for (int i = 0; i < 6; ++i) {
-    if (kModeCycle[i] == mode) return kModeCycle[(i + 1) % 6];
-  }
-  return FilterMode::kTrTr;
-}
 
 // The scenes under assets/scenes/, sorted by name, with their robots.
 void listScenes(std::vector<std::string>* names, std::vector<std::string>* robots) {
@@ -59,111 +51,6 @@ void listScenes(std::vector<std::string>* names, std::vector<std::string>* robot
     }
   }
 }
-
-// The SDL library, initialised for video and controllers, released at the end.
-struct SdlLibrary {
-  SdlLibrary() {
-    // a window without focus (under Xvfb, in CI) still gets controller events
-    SDL_SetHint(SDL_HINT_JOYSTICK_ALLOW_BACKGROUND_EVENTS, "1");
-    if (SDL_Init(SDL_INIT_VIDEO | SDL_INIT_GAMECONTROLLER | SDL_INIT_JOYSTICK) != 0) {
-      throw std::runtime_error(std::string("SDL could not start (is there a display?): ") +
-                               SDL_GetError());
-    }
-    // with no display SDL falls back to drivers that show nothing: say so instead, unless
-    // that driver was asked for by name
-    const char* driver = SDL_GetCurrentVideoDriver();
-    const std::string name = driver != nullptr ? driver : "";
-    if (name != "x11" && name != "wayland" && SDL_getenv("SDL_VIDEODRIVER") == nullptr) {
-      SDL_Quit();
-      throw std::runtime_error("SDL found no display (video driver '" + name +
-                               "'): set DISPLAY, run under xvfb-run, or use `glissade run` "
-                               "and `glissade render` headless");
-    }
-  }
-  ~SdlLibrary() { SDL_Quit(); }
-};
-
-// A window with a current OpenGL 3.3 core context, GL functions loaded through SDL.
-struct GlWindow {
-  SDL_Window* window = nullptr;
-  SDL_GLContext context = nullptr;
-
-  GlWindow(const std::string& title, int width, int height, bool vsync, int msaa) {
-    SDL_GL_SetAttribute(SDL_GL_CONTEXT_PROFILE_MASK, SDL_GL_CONTEXT_PROFILE_CORE);
-    SDL_GL_SetAttribute(SDL_GL_CONTEXT_MAJOR_VERSION, 3);
-    SDL_GL_SetAttribute(SDL_GL_CONTEXT_MINOR_VERSION, 3);
-    SDL_GL_SetAttribute(SDL_GL_DOUBLEBUFFER, 1);
-    SDL_GL_SetAttribute(SDL_GL_DEPTH_SIZE, 24);
-    SDL_GL_SetAttribute(SDL_GL_STENCIL_SIZE, 8);
-    SDL_GL_SetAttribute(SDL_GL_MULTISAMPLEBUFFERS, msaa > 0 ? 1 : 0);
-    SDL_GL_SetAttribute(SDL_GL_MULTISAMPLESAMPLES, msaa);
-    const Uint32 flags = SDL_WINDOW_OPENGL | SDL_WINDOW_RESIZABLE | SDL_WINDOW_ALLOW_HIGHDPI;
-    window = SDL_CreateWindow(title.c_str(), SDL_WINDOWPOS_CENTERED, SDL_WINDOWPOS_CENTERED, width,
-                              height, flags);
-    if (window == nullptr) {
-      // no multisampling on this display: try without
-      SDL_GL_SetAttribute(SDL_GL_MULTISAMPLEBUFFERS, 0);
-      SDL_GL_SetAttribute(SDL_GL_MULTISAMPLESAMPLES, 0);
-      window = SDL_CreateWindow(title.c_str(), SDL_WINDOWPOS_CENTERED, SDL_WINDOWPOS_CENTERED,
-                                width, height, flags);
-    }
-    if (window == nullptr) {
-      throw std::runtime_error(std::string("SDL could not open a window: ") + SDL_GetError());
-    }
-    context = SDL_GL_CreateContext(window);
-    if (context == nullptr) {
-      SDL_DestroyWindow(window);
-      throw std::runtime_error(std::string("no OpenGL 3.3 core context: ") + SDL_GetError());
-    }
-    if (gladLoadGL(reinterpret_cast<GLADloadfunc>(SDL_GL_GetProcAddress)) == 0) {
-      SDL_GL_DeleteContext(context);
-      SDL_DestroyWindow(window);
-      throw std::runtime_error("could not load the OpenGL 3.3 functions");
-    }
-    SDL_GL_SetSwapInterval(vsync ? 1 : 0);
-  }
-  ~GlWindow() {
-    SDL_GL_DeleteContext(context);
-    SDL_DestroyWindow(window);
-  }
-};
-
-// True if the current context rasterises in software (Mesa's llvmpipe, softpipe or swrast).
-bool softwareRenderer() {
-  const char* renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
-  const std::string r = renderer != nullptr ? renderer : "";
-  return r.find("llvmpipe") != std::string::npos || r.find("softpipe") != std::string::npos ||
-         r.find("swrast") != std::string::npos;
-}
-
-// The window: with 4x multisampling unless asked otherwise, or none on a software rasteriser
-// when left to choose.
-std::unique_ptr<GlWindow> openWindow(const GuiOptions& o) {
-  auto window = std::make_unique<GlWindow>("glissade", o.width, o.height, o.vsync,
-                                           o.msaa < 0 ? 4 : o.msaa);
-  if (o.msaa < 0 && softwareRenderer()) {
-    window.reset();
-    window = std::make_unique<GlWindow>("glissade", o.width, o.height, o.vsync, 0);
-  }
-  return window;
-}
-
-// ImGui's context with its SDL2 and OpenGL3 backends.
-struct ImGuiLayer {
-  explicit ImGuiLayer(const GlWindow& w) {
-    IMGUI_CHECKVERSION();
-    ImGui::CreateContext();
-    ImGui::GetIO().IniFilename = nullptr;
-    ImGui::StyleColorsDark();
-    ImGui_ImplSDL2_InitForOpenGL(w.window, w.context);
-    ImGui_ImplOpenGL3_Init("#version 330 core");
-  }
-  ~ImGuiLayer() {
-    ImGui_ImplOpenGL3_Shutdown();
-    ImGui_ImplSDL2_Shutdown();
-    ImGui::DestroyContext();
-  }
-};
 
 // The panel's settings as the control loop and the pad teleop take them.
 ControlSettings controlSettings(const PanelSettings& s, const ControlSettings& base) {
@@ -282,7 +169,7 @@ class GuiSession {
 
 GuiSession::GuiSession(const GuiOptions& options, GuiInputs inputs)
     : options_(options),
-      window_(openWindow(options)),
+      window_(openWindow(options.width, options.height, options.vsync, options.msaa)),
       imgui_(*window_),
       script_(std::move(inputs.script)),
       mapping_(inputs.mapping) {
@@ -377,16 +264,8 @@ void GuiSession::handleEvents() {
         quit_ = true;
         break;
       case SDL_MOUSEMOTION:
-        if (io.WantCaptureMouse) break;
-        if (event.motion.state & SDL_BUTTON_LMASK) {
-          camera_.orbit(-0.008 * event.motion.xrel, 0.008 * event.motion.yrel);
-        } else if (event.motion.state & (SDL_BUTTON_RMASK | SDL_BUTTON_MMASK)) {
-          const double h = std::max(1.0f, io.DisplaySize.y);
-          camera_.pan(-event.motion.xrel / h, event.motion.yrel / h);
-        }
-        break;
       case SDL_MOUSEWHEEL:
-        if (!io.WantCaptureMouse) camera_.zoom(std::pow(0.9, event.wheel.y));
+        if (!io.WantCaptureMouse) applyCameraInput(event, io.DisplaySize.y, &camera_);
         break;
       case SDL_KEYDOWN:
         if (io.WantCaptureKeyboard) break;
@@ -413,12 +292,15 @@ void GuiSession::updateInput() {
     state = keyboardPadState(SDL_GetKeyboardState(nullptr));
   }
   const SixAxisState six = devices_.sixAxisState();
+  // the keyboard stood in while the pad was away: let the teleop see the pad arrive, so that a
+  // button held while plugging it in does not fire
+  if (pad && !pad_was_connected_) teleop_->update(GamepadState{}, six);
   const PadCommand& command = teleop_->update(state, six);
   loop_->setCommand(command.V_W_user);  // zero when halted: the next tick holds still
 
   // the buttons' actions
   if (command.next_mode_pressed) {
-    panel_.settings.mode = nextMode(panel_.settings.mode);
+    panel_.settings.mode = nextFilterMode(panel_.settings.mode);
     ++mode_switches_;
   }
   if (command.reset_pressed) panel_.requests.reset = true;

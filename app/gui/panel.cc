@@ -4,15 +4,13 @@
 #include <cfloat>
 #include <cmath>
 #include <cstdio>
+#include <iterator>
 
 #include <imgui.h>
 #include <imgui_impl_opengl3.h>
 
 namespace glissade {
 namespace {
-
-constexpr FilterMode kModes[] = {FilterMode::kTrTr, FilterMode::kTtRr, FilterMode::kQp,
-                                 FilterMode::kVsd,  FilterMode::kStop, FilterMode::kOff};
 
 ImVec4 statusColour(FilterStatus status) {
   switch (status) {
@@ -39,6 +37,14 @@ void limitGauge(const char* label, double value, double lo, double hi, double to
 }
 
 }  // namespace
+
+FilterMode nextFilterMode(FilterMode mode) {
+  constexpr int n = static_cast<int>(std::size(kPanelModes));
+  for (int i = 0; i < n; ++i) {
+    if (kPanelModes[i] == mode) return kPanelModes[(i + 1) % n];
+  }
+  return kPanelModes[0];
+}
 
 const char* modeLabel(FilterMode mode) {
   switch (mode) {
@@ -101,7 +107,7 @@ void drawPanel(const RobotModel& robot, const PanelSnapshot& snapshot, const Pan
   if (ImGui::CollapsingHeader("Mode", ImGuiTreeNodeFlags_DefaultOpen)) {
     for (int i = 0; i < 6; ++i) {
       if (i % 2 == 1) ImGui::SameLine(state->width * 0.5f);
-      if (ImGui::RadioButton(modeLabel(kModes[i]), s.mode == kModes[i])) s.mode = kModes[i];
+      if (ImGui::RadioButton(modeLabel(kPanelModes[i]), s.mode == kPanelModes[i])) s.mode = kPanelModes[i];
     }
   }
   if (ImGui::CollapsingHeader("Parameters")) {

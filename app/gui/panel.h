@@ -75,6 +75,14 @@ void drawPanel(const RobotModel& robot, const PanelSnapshot& snapshot, const Pan
 // The name shown for a filter mode ("TR-TR", "T-T/R-R", ...).
 const char* modeLabel(FilterMode mode);
 
+// The modes in the order the panel lists them and the pad's mode button cycles through them.
+inline constexpr FilterMode kPanelModes[] = {FilterMode::kTrTr, FilterMode::kTtRr,
+                                             FilterMode::kQp,   FilterMode::kVsd,
+                                             FilterMode::kStop, FilterMode::kOff};
+
+// The mode after `mode` in that order (after the last, the first).
+FilterMode nextFilterMode(FilterMode mode);
+
 // ImGui drawing into a headless context (no window, no SDL): for `render` and
 // `run --render-every`. Needs the headless GL context current for its whole life.
 class HeadlessPanel {

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <filesystem>
 #include <memory>
 #include <set>
 
@@ -42,7 +43,7 @@ bool differs(const std::vector<std::uint8_t>& a, const std::vector<std::uint8_t>
   return false;
 }
 
-class SceneRendererTest : public ::testing::TestWithParam<const char*> {
+class SceneRendererTest : public ::testing::TestWithParam<std::string> {
  protected:
   static void SetUpTestSuite() { context_ = createHeadlessContext(kWidth, kHeight).release(); }
   static void TearDownTestSuite() {
@@ -125,9 +126,25 @@ TEST_P(SceneRendererTest, AnotherPoseGivesAnotherImage) {
   EXPECT_GT(changed, 300);
 }
 
-INSTANTIATE_TEST_SUITE_P(ThesisScenes, SceneRendererTest,
-                         ::testing::Values("ch1-waypoints", "ch1-corridor", "ch3-zones",
-                                           "ch3-partial", "ch3-forearm"),
+// Every scene shipped in assets/scenes/ (the thesis's experiments among them).
+std::vector<std::string> shippedScenes() {
+  std::vector<std::string> names;
+  for (const auto& entry :
+       std::filesystem::directory_iterator(std::string(GLISSADE_TEST_ASSET_DIR) + "/scenes")) {
+    if (entry.path().extension() == ".yaml") names.push_back(entry.path().stem().string());
+  }
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+TEST(SceneRendererScenes, TheThesisScenesAreAllShipped) {
+  const std::vector<std::string> names = shippedScenes();
+  for (const char* thesis : {"ch1-waypoints", "ch1-corridor", "ch3-zones", "ch3-partial"}) {
+    EXPECT_NE(std::find(names.begin(), names.end(), thesis), names.end()) << thesis;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(ThesisScenes, SceneRendererTest, ::testing::ValuesIn(shippedScenes()),
                          [](const auto& info) {
                            std::string name = info.param;
                            std::replace(name.begin(), name.end(), '-', '_');
