@@ -2,11 +2,13 @@
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
 find_package(yaml-cpp REQUIRED)
+find_package(urdfdom REQUIRED)
 
 add_library(glissade_engine
   src/bullet_shapes.cc
   src/collision_world.cc
   src/command_script.cc
+  src/convex_decomposition.cc
   src/input_error.cc
   src/limitation_builder.cc
   src/physics_world.cc
@@ -18,6 +20,7 @@ add_library(glissade_engine
   src/synthetic_operator.cc
   src/teleop_controller.cc
   src/triangle_mesh.cc
+  src/urdf_robot.cc
   src/yaml_reader.cc)
 add_library(glissade::engine ALIAS glissade_engine)
 target_include_directories(glissade_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
@@ -25,6 +28,10 @@ target_include_directories(glissade_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/in
 # Bullet stays private: app/ never sees a Bullet header
 target_link_libraries(glissade_engine
   PUBLIC glissade::controllers glissade::kinematics yaml-cpp
-  PRIVATE PkgConfig::BULLET)
+  PRIVATE PkgConfig::BULLET urdfdom::urdfdom_model)
 target_compile_definitions(glissade_engine PRIVATE
   GLISSADE_SOURCE_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets")
+# convex decomposition of scanned meshes: CGAL (header-only) decimates, Bullet's HACD splits
+find_package(CGAL REQUIRED)
+find_library(HACD_LIBRARY NAMES HACD-float64 REQUIRED)
+target_link_libraries(glissade_engine PRIVATE CGAL::CGAL ${HACD_LIBRARY})

@@ -8,6 +8,7 @@
 
 #include <Eigen/Eigenvalues>
 
+#include "glissade/engine/urdf_robot.h"
 #include "glissade/engine/yaml_reader.h"
 
 namespace glissade {
@@ -214,6 +215,8 @@ RobotModel parseRobot(const std::string& text, const std::string& name) {
 }
 
 RobotModel loadRobotFile(const std::string& path) {
+  // a URDF arm, with the default options
+  if (std::filesystem::path(path).extension() == ".urdf") return loadUrdfRobot(path);
   std::ifstream in(path);
   if (!in) throw InputError(path, 0, "file", path, "a readable robot YAML file");
   std::stringstream text;
@@ -237,6 +240,11 @@ std::string resolveRobotPath(const std::string& name_or_path) {
   if (isFile(name_or_path)) return name_or_path;
   const std::string candidate = assetDirectory() + "/robots/" + name_or_path + ".yaml";
   if (isFile(candidate)) return candidate;
+  const std::string urdf = assetDirectory() + "/robots/" + name_or_path + ".urdf";
+  if (isFile(urdf)) return urdf;
+  // a file name under assets/robots/ ("ur5.urdf")
+  const std::string named = assetDirectory() + "/robots/" + name_or_path;
+  if (isFile(named)) return named;
   throw InputError("robot: " + name_or_path +
                    ": expected a robot file or a name in " + assetDirectory() + "/robots/");
 }

@@ -239,16 +239,19 @@ Scene loadScene(const std::string& path) {
   scene.source = path;
   scene.name = root["name"].asString();
   if (root.has("description")) scene.description = root["description"].asString();
-  // the robot: a name under assets/robots/ or a path relative to the scene file
+  // the robot: a path relative to the scene file, or a name under assets/robots/ (NAME.yaml,
+  // NAME.urdf or a file name there)
   const YamlField robot = root["robot"];
   std::string robot_path = robot.asString();
   const std::filesystem::path relative = std::filesystem::path(path).parent_path() / robot_path;
   if (isFile(relative.string())) {
     robot_path = relative.string();
   } else {
-    const std::string named = assetDirectory() + "/robots/" + robot_path + ".yaml";
-    if (!isFile(named)) robot.fail("a robot name in assets/robots/ or a robot file");
-    robot_path = named;
+    try {
+      robot_path = resolveRobotPath(robot_path);
+    } catch (const InputError&) {
+      robot.fail("a robot name in assets/robots/ or a robot file");  // with the scene's line
+    }
   }
   scene.robot = loadRobotFile(robot_path);
   const int n = scene.robot.dof();

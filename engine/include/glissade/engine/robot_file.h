@@ -1,4 +1,4 @@
-// Reading a robot description (assets/robots/*.yaml) into a validated RobotModel.
+// Reading a robot description (assets/robots/*.yaml, or a URDF) into a validated RobotModel.
 #pragma once
 
 #include <string>
@@ -7,15 +7,16 @@
 
 namespace glissade {
 
-// Reads and validates a robot file. Every mistake is an InputError naming the file, the line,
-// the field, the value and what was expected. The schema is documented in
-// assets/robots/README.md.
+// Reads and validates a robot file: glissade's YAML (schema in assets/robots/README.md) or, for
+// a .urdf, a URDF serial arm (loadUrdfRobot with its defaults). Every mistake is an InputError
+// naming the file, the line, the field, the value and what was expected.
 RobotModel loadRobotFile(const std::string& path);
 
 // Parses a robot description from text, reported as coming from `name`.
 RobotModel parseRobot(const std::string& text, const std::string& name);
 
-// Resolves a robot argument: an existing path, or a name under assets/robots/ ("ur5").
+// Resolves a robot argument: an existing path, or a name under assets/robots/ ("ur5" gives
+// ur5.yaml, else ur5.urdf; "ur5.urdf" names that file).
 std::string resolveRobotPath(const std::string& name_or_path);
 
 // The assets/ directory: $GLISSADE_ASSETS if set, else the source tree's assets/.
