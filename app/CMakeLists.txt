@@ -7,6 +7,7 @@ pkg_check_modules(SDL2 REQUIRED IMPORTED_TARGET sdl2)
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(PNG REQUIRED IMPORTED_TARGET libpng)
+pkg_check_modules(ASSIMP REQUIRED IMPORTED_TARGET assimp)
 find_program(GLAD_EXECUTABLE glad REQUIRED)
 
 # The OpenGL 3.3 core loader, generated at build time by glad2 (Debian's python3-glad). It loads
@@ -90,10 +91,11 @@ add_library(glissade_app_commands
   frame_recorder.cc
   inspect_command.cc
   render_command.cc
-  run_command.cc)
+  run_command.cc
+  scan_command.cc)
 target_include_directories(glissade_app_commands PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(glissade_app_commands PUBLIC glissade::engine glissade_gui
-                      nlohmann_json::nlohmann_json)
+                      nlohmann_json::nlohmann_json PRIVATE PkgConfig::ASSIMP)
 
 add_executable(glissade main.cc)
 target_link_libraries(glissade PRIVATE glissade_app_commands CLI11::CLI11)

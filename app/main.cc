@@ -9,6 +9,7 @@
 #include "inspect_command.h"
 #include "render_command.h"
 #include "run_command.h"
+#include "scan_command.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"glissade: shared-control teleoperation that slides along limitations"};
@@ -94,6 +95,30 @@ int main(int argc, char** argv) {
   render_cmd->add_option("--height", render.height, "image height [px]");
   render_cmd->add_flag("--no-panel", render_no_panel, "the 3-D view only, without the panel");
 
+  glissade::ScanOptions scan;
+  bool scan_quiet = false;
+  CLI::App* scan_cmd = app.add_subcommand(
+      "scan", "a scanned mesh to conservative convex obstacles in a scene (HACD)");
+  scan_cmd->add_option("input", scan.input, "triangle mesh: PLY, OBJ, STL, OFF")->required();
+  scan_cmd->add_option("--out", scan.out, "scene file to write")->required();
+  scan_cmd->add_option("--base-scene", scan.base_scene,
+                       "scene whose robot, start, task (and obstacles) the result takes");
+  scan_cmd->add_flag("--replace-obstacles", scan.replace_obstacles,
+                     "leave out the base scene's obstacles");
+  scan_cmd->add_option("--scale", scan.scale, "input units to metres [m per unit]");
+  scan_cmd->add_option("--up", scan.up, "the input's up axis: z or y");
+  scan_cmd->add_option("--rpy", scan.rpy, "then turn it: roll,pitch,yaw [rad]")->delimiter(',');
+  scan_cmd->add_option("--translate", scan.translate, "then move it: x,y,z [m]")->delimiter(',');
+  scan_cmd->add_option("--crop", scan.crop, "keep xmin,ymin,zmin,xmax,ymax,zmax [m]")
+      ->delimiter(',');
+  scan_cmd->add_option("--min-piece", scan.min_piece,
+                       "drop disconnected pieces below this fraction of the faces");
+  scan_cmd->add_option("--parts", scan.parts, "most convex parts");
+  scan_cmd->add_option("--max-vertices", scan.max_vertices, "most vertices per part");
+  scan_cmd->add_option("--concavity", scan.concavity, "allowed concavity, of the diagonal");
+  scan_cmd->add_option("--decimate", scan.decimate, "faces to decimate to first");
+  scan_cmd->add_flag("--quiet", scan_quiet, "no progress bar");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -109,6 +134,10 @@ int main(int argc, char** argv) {
     } else if (*bench_cmd) {
       const nlohmann::json result = glissade::bench(bench);
       std::cout << (bench_json ? result.dump(2) + "\n" : glissade::benchTable(result));
+    } else if (*scan_cmd) {
+      scan.progress = !scan_quiet;
+      const nlohmann::json report = glissade::scanToScene(scan);
+      std::cout << glissade::scanReportText(report);
     } else if (*render_cmd) {
       render.panel = !render_no_panel;
       glissade::renderFrame(render);

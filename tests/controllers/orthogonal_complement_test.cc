@@ -64,7 +64,9 @@ TEST(OrthogonalComplement, RandomSetsGiveAnOrthonormalComplement) {
     ASSERT_EQ(k, dim - rank);
     if (k == 0) continue;
     EXPECT_LT((U.transpose() * U - Eigen::MatrixXd::Identity(k, k)).norm(), 1e-10);
-    if (count > 0) EXPECT_LT((M.transpose() * U).cwiseAbs().maxCoeff(), 1e-10);
+    if (count > 0) {
+      EXPECT_LT((M.transpose() * U).cwiseAbs().maxCoeff(), 1e-10);
+    }
   }
 }
 

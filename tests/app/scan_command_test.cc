@@ -1,0 +1,95 @@
+// `glissade scan` on a real scan no one here made (the Stanford bunny from Debian's
+// libcgal-demo): at most 32 parts of at most 64 vertices in a scene that loads, the sliding modes
+// keep their clearance when the tool is driven into it (without a filter it is hit), and bad
+// arguments exit with code 2.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "glissade/engine/scene.h"
+#include "run_glissade.h"
+
+namespace glissade {
+namespace {
+
+std::string testDirectory() {
+  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  const std::string dir = ::testing::TempDir() + "/scan_" + info->name();
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
+// The bunny (37,706 vertices) extracted from the package's data archive into `dir`.
+std::string bunny(const std::string& dir) {
+  const std::string cmd = "tar xzf /usr/share/doc/libcgal-dev/data.tar.gz -C '" + dir +
+                          "' data/meshes/bunny00.off";
+  EXPECT_EQ(std::system(cmd.c_str()), 0) << "libcgal-demo's data.tar.gz is missing";
+  return dir + "/data/meshes/bunny00.off";
+}
+
+nlohmann::json summary(const std::string& dir) {
+  std::ifstream in(dir + "/summary.json");
+  return nlohmann::json::parse(in);
+}
+
+TEST(ScanCommand, TheBunnyBelowTheToolBecomesASafeObstacle) {
+  const std::string dir = testDirectory();
+  // 20 cm tall, y up in the file, its top 2.5 cm below the UR5's tool at the start of ch3-zones
+  const auto [code, err] = testing::runGlissade(
+      "scan " + bunny(dir) + " --up y --scale 0.2 --translate 0.33,0.44,0.09 --replace-obstacles "
+      "--base-scene ch3-zones --quiet --out " + dir + "/bunny.yaml");
+  ASSERT_EQ(code, 0) << err;
+
+  // the scene loads: at most 32 hulls of at most 64 vertices, each with its stated margin
+  const Scene scene = loadScene(dir + "/bunny.yaml");
+  ASSERT_GE(scene.obstacles.size(), 1u);
+  EXPECT_LE(scene.obstacles.size(), 32u);
+  for (const ObstacleModel& o : scene.obstacles) {
+    EXPECT_EQ(o.shape, ObstacleShape::kHull);
+    EXPECT_LE(o.points.size(), 64u);
+    EXPECT_GE(o.margin, 0.0);
+    EXPECT_LT(o.margin, 0.01);  // the bunny is 0.2 m: margins stay small
+  }
+
+  // the tool driven straight down into it for 3 s: the sliding modes keep clear...
+  std::ofstream(dir + "/down.csv") << "t,vx,vy,vz,wx,wy,wz\n0,0,0,-0.1,0,0,0\n3,0,0,0,0,0,0\n";
+  for (const char* mode : {"tr-tr", "tt-rr", "qp"}) {
+    const std::string out = dir + "/" + mode;
+    const auto [run_code, run_err] = testing::runGlissade(
+        "run --scene " + dir + "/bunny.yaml --mode " + mode + " --input " + dir + "/down.csv --out " + out);
+    ASSERT_EQ(run_code, 0) << run_err;
+    const nlohmann::json s = summary(out);
+    EXPECT_EQ(s["contacts"], 0) << mode;
+    EXPECT_GE(s["min_clearance_m"].get<double>(), 0.0) << mode;
+  }
+  // ...and without a filter the arm hits it: the scan is really in the way
+  const auto [off_code, off_err] = testing::runGlissade(
+      "run --scene " + dir + "/bunny.yaml --mode off --input " + dir + "/down.csv --out " + dir + "/off");
+  ASSERT_EQ(off_code, 0) << off_err;
+  EXPECT_GE(summary(dir + "/off")["contacts"].get<int>(), 1);
+}
+
+TEST(ScanCommand, BadArgumentsExitWithCodeTwoAndSayWhich) {
+  const std::string dir = testDirectory();
+  auto [code, err] = testing::runGlissade("scan " + dir + "/missing.ply --out " + dir + "/s.yaml");
+  EXPECT_EQ(code, 2);
+  EXPECT_NE(err.find(dir + "/missing.ply"), std::string::npos) << err;
+
+  const std::string mesh = bunny(dir);
+  std::tie(code, err) = testing::runGlissade("scan " + mesh + " --up x --out " + dir + "/s.yaml");
+  EXPECT_EQ(code, 2);
+  EXPECT_NE(err.find("--up: x"), std::string::npos) << err;
+
+  std::tie(code, err) = testing::runGlissade("scan " + mesh + " --crop 5,5,5,6,6,6 --quiet --out " + dir + "/s.yaml");
+  EXPECT_EQ(code, 2);
+  EXPECT_NE(err.find("--crop"), std::string::npos) << err;
+  EXPECT_FALSE(std::filesystem::exists(dir + "/s.yaml"));
+}
+
+}  // namespace
+}  // namespace glissade
