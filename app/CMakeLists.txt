@@ -61,15 +61,17 @@ add_library(glissade_render
   render/shader_program.cc
   render/view_snapshot.cc)
 target_include_directories(glissade_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(glissade_render PUBLIC glissade::engine glissade_glad
+target_link_libraries(glissade_render PUBLIC glissade::engine glissade_glad glissade_app_output
                       PRIVATE PkgConfig::OSMESA PkgConfig::PNG)
 
-# What a run writes: trace.csv and summary.json.
+# What a run writes (trace.csv, summary.json) and the mesh files scans come in and go out as.
 add_library(glissade_app_output
+  mesh_file.cc
   run_summary.cc
   trace_writer.cc)
 target_include_directories(glissade_app_output PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(glissade_app_output PUBLIC glissade::engine nlohmann_json::nlohmann_json)
+target_link_libraries(glissade_app_output PUBLIC glissade::engine nlohmann_json::nlohmann_json
+                      PRIVATE PkgConfig::ASSIMP)
 
 # The panel and the GUI session (SDL2 window, control thread, gamepads).
 add_library(glissade_gui
@@ -95,7 +97,7 @@ add_library(glissade_app_commands
   scan_command.cc)
 target_include_directories(glissade_app_commands PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(glissade_app_commands PUBLIC glissade::engine glissade_gui
-                      nlohmann_json::nlohmann_json PRIVATE PkgConfig::ASSIMP)
+                      nlohmann_json::nlohmann_json)
 
 add_executable(glissade main.cc)
 target_link_libraries(glissade PRIVATE glissade_app_commands CLI11::CLI11)

@@ -37,6 +37,8 @@ class FrameRecorder {
   // The last frame, RGBA8, top row first.
   const std::vector<std::uint8_t>& pixels() const { return rgba_; }
   const OrbitCamera& camera() const { return camera_; }
+  // What the view shows (the panel's view settings), to change before drawing.
+  RenderOptions& view() { return state_.settings.view; }
   int width() const { return width_; }
   int height() const { return height_; }
 

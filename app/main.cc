@@ -94,6 +94,8 @@ int main(int argc, char** argv) {
   render_cmd->add_option("--width", render.width, "image width [px]");
   render_cmd->add_option("--height", render.height, "image height [px]");
   render_cmd->add_flag("--no-panel", render_no_panel, "the 3-D view only, without the panel");
+  render_cmd->add_flag("--show-scan", render.show_scan,
+                       "draw a scanned scene's raw scan under its hulls");
 
   glissade::ScanOptions scan;
   bool scan_quiet = false;

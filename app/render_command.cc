@@ -43,6 +43,7 @@ void renderFrame(const RenderCommandOptions& options) {
 
   // draw the view (and the panel) off-screen, then write it
   FrameRecorder recorder(sim.scene(), options.width, options.height, options.panel);
+  recorder.view().scan_mesh = options.show_scan;
   recorder.write(sim, options.out);
 }
 

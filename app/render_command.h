@@ -14,6 +14,7 @@ struct RenderCommandOptions {
   int width = 640;                  // [px]
   int height = 480;                 // [px]
   bool panel = true;                // draw the control panel beside the view
+  bool show_scan = false;           // draw the raw scan of a scanned scene under its hulls
 };
 
 // Renders the frame and writes it; throws InputError on bad arguments.

@@ -1,9 +1,5 @@
 #include "scan_command.h"
 
-#include <assimp/cimport.h>
-#include <assimp/postprocess.h>
-#include <assimp/scene.h>
-
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -16,6 +12,7 @@
 #include "glissade/engine/convex_decomposition.h"
 #include "glissade/engine/input_error.h"
 #include "glissade/engine/scene.h"
+#include "mesh_file.h"
 
 namespace glissade {
 namespace {
@@ -24,39 +21,6 @@ using Clock = std::chrono::steady_clock;
 
 double secondsSince(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
-}
-
-// Every mesh of the file as one triangle soup, in the file's units.
-TriangleSoup readMesh(const std::string& path) {
-  const aiScene* scene = aiImportFile(
-      path.c_str(), aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_SortByPType);
-  if (scene == nullptr) {
-    throw InputError(path, 0, "file", path,
-                     std::string("a triangle mesh assimp can read (PLY, OBJ, STL, OFF): ") +
-                         aiGetErrorString());
-  }
-  TriangleSoup soup;
-  for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
-    const aiMesh* mesh = scene->mMeshes[m];
-    const int base = static_cast<int>(soup.vertices.size());
-    for (unsigned v = 0; v < mesh->mNumVertices; ++v) {
-      const aiVector3D& p = mesh->mVertices[v];
-      soup.vertices.emplace_back(p.x, p.y, p.z);
-    }
-    for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
-      const aiFace& face = mesh->mFaces[f];
-      if (face.mNumIndices != 3) continue;  // points and lines of a mixed file
-      soup.triangles.push_back({base + static_cast<int>(face.mIndices[0]),
-                                base + static_cast<int>(face.mIndices[1]),
-                                base + static_cast<int>(face.mIndices[2])});
-    }
-  }
-  aiReleaseImport(scene);
-  if (soup.triangles.empty()) {
-    throw InputError(path, 0, "file", std::to_string(soup.vertices.size()) + " points, no faces",
-                     "a triangle mesh (point clouds are not supported yet)");
-  }
-  return soup;
 }
 
 // Keeps the triangles whose vertices are all kept, and only the vertices they use.
@@ -162,7 +126,7 @@ nlohmann::json scanToScene(const ScanOptions& o) {
 
   nlohmann::json report;
   const Clock::time_point t_read = Clock::now();
-  TriangleSoup mesh = readMesh(o.input);
+  TriangleSoup mesh = readMeshFile(o.input);
   report["input"] = o.input;
   report["input_vertices"] = mesh.vertices.size();
   report["input_faces"] = mesh.triangles.size();
@@ -244,7 +208,12 @@ nlohmann::json scanToScene(const ScanOptions& o) {
     obstacle["margin"] = parts[i].margin;
     scene["obstacles"].push_back(obstacle);
   }
-  scene["name"] = std::filesystem::path(o.out).stem().string();
+  // the cleaned scan beside the scene, for display
+  const std::filesystem::path out_path(o.out);
+  const std::string mesh_name = out_path.stem().string() + ".scan.obj";
+  writeObjFile((out_path.parent_path() / mesh_name).string(), mesh);
+  scene["scan_mesh"] = mesh_name;
+  scene["name"] = out_path.stem().string();
   scene["description"] = "scan of " + o.input + " on " + o.base_scene + " (glissade scan)";
   std::ofstream out(o.out);
   if (!out) throw InputError(o.out, 0, "--out", o.out, "a scene file that can be written");

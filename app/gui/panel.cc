@@ -202,6 +202,7 @@ void drawPanel(const RobotModel& robot, const PanelSnapshot& snapshot, const Pan
     ImGui::Checkbox("limitation normals", &s.view.limitation_normals);
     ImGui::Checkbox("command arrows", &s.view.command_arrows);
     ImGui::Checkbox("zones", &s.view.zones);
+    ImGui::Checkbox("raw scan (scanned scenes)", &s.view.scan_mesh);
     ImGui::Checkbox("follow the tool", &s.follow_tool);
     if (ImGui::Button("Reset camera")) r.reset_camera = true;
   }

@@ -5,6 +5,7 @@
 
 #include "glissade/engine/collision_world.h"
 #include "glissade/engine/triangle_mesh.h"
+#include "mesh_file.h"
 #include "render/gpu_mesh.h"
 #include "render/shader_program.h"
 
@@ -98,6 +99,27 @@ TriangleMesh coneMesh(int segments) {
 
 Eigen::Matrix4f toFloat(const Eigen::Matrix4d& m) { return m.cast<float>(); }
 
+// A scan's triangles with smooth normals (area-weighted face normals at each vertex).
+TriangleMesh smoothMesh(const TriangleSoup& soup) {
+  TriangleMesh mesh;
+  std::vector<Eigen::Vector3d> normals(soup.vertices.size(), Eigen::Vector3d::Zero());
+  for (const auto& t : soup.triangles) {
+    const Eigen::Vector3d n = (soup.vertices[t[1]] - soup.vertices[t[0]])
+                                  .cross(soup.vertices[t[2]] - soup.vertices[t[0]]);
+    for (int k = 0; k < 3; ++k) normals[t[k]] += n;
+  }
+  for (std::size_t i = 0; i < soup.vertices.size(); ++i) {
+    mesh.positions.push_back(soup.vertices[i].cast<float>());
+    const double norm = normals[i].norm();
+    mesh.normals.push_back(norm > 0 ? Eigen::Vector3f((normals[i] / norm).cast<float>())
+                                    : Eigen::Vector3f::UnitZ());
+  }
+  for (const auto& t : soup.triangles) {
+    for (int k = 0; k < 3; ++k) mesh.indices.push_back(static_cast<std::uint32_t>(t[k]));
+  }
+  return mesh;
+}
+
 // A transform whose z axis is along d (unit), scaled by (radius, radius, length).
 Eigen::Matrix4d alongAxis(const Eigen::Vector3d& p_W, const Eigen::Vector3d& d_W, double radius,
                           double length) {
@@ -138,6 +160,7 @@ SceneRenderer::SceneRenderer(const Scene& scene) : scene_(scene) {
   for (const ProtectionZone& z : scene.zones) {
     zones_.push_back(std::make_unique<GpuMesh>(zoneMesh(z, 32)));
   }
+  if (!scene.scan_mesh.empty()) scan_ = std::make_unique<GpuMesh>(smoothMesh(readMeshFile(scene.scan_mesh)));
   floor_ = std::make_unique<GpuMesh>(boxMesh(Eigen::Vector3d(2.5, 2.5, 0.005)));
   sphere_ = std::make_unique<GpuMesh>(sphereMesh(1.0, 20));
   cylinder_ = std::make_unique<GpuMesh>(cylinderMesh(1.0, 1.0, 12));
@@ -240,8 +263,9 @@ void SceneRenderer::draw(const ViewSnapshot& snapshot, const OrbitCamera& camera
     glDisable(GL_STENCIL_TEST);
   }
 
-  // the arm and the targets, opaque
+  // the arm, the raw scan and the targets, opaque
   if (options.arm) drawArm(snapshot, nullptr);
+  if (scan_ && options.scan_mesh) drawLit(*scan_, Eigen::Matrix4d::Identity(), {0.75f, 0.72f, 0.66f, 1.0f});
   for (int i = 0; i < static_cast<int>(scene_.task.size()); ++i) {
     const TaskTarget& target = scene_.task[i];
     Eigen::Matrix4d M = Eigen::Matrix4d::Identity();

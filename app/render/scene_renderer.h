@@ -22,6 +22,7 @@ struct RenderOptions {
   bool limitation_normals = true;  // active limitations at the tool
   bool command_arrows = true;      // user (blue) and executed (red) commands
   bool zones = true;               // protection zones
+  bool scan_mesh = false;          // the raw scan behind scanned obstacles, under their hulls
   double arrow_gain = 1.5;         // arrow length per unit of speed [m per m/s, m per rad/s]
 
   bool operator==(const RenderOptions&) const = default;
@@ -56,6 +57,7 @@ class SceneRenderer {
   std::vector<LinkPiece> links_;
   std::vector<std::unique_ptr<GpuMesh>> obstacles_, zones_;
   std::unique_ptr<GpuMesh> floor_, sphere_, cylinder_, cone_;
+  std::unique_ptr<GpuMesh> scan_;  // the scene's raw scan, if it has one
   std::unique_ptr<GpuLines> lines_;
   std::vector<LineVertex> line_vertices_;
   Eigen::Matrix4f view_proj_ = Eigen::Matrix4f::Identity();

@@ -234,11 +234,18 @@ Eigen::Vector3d ObstaclePath::angularVelocityAt(double t) const {
 Scene loadScene(const std::string& path) {
   const YamlField root = YamlField::loadFile(path);
   root.expectKeys({"name", "description", "robot", "start", "control_rate", "limitations",
-                   "obstacles", "zones", "task"});
+                   "obstacles", "zones", "task", "scan_mesh"});
   Scene scene;
   scene.source = path;
   scene.name = root["name"].asString();
   if (root.has("description")) scene.description = root["description"].asString();
+  // the raw scan the obstacles came from (shown, never collided with), beside the scene file
+  if (root.has("scan_mesh")) {
+    const YamlField mesh = root["scan_mesh"];
+    const std::filesystem::path p = std::filesystem::path(path).parent_path() / mesh.asString();
+    if (!isFile(p.string())) mesh.fail("a mesh file next to the scene (written by glissade scan)");
+    scene.scan_mesh = p.string();
+  }
   // the robot: a path relative to the scene file, or a name under assets/robots/ (NAME.yaml,
   // NAME.urdf or a file name there)
   const YamlField robot = root["robot"];

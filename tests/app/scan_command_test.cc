@@ -6,6 +6,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -55,6 +56,16 @@ TEST(ScanCommand, TheBunnyBelowTheToolBecomesASafeObstacle) {
     EXPECT_GE(o.margin, 0.0);
     EXPECT_LT(o.margin, 0.01);  // the bunny is 0.2 m: margins stay small
   }
+
+  // the cleaned scan is kept beside the scene, and the view can draw it under the hulls
+  EXPECT_EQ(scene.scan_mesh, dir + "/bunny.scan.obj");
+  ASSERT_EQ(testing::runGlissade("render --scene " + dir + "/bunny.yaml --no-panel --out " + dir + "/hulls.png").first, 0);
+  ASSERT_EQ(testing::runGlissade("render --scene " + dir + "/bunny.yaml --no-panel --show-scan --out " + dir + "/scan.png").first, 0);
+  auto bytes = [](const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  };
+  EXPECT_NE(bytes(dir + "/hulls.png"), bytes(dir + "/scan.png"));
 
   // the tool driven straight down into it for 3 s: the sliding modes keep clear...
   std::ofstream(dir + "/down.csv") << "t,vx,vy,vz,wx,wy,wz\n0,0,0,-0.1,0,0,0\n3,0,0,0,0,0,0\n";

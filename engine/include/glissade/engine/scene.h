@@ -52,6 +52,7 @@ struct Scene {
   std::vector<ObstaclePath> paths;
   std::vector<ProtectionZone> zones;
   std::vector<TaskTarget> task;
+  std::string scan_mesh;  // the raw scan behind the obstacles, for display only (may be empty)
 
   double period() const { return 1.0 / control_rate; }
 };

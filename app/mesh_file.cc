@@ -1,0 +1,59 @@
+#include "mesh_file.h"
+
+#include <assimp/cimport.h>
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+
+#include <cstdio>
+#include <memory>
+
+#include "glissade/engine/input_error.h"
+
+namespace glissade {
+
+TriangleSoup readMeshFile(const std::string& path) {
+  const aiScene* scene = aiImportFile(
+      path.c_str(), aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_SortByPType);
+  if (scene == nullptr) {
+    throw InputError(path, 0, "file", path,
+                     std::string("a triangle mesh assimp can read (PLY, OBJ, STL, OFF): ") +
+                         aiGetErrorString());
+  }
+  TriangleSoup soup;
+  for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
+    const aiMesh* mesh = scene->mMeshes[m];
+    const int base = static_cast<int>(soup.vertices.size());
+    for (unsigned v = 0; v < mesh->mNumVertices; ++v) {
+      const aiVector3D& p = mesh->mVertices[v];
+      soup.vertices.emplace_back(p.x, p.y, p.z);
+    }
+    for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
+      const aiFace& face = mesh->mFaces[f];
+      if (face.mNumIndices != 3) continue;  // points and lines of a mixed file
+      soup.triangles.push_back({base + static_cast<int>(face.mIndices[0]),
+                                base + static_cast<int>(face.mIndices[1]),
+                                base + static_cast<int>(face.mIndices[2])});
+    }
+  }
+  aiReleaseImport(scene);
+  if (soup.triangles.empty()) {
+    throw InputError(path, 0, "file", std::to_string(soup.vertices.size()) + " points, no faces",
+                     "a triangle mesh (point clouds are not supported yet)");
+  }
+  return soup;
+}
+
+void writeObjFile(const std::string& path, const TriangleSoup& mesh) {
+  std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(path.c_str(), "w"), std::fclose);
+  if (!file) throw InputError(path, 0, "--out", path, "a mesh file that can be written");
+  std::fprintf(file.get(), "# the cleaned scan, in the robot's base frame [m] (glissade scan)\n");
+  for (const Eigen::Vector3d& v : mesh.vertices) {
+    std::fprintf(file.get(), "v %.9g %.9g %.9g\n", v.x(), v.y(), v.z());
+  }
+  for (const auto& t : mesh.triangles) {
+    std::fprintf(file.get(), "f %d %d %d\n", t[0] + 1, t[1] + 1, t[2] + 1);
+  }
+  if (std::ferror(file.get())) throw InputError(path, 0, "--out", path, "a mesh file written whole");
+}
+
+}  // namespace glissade
