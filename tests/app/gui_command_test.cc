@@ -14,17 +14,10 @@
 #include <nlohmann/json.hpp>
 
 #include "run_glissade.h"
+#include "test_files.h"
 
 namespace glissade {
 namespace {
-
-std::string testDirectory() {
-  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  const std::string dir = ::testing::TempDir() + "/gui_" + info->name();
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  return dir;
-}
 
 // trace.csv as columns by name (numbers; the text columns status and mode apart).
 struct Trace {
@@ -55,15 +48,6 @@ Trace readTrace(const std::string& path) {
   return trace;
 }
 
-// The width and height stored in a PNG's header.
-std::pair<int, int> pngSize(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  unsigned char b[24] = {0};
-  in.read(reinterpret_cast<char*>(b), 24);
-  if (!in || b[1] != 'P' || b[2] != 'N' || b[3] != 'G') return {0, 0};
-  return {b[16] << 24 | b[17] << 16 | b[18] << 8 | b[19], b[20] << 24 | b[21] << 16 | b[22] << 8 | b[23]};
-}
-
 // Runs glissade with an X server of its own (xvfb-run picks a free display); a hang is killed
 // after two minutes rather than holding CI.
 int runUnderXvfb(const std::string& args) {
@@ -75,7 +59,7 @@ int runUnderXvfb(const std::string& args) {
 }
 
 TEST(GuiCommand, VirtualPadMovesTheArmDetachHaltsItAndAButtonSwitchesTheMode) {
-  const std::string dir = testDirectory();
+  const std::string dir = testing::testDirectory("gui_");
   // full right on the left stick (+x) from 0.3 s; unplugged at 1.5 s; back at 2.0 s;
   // button x (next mode) pressed at 2.2 s
   // then the left stick forward (+y) from 2.4 s: the replugged pad drives again
@@ -138,11 +122,11 @@ TEST(GuiCommand, VirtualPadMovesTheArmDetachHaltsItAndAButtonSwitchesTheMode) {
   EXPECT_GT(summary["gui"]["frames"].get<int>(), 10);
 
   // the last frame, at the window's size
-  EXPECT_EQ(pngSize(dir + "/last.png"), std::make_pair(1280, 720));
+  EXPECT_EQ(testing::pngSize(dir + "/last.png"), std::make_pair(1280, 720));
 }
 
 TEST(GuiCommand, BadPadScriptIsRejectedBeforeAnyWindowOpens) {
-  const std::string dir = testDirectory();
+  const std::string dir = testing::testDirectory("gui_");
   std::ofstream(dir + "/pad.csv") << "t,leftx\n0,0\n0.5,1.7\n";
   // no display needed: the script is read first
   const auto [code, err] = testing::runGlissade("gui --virtual-gamepad " + dir + "/pad.csv");

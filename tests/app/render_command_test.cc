@@ -9,36 +9,21 @@
 #include <nlohmann/json.hpp>
 
 #include "run_glissade.h"
+#include "test_files.h"
 
 namespace glissade {
 namespace {
 
-std::string testDirectory() {
-  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  const std::string dir = ::testing::TempDir() + "/render_" + info->name();
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  return dir;
-}
-
-std::pair<int, int> pngSize(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  unsigned char b[24] = {0};
-  in.read(reinterpret_cast<char*>(b), 24);
-  if (!in || b[1] != 'P' || b[2] != 'N' || b[3] != 'G') return {0, 0};
-  return {b[16] << 24 | b[17] << 16 | b[18] << 8 | b[19], b[20] << 24 | b[21] << 16 | b[22] << 8 | b[23]};
-}
-
 TEST(RenderCommand, WritesAFrameOfTheAskedSize) {
-  const std::string dir = testDirectory();
+  const std::string dir = testing::testDirectory("render_");
   const auto [code, err] = testing::runGlissade("render --scene ch3-forearm --q 3.34,-1.5,1.8,-0.3,0.2,0 "
                                                 "--width 400 --height 300 --out " + dir + "/f.png");
   ASSERT_EQ(code, 0) << err;
-  EXPECT_EQ(pngSize(dir + "/f.png"), std::make_pair(400, 300));
+  EXPECT_EQ(testing::pngSize(dir + "/f.png"), std::make_pair(400, 300));
 }
 
 TEST(RenderCommand, RejectsAWrongNumberOfJointsNamingIt) {
-  const std::string dir = testDirectory();
+  const std::string dir = testing::testDirectory("render_");
   const auto [code, err] = testing::runGlissade("render --scene ch3-zones --q 0.1,0.2 --out " + dir + "/f.png");
   EXPECT_EQ(code, 2);
   EXPECT_NE(err.find("--q"), std::string::npos) << err;
@@ -47,28 +32,28 @@ TEST(RenderCommand, RejectsAWrongNumberOfJointsNamingIt) {
 }
 
 TEST(RenderCommand, RejectsAnOutputInAMissingDirectory) {
-  const std::string dir = testDirectory();
+  const std::string dir = testing::testDirectory("render_");
   const auto [code, err] = testing::runGlissade("render --scene ch3-zones --out " + dir + "/no/such/f.png");
   EXPECT_EQ(code, 2);
   EXPECT_NE(err.find(dir + "/no/such/f.png"), std::string::npos) << err;
 }
 
 TEST(RenderCommand, RejectsAnUnknownScene) {
-  const std::string dir = testDirectory();
+  const std::string dir = testing::testDirectory("render_");
   const auto [code, err] = testing::runGlissade("render --scene no-such-scene --out " + dir + "/f.png");
   EXPECT_EQ(code, 2);
   EXPECT_NE(err.find("no-such-scene"), std::string::npos) << err;
 }
 
 TEST(RunCommand, RenderEveryWritesOneFrameEveryNTicksAndTheStart) {
-  const std::string dir = testDirectory();
+  const std::string dir = testing::testDirectory("render_");
   const auto [code, err] = testing::runGlissade("run --scene ch1-waypoints --duration 0.5 --render-every 100 "
                                                 "--render-width 320 --render-height 240 --out " + dir);
   ASSERT_EQ(code, 0) << err;
   // 0.5 s at 500 Hz is 250 ticks: frames at ticks 0 (the start), 100 and 200
   int frames = 0;
   for (const auto& entry : std::filesystem::directory_iterator(dir + "/frames")) {
-    EXPECT_EQ(pngSize(entry.path().string()), std::make_pair(320, 240)) << entry.path();
+    EXPECT_EQ(testing::pngSize(entry.path().string()), std::make_pair(320, 240)) << entry.path();
     ++frames;
   }
   EXPECT_EQ(frames, 3);
@@ -78,7 +63,7 @@ TEST(RunCommand, RenderEveryWritesOneFrameEveryNTicksAndTheStart) {
 }
 
 TEST(RunCommand, RenderEveryRejectsANegativeCount) {
-  const std::string dir = testDirectory();
+  const std::string dir = testing::testDirectory("render_");
   const auto [code, err] = testing::runGlissade("run --scene ch1-waypoints --duration 0.1 --render-every -3 --out " + dir);
   EXPECT_EQ(code, 2);
   EXPECT_NE(err.find("--render-every: -3"), std::string::npos) << err;

@@ -13,17 +13,10 @@
 
 #include "glissade/engine/scene.h"
 #include "run_glissade.h"
+#include "test_files.h"
 
 namespace glissade {
 namespace {
-
-std::string testDirectory() {
-  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  const std::string dir = ::testing::TempDir() + "/scan_" + info->name();
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  return dir;
-}
 
 // The bunny (37,706 vertices) extracted from the package's data archive into `dir`.
 std::string bunny(const std::string& dir) {
@@ -39,7 +32,7 @@ nlohmann::json summary(const std::string& dir) {
 }
 
 TEST(ScanCommand, TheBunnyBelowTheToolBecomesASafeObstacle) {
-  const std::string dir = testDirectory();
+  const std::string dir = testing::testDirectory("scan_");
   // 20 cm tall, y up in the file, its top 2.5 cm below the UR5's tool at the start of ch3-zones
   const auto [code, err] = testing::runGlissade(
       "scan " + bunny(dir) + " --up y --scale 0.2 --translate 0.33,0.44,0.09 --replace-obstacles "
@@ -86,7 +79,7 @@ TEST(ScanCommand, TheBunnyBelowTheToolBecomesASafeObstacle) {
 }
 
 TEST(ScanCommand, BadArgumentsExitWithCodeTwoAndSayWhich) {
-  const std::string dir = testDirectory();
+  const std::string dir = testing::testDirectory("scan_");
   auto [code, err] = testing::runGlissade("scan " + dir + "/missing.ply --out " + dir + "/s.yaml");
   EXPECT_EQ(code, 2);
   EXPECT_NE(err.find(dir + "/missing.ply"), std::string::npos) << err;
