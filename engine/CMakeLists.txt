@@ -5,6 +5,7 @@ find_package(yaml-cpp REQUIRED)
 find_package(urdfdom REQUIRED)
 
 add_library(glissade_engine
+  src/bullet_hull.cc
   src/bullet_shapes.cc
   src/collision_world.cc
   src/command_script.cc

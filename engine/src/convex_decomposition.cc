@@ -1,5 +1,7 @@
 #include "glissade/engine/convex_decomposition.h"
 
+#include "bullet_hull.h"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -17,7 +19,6 @@
 #include <CGAL/Surface_mesh_simplification/edge_collapse.h>
 #include <Eigen/Geometry>
 #include <HACD/hacdHACD.h>
-#include <LinearMath/btConvexHullComputer.h>
 
 #include "glissade/engine/input_error.h"
 
@@ -46,22 +47,11 @@ struct Polytope {
 Polytope computeHull(const std::vector<Vector3d>& points) {
   Polytope hull;
   if (points.empty()) return hull;
-  btConvexHullComputer computer;
-  computer.compute(points[0].data(), static_cast<int>(sizeof(Vector3d)),
-                   static_cast<int>(points.size()), 0.0, 0.0);
-  for (int v = 0; v < computer.vertices.size(); ++v) {
-    hull.vertices.push_back(points[computer.original_vertex_index[v]]);
-  }
+  const BulletHull bullet = bulletHull(points);
+  for (int i : bullet.input_index) hull.vertices.push_back(points[i]);
   if (hull.vertices.empty()) hull.vertices = points;  // Bullet gives nothing for 1-2 points
-  for (int f = 0; f < computer.faces.size(); ++f) {
-    // walk the facet's edges and fan it into triangles
-    std::vector<int> loop;
-    const btConvexHullComputer::Edge* first = &computer.edges[computer.faces[f]];
-    const btConvexHullComputer::Edge* e = first;
-    do {
-      loop.push_back(e->getSourceVertex());
-      e = e->getNextEdgeOfFace();
-    } while (e != first);
+  for (const std::vector<int>& loop : bullet.faces) {
+    // fan the facet into triangles
     for (std::size_t i = 1; i + 1 < loop.size(); ++i) {
       hull.triangles.push_back({loop[0], loop[i], loop[i + 1]});
     }

@@ -1,12 +1,13 @@
 #include "glissade/engine/triangle_mesh.h"
 
+#include "bullet_hull.h"
+
 #include <algorithm>
 #include <cmath>
 #include <map>
 #include <utility>
 
 #include <Eigen/Geometry>
-#include <LinearMath/btConvexHullComputer.h>
 
 namespace glissade {
 namespace {
@@ -127,31 +128,18 @@ bool computeHull(const std::vector<Vector3d>& points, bool exact, HullPolygons* 
   for (const Vector3d& p : points) {
     if (!p.allFinite()) return false;
   }
-  btConvexHullComputer computer;
-  computer.compute(points[0].data(), static_cast<int>(sizeof(Vector3d)),
-                   static_cast<int>(points.size()), 0.0, 0.0);
+  BulletHull bullet = bulletHull(points);
   // a flat set of points comes back as a polygon with two sides
-  if (computer.vertices.size() < 4 || computer.faces.size() < 4) return false;
+  if (bullet.input_index.size() < 4 || bullet.faces.size() < 4) return false;
 
   // the vertices, exact or rounded
   *hull = HullPolygons();
-  for (int v = 0; v < computer.vertices.size(); ++v) {
-    const int i = computer.original_vertex_index[v];
-    hull->input_index.push_back(i);
-    hull->vertices.push_back(exact ? points[i] : Vector3d(computer.vertices[v].x(),
-                                                          computer.vertices[v].y(),
-                                                          computer.vertices[v].z()));
+  hull->input_index = bullet.input_index;
+  for (std::size_t v = 0; v < bullet.input_index.size(); ++v) {
+    hull->vertices.push_back(exact ? points[bullet.input_index[v]] : bullet.rounded[v]);
   }
   double volume = 0.0;
-  for (int f = 0; f < computer.faces.size(); ++f) {
-    // walk the face's edges, counter-clockwise seen from outside
-    std::vector<int> loop;
-    const btConvexHullComputer::Edge* first = &computer.edges[computer.faces[f]];
-    const btConvexHullComputer::Edge* e = first;
-    do {
-      loop.push_back(e->getSourceVertex());
-      e = e->getNextEdgeOfFace();
-    } while (e != first);
+  for (std::vector<int>& loop : bullet.faces) {
     // Newell's normal of the polygon, and its part of the enclosed volume
     Vector3d normal = Vector3d::Zero();
     for (std::size_t i = 0; i < loop.size(); ++i) {
