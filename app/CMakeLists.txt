@@ -7,7 +7,6 @@ pkg_check_modules(SDL2 REQUIRED IMPORTED_TARGET sdl2)
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(PNG REQUIRED IMPORTED_TARGET libpng)
-pkg_check_modules(ASSIMP REQUIRED IMPORTED_TARGET assimp)
 find_program(GLAD_EXECUTABLE glad REQUIRED)
 
 # The OpenGL 3.3 core loader, generated at build time by glad2 (Debian's python3-glad). It loads
@@ -64,14 +63,12 @@ target_include_directories(glissade_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(glissade_render PUBLIC glissade::engine glissade_glad glissade_app_output
                       PRIVATE PkgConfig::OSMESA PkgConfig::PNG)
 
-# What a run writes (trace.csv, summary.json) and the mesh files scans come in and go out as.
+# What a run writes (trace.csv, summary.json).
 add_library(glissade_app_output
-  mesh_file.cc
   run_summary.cc
   trace_writer.cc)
 target_include_directories(glissade_app_output PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(glissade_app_output PUBLIC glissade::engine nlohmann_json::nlohmann_json
-                      PRIVATE PkgConfig::ASSIMP)
+target_link_libraries(glissade_app_output PUBLIC glissade::engine nlohmann_json::nlohmann_json)
 
 # The panel and the GUI session (SDL2 window, control thread, gamepads).
 add_library(glissade_gui

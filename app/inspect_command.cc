@@ -72,6 +72,20 @@ nlohmann::json inspect(const InspectOptions& options) {
 
   nlohmann::json out;
   out["robot"] = robot.name;
+  // where the surroundings came from: fragments, and scans decomposed or read from the cache
+  nlohmann::json scans = nlohmann::json::array();
+  for (const SceneScan& s : scene.scans) {
+    scans.push_back({{"name", s.name},
+                     {"input", s.recipe.input},
+                     {"parts", s.obstacle_count},
+                     {"max_margin", s.report.max_margin},
+                     {"from_cache", s.report.from_cache},
+                     {"cache_key", s.cache_key}});
+  }
+  out["surroundings"] = {{"obstacles", scene.obstacles.size()},
+                  {"zones", scene.zones.size()},
+                  {"fragments", scene.fragments},
+                  {"scans", scans}};
   out["q"] = toJson(q);
   const Eigen::Quaterniond quat(kin.X_W_E.linear());
   out["ee"] = {{"position", toJson(kin.X_W_E.translation())},

@@ -100,9 +100,12 @@ int main(int argc, char** argv) {
   glissade::ScanOptions scan;
   bool scan_quiet = false;
   CLI::App* scan_cmd = app.add_subcommand(
-      "scan", "a scanned mesh to conservative convex obstacles in a scene (HACD)");
-  scan_cmd->add_option("input", scan.input, "triangle mesh: PLY, OBJ, STL, OFF")->required();
-  scan_cmd->add_option("--out", scan.out, "scene file to write")->required();
+      "scan", "a scanned mesh or point cloud to conservative convex obstacles in a scene (HACD)");
+  scan_cmd->add_option("input", scan.input, "mesh (PLY, OBJ, STL, OFF) or point cloud (XYZ, PWN, PLY)")
+      ->required();
+  scan_cmd->add_option("--out", scan.out, "scene (or fragment) file to write")->required();
+  scan_cmd->add_flag("--fragment", scan.fragment,
+                     "write a scene fragment (obstacles and scan mesh) for scenes to include");
   scan_cmd->add_option("--base-scene", scan.base_scene,
                        "scene whose robot, start, task (and obstacles) the result takes");
   scan_cmd->add_flag("--replace-obstacles", scan.replace_obstacles,
@@ -115,6 +118,10 @@ int main(int argc, char** argv) {
       ->delimiter(',');
   scan_cmd->add_option("--min-piece", scan.min_piece,
                        "drop disconnected pieces below this fraction of the faces");
+  scan_cmd->add_option("--outliers", scan.outlier_neighbours,
+                       "point clouds' statistical outlier removal: neighbours looked at (0: off)");
+  scan_cmd->add_option("--outlier-sigmas", scan.outlier_sigmas,
+                       "outliers lie beyond mean + this many SDs of the neighbour distance");
   scan_cmd->add_option("--parts", scan.parts, "most convex parts");
   scan_cmd->add_option("--max-vertices", scan.max_vertices, "most vertices per part");
   scan_cmd->add_option("--concavity", scan.concavity, "allowed concavity, of the diagonal");

@@ -3,6 +3,8 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
 find_package(yaml-cpp REQUIRED)
 find_package(urdfdom REQUIRED)
+pkg_check_modules(ASSIMP REQUIRED IMPORTED_TARGET assimp)
+pkg_check_modules(XXHASH REQUIRED IMPORTED_TARGET libxxhash)
 
 add_library(glissade_engine
   src/bullet_hull.cc
@@ -12,9 +14,13 @@ add_library(glissade_engine
   src/convex_decomposition.cc
   src/input_error.cc
   src/limitation_builder.cc
+  src/mesh_file.cc
   src/physics_world.cc
+  src/point_cloud.cc
   src/protection_zone.cc
   src/robot_file.cc
+  src/scan_cache.cc
+  src/scan_pipeline.cc
   src/scene.cc
   src/signed_distance.cc
   src/simulation.cc
@@ -32,7 +38,9 @@ target_link_libraries(glissade_engine
   PRIVATE PkgConfig::BULLET urdfdom::urdfdom_model)
 target_compile_definitions(glissade_engine PRIVATE
   GLISSADE_SOURCE_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets")
-# convex decomposition of scanned meshes: CGAL (header-only) decimates, Bullet's HACD splits
+# scans: assimp reads meshes, CGAL (header-only) reads clouds, drops outliers, reconstructs and
+# decimates, Bullet's HACD splits, xxHash keys the scan cache
 find_package(CGAL REQUIRED)
 find_library(HACD_LIBRARY NAMES HACD-float64 REQUIRED)
-target_link_libraries(glissade_engine PRIVATE CGAL::CGAL ${HACD_LIBRARY})
+target_link_libraries(glissade_engine PRIVATE CGAL::CGAL ${HACD_LIBRARY} PkgConfig::ASSIMP
+                      PkgConfig::XXHASH)

@@ -5,7 +5,7 @@
 
 #include "glissade/engine/collision_world.h"
 #include "glissade/engine/triangle_mesh.h"
-#include "mesh_file.h"
+#include "glissade/engine/mesh_file.h"
 #include "render/gpu_mesh.h"
 #include "render/shader_program.h"
 
@@ -160,7 +160,9 @@ SceneRenderer::SceneRenderer(const Scene& scene) : scene_(scene) {
   for (const ProtectionZone& z : scene.zones) {
     zones_.push_back(std::make_unique<GpuMesh>(zoneMesh(z, 32)));
   }
-  if (!scene.scan_mesh.empty()) scan_ = std::make_unique<GpuMesh>(smoothMesh(readMeshFile(scene.scan_mesh)));
+  for (const std::string& mesh : scene.scan_meshes) {
+    scans_.push_back(std::make_unique<GpuMesh>(smoothMesh(readMeshFile(mesh))));
+  }
   floor_ = std::make_unique<GpuMesh>(boxMesh(Eigen::Vector3d(2.5, 2.5, 0.005)));
   sphere_ = std::make_unique<GpuMesh>(sphereMesh(1.0, 20));
   cylinder_ = std::make_unique<GpuMesh>(cylinderMesh(1.0, 1.0, 12));
@@ -265,7 +267,9 @@ void SceneRenderer::draw(const ViewSnapshot& snapshot, const OrbitCamera& camera
 
   // the arm, the raw scan and the targets, opaque
   if (options.arm) drawArm(snapshot, nullptr);
-  if (scan_ && options.scan_mesh) drawLit(*scan_, Eigen::Matrix4d::Identity(), {0.75f, 0.72f, 0.66f, 1.0f});
+  if (options.scan_mesh) {
+    for (const auto& scan : scans_) drawLit(*scan, Eigen::Matrix4d::Identity(), {0.75f, 0.72f, 0.66f, 1.0f});
+  }
   for (int i = 0; i < static_cast<int>(scene_.task.size()); ++i) {
     const TaskTarget& target = scene_.task[i];
     Eigen::Matrix4d M = Eigen::Matrix4d::Identity();

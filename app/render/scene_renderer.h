@@ -57,7 +57,7 @@ class SceneRenderer {
   std::vector<LinkPiece> links_;
   std::vector<std::unique_ptr<GpuMesh>> obstacles_, zones_;
   std::unique_ptr<GpuMesh> floor_, sphere_, cylinder_, cone_;
-  std::unique_ptr<GpuMesh> scan_;  // the scene's raw scan, if it has one
+  std::vector<std::unique_ptr<GpuMesh>> scans_;  // the scene's cleaned scans, if it has any
   std::unique_ptr<GpuLines> lines_;
   std::vector<LineVertex> line_vertices_;
   Eigen::Matrix4f view_proj_ = Eigen::Matrix4f::Identity();

@@ -285,9 +285,21 @@ TriangleSoup decimateByClustering(const TriangleSoup& mesh, int target) {
   return result;
 }
 
+// HACD reports its progress through a plain function pointer, without user data: the running
+// decomposition's reporter is kept per thread.
+thread_local const std::function<void(double)>* hacd_progress = nullptr;
+
+bool reportHacdProgress(const char* /*message*/, double percent, double /*concavity*/,
+                        std::size_t /*clusters*/) {
+  if (hacd_progress != nullptr && *hacd_progress) (*hacd_progress)(std::clamp(percent / 100.0, 0.0, 1.0));
+  return true;
+}
+
 // Runs HACD on `mesh` and returns, for every cluster, the mesh vertices of its triangles.
+// `progress` is told the fraction of HACD's graph simplification done.
 std::vector<std::vector<Vector3d>> clusterWithHacd(const TriangleSoup& mesh,
-                                                   const DecompositionOptions& options) {
+                                                   const DecompositionOptions& options,
+                                                   const std::function<void(double)>& progress) {
   // HACD normalises a copy of the points to a bounding diagonal of 2 * scale
   std::vector<HACD::Vec3<HACD::Real>> points;
   points.reserve(mesh.vertices.size());
@@ -309,8 +321,12 @@ std::vector<std::vector<Vector3d>> clusterWithHacd(const TriangleSoup& mesh,
     hacd.SetAddExtraDistPoints(true);
     hacd.SetAddFacesPoints(false);
     hacd.SetNVerticesPerCH(static_cast<std::size_t>(options.max_hull_vertices));
+    hacd.SetCallBack(&reportHacdProgress);
     std::vector<std::vector<Vector3d>> clusters;
-    if (!hacd.Compute(false, false)) return clusters;
+    hacd_progress = &progress;
+    const bool computed = hacd.Compute(false, false);
+    hacd_progress = nullptr;
+    if (!computed) return clusters;
     // the vertices of every cluster's triangles, each once; a vertex on the border of
     // clusters goes to each of them
     clusters.resize(hacd.GetNClusters());
@@ -393,8 +409,11 @@ std::vector<ConvexPart> decomposeConvex(const TriangleSoup& mesh,
                                         DecompositionReport* report,
                                         const std::function<void(double fraction)>& progress) {
   validate(mesh, options);
+  // the fraction told never goes back (HACD may run a second time, to merge)
+  double told = 0.0;
   auto tell = [&](double fraction) {
-    if (progress) progress(fraction);
+    told = std::max(told, fraction);
+    if (progress) progress(told);
   };
   DecompositionReport r;
   r.input_vertices = static_cast<int>(mesh.vertices.size());
@@ -418,7 +437,8 @@ std::vector<ConvexPart> decomposeConvex(const TriangleSoup& mesh,
 
   // convex clusters of the decimated mesh
   start = Clock::now();
-  std::vector<std::vector<Vector3d>> clusters = clusterWithHacd(*input, options);
+  std::vector<std::vector<Vector3d>> clusters =
+      clusterWithHacd(*input, options, [&](double hacd_fraction) { tell(0.1 + 0.5 * hacd_fraction); });
   if (clusters.empty()) clusters.push_back(input->vertices);  // HACD failed: one hull of all
   r.seconds_decompose = secondsSince(start);
   tell(0.6);

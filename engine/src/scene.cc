@@ -6,6 +6,7 @@
 
 #include "glissade/engine/input_error.h"
 #include "glissade/engine/robot_file.h"
+#include "glissade/engine/scan_cache.h"
 #include "glissade/engine/yaml_reader.h"
 
 namespace glissade {
@@ -195,6 +196,161 @@ void readLimitations(const YamlField& f, LimitationOptions* o) {
   if (f.has("conditioning")) o->conditioning_limitation = f["conditioning"].asBool();
 }
 
+// A path written in `file`, relative to that file's directory.
+std::string besideFile(const YamlField& file, const std::string& relative) {
+  const std::filesystem::path p(relative);
+  if (p.is_absolute()) return p.string();
+  return (std::filesystem::path(file.file()).parent_path() / p).string();
+}
+
+// A `scans:` entry: the recipe of a scan, its input beside the file that names it.
+ScanRecipe readScanRecipe(const YamlField& f) {
+  f.expectKeys({"name", "input", "scale", "up", "rpy", "translate", "crop", "min_piece",
+                "outliers", "parts", "max_vertices", "concavity", "decimate", "protected", "note"});
+  ScanRecipe r;
+  const YamlField input = f["input"];
+  r.input = besideFile(f, input.asString());
+  if (!isFile(r.input)) input.fail("a scan file (mesh or point cloud) beside " + f.file());
+  if (f.has("scale")) r.scale = f["scale"].asDoubleIn(1e-6, 1e6, "a factor in [1e-6, 1e6] m per unit");
+  if (f.has("up")) {
+    const std::string up = f["up"].asString();
+    if (up != "z" && up != "y") f["up"].fail("z or y");
+    r.up = up[0];
+  }
+  if (f.has("rpy")) r.rpy = f["rpy"].asVector3();
+  if (f.has("translate")) r.p_B = f["translate"].asVector3();
+  if (f.has("crop")) {
+    const Eigen::VectorXd c = f["crop"].asVector(6);
+    if ((c.head<3>().array() >= c.tail<3>().array()).any()) {
+      f["crop"].fail("xmin ymin zmin xmax ymax zmax with each min below its max [m]");
+    }
+    r.crop = true;
+    r.crop_B = Eigen::AlignedBox3d(c.head<3>(), c.tail<3>());
+  }
+  if (f.has("min_piece")) r.min_piece = f["min_piece"].asDoubleIn(0.0, 0.999, "a fraction in [0, 1)");
+  if (f.has("outliers")) {
+    const YamlField o = f["outliers"];
+    if (o.isScalar()) {
+      if (o.asBool()) o.fail("false, or a map with neighbours and sigmas");
+      r.outliers.neighbours = 0;
+    } else {
+      o.expectKeys({"neighbours", "sigmas"});
+      if (o.has("neighbours")) {
+        r.outliers.neighbours = o["neighbours"].asInt();
+        if (r.outliers.neighbours < 0 || r.outliers.neighbours > 1000) o["neighbours"].fail("0 (off) to 1000");
+      }
+      if (o.has("sigmas")) r.outliers.sigmas = o["sigmas"].asDoubleIn(0.1, 100.0, "a number of SDs in [0.1, 100]");
+    }
+  }
+  DecompositionOptions& d = r.decomposition;
+  auto count = [&f](const char* key, int lo, int hi, int* value) {
+    if (!f.has(key)) return;
+    *value = f[key].asInt();
+    if (*value < lo || *value > hi) {
+      f[key].fail("an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+    }
+  };
+  count("parts", 1, 10000, &d.max_parts);
+  count("max_vertices", 4, 4096, &d.max_hull_vertices);
+  count("decimate", 100, 10000000, &d.decimate_to_triangles);
+  if (f.has("concavity")) d.concavity = f["concavity"].asDoubleIn(1e-6, 1.0, "a fraction of the diagonal in (0, 1]");
+  return r;
+}
+
+// What a scene or fragment file reads while it walks its own and its fragments' surroundings.
+struct SceneReading {
+  Scene* scene;
+  std::string cache_dir;
+  std::vector<std::string> chain;  // canonical paths of the files being read, outermost first
+};
+
+void addObstacle(const YamlField& where, ObstacleModel obstacle, Scene* scene,
+                 const std::string& expected = "a name no other obstacle has") {
+  for (const ObstacleModel& other : scene->obstacles) {
+    if (other.name == obstacle.name) where.fail(expected);
+  }
+  scene->obstacles.push_back(std::move(obstacle));
+}
+
+// Reads obstacles, zones, scans and scan meshes of a scene or fragment file `root`, and those of
+// the fragments it includes (before its own).
+void readSurroundings(const YamlField& root, SceneReading* reading) {
+  Scene& scene = *reading->scene;
+  if (root.has("include")) {
+    const YamlField include = root["include"];
+    for (std::size_t i = 0; i < include.size(); ++i) {
+      const YamlField entry = include.at(i);
+      const std::string file = besideFile(entry, entry.asString());
+      if (!isFile(file)) entry.fail("a fragment file, relative to " + root.file());
+      const std::string canonical = std::filesystem::canonical(file).string();
+      for (const std::string& open : reading->chain) {
+        if (open == canonical) entry.fail("a fragment that does not include itself (a cycle)");
+      }
+      const YamlField fragment = YamlField::loadFile(file);
+      fragment.expectKeys({"fragment", "description", "obstacles", "zones", "scans", "scan_mesh",
+                           "include"});
+      scene.fragments.push_back(file);
+      reading->chain.push_back(canonical);
+      readSurroundings(fragment, reading);
+      reading->chain.pop_back();
+    }
+  }
+  // the cleaned scan the obstacles came from (shown, never collided with), beside the file
+  if (root.has("scan_mesh")) {
+    const YamlField mesh = root["scan_mesh"];
+    const std::string p = besideFile(mesh, mesh.asString());
+    if (!isFile(p)) mesh.fail("a mesh file next to the scene (written by glissade scan)");
+    scene.scan_meshes.push_back(p);
+  }
+  if (root.has("obstacles")) {
+    const YamlField obstacles = root["obstacles"];
+    for (std::size_t i = 0; i < obstacles.size(); ++i) {
+      const YamlField o = obstacles.at(i);
+      addObstacle(o["name"], readObstacle(o), &scene);
+      if (o.has("path")) {
+        scene.paths.push_back(readPath(o["path"], static_cast<int>(scene.obstacles.size()) - 1,
+                                       scene.obstacles.back().X_W_O));
+      }
+    }
+  }
+  if (root.has("scans")) {
+    const YamlField scans = root["scans"];
+    for (std::size_t i = 0; i < scans.size(); ++i) {
+      const YamlField f = scans.at(i);
+      SceneScan s;
+      s.name = f["name"].asString();
+      s.recipe = readScanRecipe(f);
+      const bool is_protected = !f.has("protected") || f["protected"].asBool();
+      CachedScan cached;
+      try {
+        cached = cachedScan(s.recipe, reading->cache_dir);
+      } catch (const InputError& e) {
+        f["input"].fail(std::string("a scan the pipeline can take (") + e.what() + ")");
+      }
+      s.report = cached.report;
+      s.cache_key = cached.key;
+      s.first_obstacle = static_cast<int>(scene.obstacles.size());
+      s.obstacle_count = static_cast<int>(cached.parts.size());
+      for (std::size_t k = 0; k < cached.parts.size(); ++k) {
+        ObstacleModel o;
+        o.name = s.name + "_" + std::to_string(k);
+        o.shape = ObstacleShape::kHull;
+        o.points = cached.parts[k].points;
+        o.margin = cached.parts[k].margin;
+        o.is_protected = is_protected;
+        const std::string taken = o.name;
+        addObstacle(f["name"], std::move(o), &scene, "a name such that no other obstacle is called " + taken);
+      }
+      if (!cached.cleaned_mesh.empty()) scene.scan_meshes.push_back(cached.cleaned_mesh);
+      scene.scans.push_back(std::move(s));
+    }
+  }
+  if (root.has("zones")) {
+    const YamlField zones = root["zones"];
+    for (std::size_t i = 0; i < zones.size(); ++i) scene.zones.push_back(readZone(zones.at(i)));
+  }
+}
+
 }  // namespace
 
 bool TaskTarget::reachedBy(const Eigen::Isometry3d& X_W_E) const {
@@ -231,21 +387,14 @@ Eigen::Vector3d ObstaclePath::angularVelocityAt(double t) const {
   return d.angle() * d.axis() / (2 * h);
 }
 
-Scene loadScene(const std::string& path) {
+Scene loadScene(const std::string& path, const std::string& scan_cache_dir) {
   const YamlField root = YamlField::loadFile(path);
   root.expectKeys({"name", "description", "robot", "start", "control_rate", "limitations",
-                   "obstacles", "zones", "task", "scan_mesh"});
+                   "obstacles", "zones", "task", "scan_mesh", "scans", "include"});
   Scene scene;
   scene.source = path;
   scene.name = root["name"].asString();
   if (root.has("description")) scene.description = root["description"].asString();
-  // the raw scan the obstacles came from (shown, never collided with), beside the scene file
-  if (root.has("scan_mesh")) {
-    const YamlField mesh = root["scan_mesh"];
-    const std::filesystem::path p = std::filesystem::path(path).parent_path() / mesh.asString();
-    if (!isFile(p.string())) mesh.fail("a mesh file next to the scene (written by glissade scan)");
-    scene.scan_mesh = p.string();
-  }
   // the robot: a path relative to the scene file, or a name under assets/robots/ (NAME.yaml,
   // NAME.urdf or a file name there)
   const YamlField robot = root["robot"];
@@ -277,25 +426,9 @@ Scene loadScene(const std::string& path) {
   }
   scene.limitations.period = scene.period();
   if (root.has("limitations")) readLimitations(root["limitations"], &scene.limitations);
-  if (root.has("obstacles")) {
-    const YamlField obstacles = root["obstacles"];
-    for (std::size_t i = 0; i < obstacles.size(); ++i) {
-      const YamlField o = obstacles.at(i);
-      scene.obstacles.push_back(readObstacle(o));
-      if (o.has("path")) {
-        scene.paths.push_back(readPath(o["path"], static_cast<int>(i), scene.obstacles.back().X_W_O));
-      }
-      for (std::size_t k = 0; k + 1 < scene.obstacles.size(); ++k) {
-        if (scene.obstacles[k].name == scene.obstacles.back().name) {
-          o["name"].fail("a name no other obstacle has");
-        }
-      }
-    }
-  }
-  if (root.has("zones")) {
-    const YamlField zones = root["zones"];
-    for (std::size_t i = 0; i < zones.size(); ++i) scene.zones.push_back(readZone(zones.at(i)));
-  }
+  SceneReading reading{&scene, scan_cache_dir.empty() ? defaultScanCacheDirectory() : scan_cache_dir,
+                       {std::filesystem::canonical(path).string()}};
+  readSurroundings(root, &reading);
   if (root.has("task")) {
     const YamlField task = root["task"];
     for (std::size_t i = 0; i < task.size(); ++i) {

@@ -11,6 +11,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cgal_data.h"
 #include "glissade/engine/scene.h"
 #include "run_glissade.h"
 #include "test_files.h"
@@ -18,13 +19,8 @@
 namespace glissade {
 namespace {
 
-// The bunny (37,706 vertices) extracted from the package's data archive into `dir`.
-std::string bunny(const std::string& dir) {
-  const std::string cmd = "tar xzf /usr/share/doc/libcgal-dev/data.tar.gz -C '" + dir +
-                          "' data/meshes/bunny00.off";
-  EXPECT_EQ(std::system(cmd.c_str()), 0) << "libcgal-demo's data.tar.gz is missing";
-  return dir + "/data/meshes/bunny00.off";
-}
+// The bunny (37,706 vertices) from the package's data archive.
+std::string bunny() { return testing::cgalDataFile("data/meshes/bunny00.off"); }
 
 nlohmann::json summary(const std::string& dir) {
   std::ifstream in(dir + "/summary.json");
@@ -35,7 +31,7 @@ TEST(ScanCommand, TheBunnyBelowTheToolBecomesASafeObstacle) {
   const std::string dir = testing::testDirectory("scan_");
   // 20 cm tall, y up in the file, its top 2.5 cm below the UR5's tool at the start of ch3-zones
   const auto [code, err] = testing::runGlissade(
-      "scan " + bunny(dir) + " --up y --scale 0.2 --translate 0.33,0.44,0.09 --replace-obstacles "
+      "scan " + bunny() + " --up y --scale 0.2 --translate 0.33,0.44,0.09 --replace-obstacles "
       "--base-scene ch3-zones --quiet --out " + dir + "/bunny.yaml");
   ASSERT_EQ(code, 0) << err;
 
@@ -51,7 +47,8 @@ TEST(ScanCommand, TheBunnyBelowTheToolBecomesASafeObstacle) {
   }
 
   // the cleaned scan is kept beside the scene, and the view can draw it under the hulls
-  EXPECT_EQ(scene.scan_mesh, dir + "/bunny.scan.obj");
+  ASSERT_EQ(scene.scan_meshes.size(), 1u);
+  EXPECT_EQ(scene.scan_meshes[0], dir + "/bunny.scan.obj");
   ASSERT_EQ(testing::runGlissade("render --scene " + dir + "/bunny.yaml --no-panel --out " + dir + "/hulls.png").first, 0);
   ASSERT_EQ(testing::runGlissade("render --scene " + dir + "/bunny.yaml --no-panel --show-scan --out " + dir + "/scan.png").first, 0);
   auto bytes = [](const std::string& path) {
@@ -84,15 +81,60 @@ TEST(ScanCommand, BadArgumentsExitWithCodeTwoAndSayWhich) {
   EXPECT_EQ(code, 2);
   EXPECT_NE(err.find(dir + "/missing.ply"), std::string::npos) << err;
 
-  const std::string mesh = bunny(dir);
+  const std::string mesh = bunny();
   std::tie(code, err) = testing::runGlissade("scan " + mesh + " --up x --out " + dir + "/s.yaml");
   EXPECT_EQ(code, 2);
   EXPECT_NE(err.find("--up: x"), std::string::npos) << err;
 
   std::tie(code, err) = testing::runGlissade("scan " + mesh + " --crop 5,5,5,6,6,6 --quiet --out " + dir + "/s.yaml");
   EXPECT_EQ(code, 2);
-  EXPECT_NE(err.find("--crop"), std::string::npos) << err;
+  EXPECT_NE(err.find("crop: nothing left after clean-up"), std::string::npos) << err;
   EXPECT_FALSE(std::filesystem::exists(dir + "/s.yaml"));
+
+  // a cloud file that is not one
+  std::ofstream(dir + "/bad.xyz") << "0 0 0\n1 1 1\nnot a point\n";
+  std::tie(code, err) = testing::runGlissade("scan " + dir + "/bad.xyz --quiet --out " + dir + "/s.yaml");
+  EXPECT_EQ(code, 2);
+  EXPECT_NE(err.find(dir + "/bad.xyz"), std::string::npos) << err;
+  std::tie(code, err) = testing::runGlissade("scan " + mesh + " --outlier-sigmas 0 --out " + dir + "/s.yaml");
+  EXPECT_EQ(code, 2);
+  EXPECT_NE(err.find("--outlier-sigmas"), std::string::npos) << err;
+}
+
+TEST(ScanCommand, APointCloudBecomesAFragmentAnotherSceneIncludes) {
+  const std::string dir = testing::testDirectory("scan_");
+  // CGAL's hippo point cloud (PLY, no faces), 0.3 m across, beside the UR5 in ch3-zones
+  const std::string hippo = testing::cgalDataFile("data/points_3/hippo1.ply");
+  const auto [code, out] = testing::runGlissadeOut(
+      "scan " + hippo + " --scale 0.3 --translate 0.5,-0.3,0.2 --parts 12 --fragment --quiet --out " +
+      dir + "/hippo.yaml");
+  ASSERT_EQ(code, 0) << out;
+  EXPECT_NE(out.find("point cloud of 6104 points"), std::string::npos) << out;
+  EXPECT_NE(out.find("fragment   " + dir + "/hippo.yaml"), std::string::npos) << out;
+  EXPECT_TRUE(std::filesystem::exists(dir + "/hippo.scan.obj"));
+
+  // a scene of the user's that includes it
+  std::ofstream(dir + "/room.yaml") << "name: room\nrobot: ur5\nstart: [0, -1.9, 1.9, -1.57, -1.57, 0]\n"
+                                       "include: [hippo.yaml]\n"
+                                       "obstacles:\n  - {name: post, shape: sphere, radius: 0.05, pose: {xyz: [-0.5, 0, 0.3]}}\n";
+  const Scene scene = loadScene(dir + "/room.yaml");
+  ASSERT_GE(scene.obstacles.size(), 2u);
+  EXPECT_LE(scene.obstacles.size(), 13u);
+  EXPECT_EQ(scene.obstacles.back().name, "post");
+  EXPECT_EQ(scene.fragments.size(), 1u);
+  ASSERT_EQ(scene.scan_meshes.size(), 1u);
+  EXPECT_EQ(scene.scan_meshes[0], dir + "/hippo.scan.obj");
+  // run, inspect and render take it
+  const auto [inspect_code, inspect_out] = testing::runGlissadeOut("inspect --scene " + dir + "/room.yaml");
+  ASSERT_EQ(inspect_code, 0) << inspect_out;
+  const nlohmann::json inspected = nlohmann::json::parse(inspect_out);
+  EXPECT_EQ(inspected["surroundings"]["fragments"][0], dir + "/hippo.yaml");
+  EXPECT_EQ(inspected["surroundings"]["obstacles"], scene.obstacles.size());
+  std::ofstream(dir + "/still.csv") << "t,vx,vy,vz,wx,wy,wz\n0,0,0,0,0,0,0\n0.1,0,0,0,0,0,0\n";
+  EXPECT_EQ(testing::runGlissade("run --scene " + dir + "/room.yaml --mode tr-tr --input " + dir +
+                                 "/still.csv --out " + dir + "/run").first, 0);
+  EXPECT_EQ(testing::runGlissade("render --scene " + dir + "/room.yaml --no-panel --show-scan --out " + dir +
+                                 "/room.png").first, 0);
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 
@@ -129,6 +130,125 @@ TEST(Scene, ZonesAndPaths) {
   EXPECT_NEAR(path.poseAt(5.0).translation().x(), 1.0, 1e-12);
   path.loop = true;
   EXPECT_NEAR(path.poseAt(3.0).translation().x(), 0.5, 1e-12);
+}
+
+// Writes `text` as `name` in the test's directory and returns its path.
+std::string writeIn(const std::string& dir, const std::string& name, const std::string& text) {
+  const std::string path = dir + "/" + name;
+  std::filesystem::create_directories(std::filesystem::path(path).parent_path());
+  std::ofstream(path) << text;
+  return path;
+}
+
+std::string loadError(const std::string& path) {
+  try {
+    loadScene(path, ::testing::TempDir() + "/scene_test_cache");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(Scene, FragmentsAddTheirObstaclesZonesAndFragments) {
+  const std::string dir = testDirectory();
+  writeIn(dir, "parts/table.yaml", R"(fragment: table
+description: a table top and what is on it
+include: [cup.yaml]
+obstacles:
+  - {name: top, shape: box, size: [0.6, 0.8, 0.02], pose: {xyz: [0.5, 0, 0.1]}}
+zones:
+  - {name: no-roll, region: sphere, radius: 0.2, forbid: [wx]}
+)");
+  writeIn(dir, "parts/cup.yaml", R"(fragment: cup
+obstacles:
+  - {name: cup, shape: cylinder, radius: 0.04, length: 0.1, pose: {xyz: [0.45, 0.1, 0.16]},
+     path: {keyframes: [{t: 0, xyz: [0.45, 0.1, 0.16]}, {t: 2, xyz: [0.45, -0.1, 0.16]}]}}
+)");
+  const std::string scene = writeIn(dir, "room.yaml", replaced(kScene, "task:", "include: [parts/table.yaml]\ntask:"));
+  const Scene s = loadScene(scene);
+  ASSERT_EQ(s.obstacles.size(), 4u);
+  // fragments first, in include order, then the scene's own
+  EXPECT_EQ(s.obstacles[0].name, "cup");
+  EXPECT_EQ(s.obstacles[1].name, "top");
+  EXPECT_EQ(s.obstacles[2].name, "box");
+  ASSERT_EQ(s.paths.size(), 1u);
+  EXPECT_EQ(s.paths[0].obstacle, 0);  // the cup's path follows the cup
+  ASSERT_EQ(s.zones.size(), 1u);
+  ASSERT_EQ(s.fragments.size(), 2u);
+  EXPECT_EQ(s.fragments[0], dir + "/parts/table.yaml");
+  EXPECT_EQ(s.fragments[1], dir + "/parts/cup.yaml");
+}
+
+TEST(Scene, FragmentMistakesNameTheFragment) {
+  const std::string dir = testDirectory();
+  std::filesystem::remove(dir + "/a.yaml");  // from an earlier run
+  const std::string scene = writeIn(dir, "room.yaml", replaced(kScene, "task:", "include: [a.yaml]\ntask:"));
+  // missing
+  EXPECT_NE(loadError(scene).find("room.yaml:7: include[0]: a.yaml: expected a fragment file"), std::string::npos)
+      << loadError(scene);
+  // a mistake inside it names its own file and line
+  writeIn(dir, "a.yaml", "obstacles:\n  - {name: b, shape: blob}\n");
+  EXPECT_NE(loadError(scene).find("a.yaml:2: obstacles[0].shape: blob: expected box"), std::string::npos)
+      << loadError(scene);
+  // a scene's keys that fragments do not have
+  writeIn(dir, "a.yaml", "robot: ur5\n");
+  EXPECT_NE(loadError(scene).find("a.yaml:1: robot"), std::string::npos) << loadError(scene);
+  // the same obstacle name in a fragment and the scene
+  writeIn(dir, "a.yaml", "obstacles:\n  - {name: box, shape: sphere, radius: 0.1}\n");
+  EXPECT_NE(loadError(scene).find("room.yaml:5: obstacles[0].name: box: expected a name no other obstacle has"),
+            std::string::npos)
+      << loadError(scene);
+  // a cycle
+  writeIn(dir, "a.yaml", "include: [b.yaml]\n");
+  writeIn(dir, "b.yaml", "include: [a.yaml]\n");
+  EXPECT_NE(loadError(scene).find("b.yaml:1: include[0]: a.yaml: expected a fragment that does not include itself"),
+            std::string::npos)
+      << loadError(scene);
+}
+
+TEST(Scene, ScansByRecipeAreDecomposedOnceThenReadFromTheCache) {
+  const std::string dir = testDirectory();
+  const std::string cache = dir + "/cache";
+  std::filesystem::remove_all(cache);
+  const std::string tar = "tar xzf /usr/share/doc/libcgal-dev/data.tar.gz -C '" + dir + "' data/meshes/cactus.off";
+  ASSERT_EQ(std::system(tar.c_str()), 0) << "libcgal-demo's data.tar.gz is missing";
+  const std::string scene = writeIn(dir, "room.yaml", replaced(kScene, "task:", R"(scans:
+  - {name: cactus, input: data/meshes/cactus.off, scale: 0.2, translate: [0.5, 0.3, 0.1], parts: 6}
+task:)"));
+  const Scene first = loadScene(scene, cache);
+  ASSERT_EQ(first.scans.size(), 1u);
+  const SceneScan& scan = first.scans[0];
+  EXPECT_FALSE(scan.report.from_cache);
+  EXPECT_GE(scan.obstacle_count, 1);
+  EXPECT_LE(scan.obstacle_count, 6);
+  EXPECT_EQ(scan.first_obstacle, 2);  // after the scene's own two
+  ASSERT_EQ(static_cast<int>(first.obstacles.size()), 2 + scan.obstacle_count);
+  EXPECT_EQ(first.obstacles[2].name, "cactus_0");
+  EXPECT_EQ(first.obstacles[2].shape, ObstacleShape::kHull);
+  ASSERT_EQ(first.scan_meshes.size(), 1u);
+  EXPECT_TRUE(std::filesystem::exists(first.scan_meshes[0]));
+  // placed as asked: every hull point near the moved, scaled cactus
+  for (int i = 0; i < scan.obstacle_count; ++i) {
+    for (const Eigen::Vector3d& p : first.obstacles[2 + i].points) EXPECT_LT((p - Eigen::Vector3d(0.5, 0.3, 0.1)).norm(), 0.5);
+  }
+  const Scene second = loadScene(scene, cache);
+  EXPECT_TRUE(second.scans[0].report.from_cache);
+  ASSERT_EQ(second.obstacles.size(), first.obstacles.size());
+  for (std::size_t i = 0; i < first.obstacles.size(); ++i) {
+    EXPECT_EQ(second.obstacles[i].points, first.obstacles[i].points);
+    EXPECT_EQ(second.obstacles[i].margin, first.obstacles[i].margin);
+  }
+  // recipe mistakes are the scene's, with its line
+  const std::string bad = writeIn(dir, "bad.yaml", replaced(kScene, "task:", R"(scans:
+  - {name: cactus, input: data/meshes/cactus.off, parts: 0}
+task:)"));
+  EXPECT_NE(loadError(bad).find("bad.yaml:8: scans[0].parts: 0: expected an integer in [1, 10000]"), std::string::npos)
+      << loadError(bad);
+  const std::string missing = writeIn(dir, "missing.yaml", replaced(kScene, "task:", R"(scans:
+  - {name: cactus, input: nothere.off}
+task:)"));
+  EXPECT_NE(loadError(missing).find("missing.yaml:8: scans[0].input: nothere.off: expected a scan file"), std::string::npos)
+      << loadError(missing);
 }
 
 TEST(Scene, TargetsCheckPositionAndOrientation) {

@@ -7,6 +7,7 @@
 #include "glissade/engine/limitation_builder.h"
 #include "glissade/engine/obstacle.h"
 #include "glissade/engine/protection_zone.h"
+#include "glissade/engine/scan_pipeline.h"
 #include "glissade/kinematics/robot_model.h"
 
 namespace glissade {
@@ -39,7 +40,18 @@ struct ObstaclePath {
   Eigen::Vector3d angularVelocityAt(double t) const;
 };
 
-// A whole scene, read once and validated.
+// A scan a scene names by its recipe (`scans:`): decomposed once, then read from the cache.
+struct SceneScan {
+  std::string name;        // its obstacles are NAME_0, NAME_1, ...
+  ScanRecipe recipe;
+  ScanReport report;       // report.from_cache: read from the cache rather than decomposed
+  std::string cache_key;
+  int first_obstacle = 0;  // index of NAME_0 in Scene::obstacles
+  int obstacle_count = 0;
+};
+
+// A whole scene, read once and validated. Its surroundings (obstacles, zones, scans and scan
+// meshes) may come from fragment files it includes.
 struct Scene {
   std::string name;
   std::string description;
@@ -52,14 +64,18 @@ struct Scene {
   std::vector<ObstaclePath> paths;
   std::vector<ProtectionZone> zones;
   std::vector<TaskTarget> task;
-  std::string scan_mesh;  // the raw scan behind the obstacles, for display only (may be empty)
+  std::vector<SceneScan> scans;
+  std::vector<std::string> scan_meshes;  // cleaned scans behind the obstacles, display only
+  std::vector<std::string> fragments;    // the fragment files read, in order
 
   double period() const { return 1.0 / control_rate; }
 };
 
-// Reads and validates a scene file (schema: assets/scenes/README.md). Errors are InputErrors
-// naming the file, line, field, value and what was expected.
-Scene loadScene(const std::string& path);
+// Reads and validates a scene file (schema: assets/scenes/README.md) and the fragments it
+// includes. Scans named by recipe are decomposed, or read from `scan_cache_dir` (empty: the
+// default, defaultScanCacheDirectory()). Errors are InputErrors naming the file, line, field,
+// value and what was expected.
+Scene loadScene(const std::string& path, const std::string& scan_cache_dir = "");
 
 // Resolves a scene argument: an existing path, or a name under assets/scenes/ ("ch3-zones").
 std::string resolveScenePath(const std::string& name_or_path);

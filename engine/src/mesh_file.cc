@@ -1,4 +1,4 @@
-#include "mesh_file.h"
+#include "glissade/engine/mesh_file.h"
 
 #include <assimp/cimport.h>
 #include <assimp/postprocess.h>
@@ -11,9 +11,12 @@
 
 namespace glissade {
 
-TriangleSoup readMeshFile(const std::string& path) {
-  const aiScene* scene = aiImportFile(
-      path.c_str(), aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_SortByPType);
+TriangleSoup readMeshFile(const std::string& path, bool allow_points_only) {
+  // the whole node hierarchy's transforms are applied (URDF meshes from COLLADA files carry them)
+  const aiScene* scene = aiImportFile(path.c_str(), aiProcess_Triangulate |
+                                                        aiProcess_JoinIdenticalVertices |
+                                                        aiProcess_SortByPType |
+                                                        aiProcess_PreTransformVertices);
   if (scene == nullptr) {
     throw InputError(path, 0, "file", path,
                      std::string("a triangle mesh assimp can read (PLY, OBJ, STL, OFF): ") +
@@ -26,6 +29,12 @@ TriangleSoup readMeshFile(const std::string& path) {
     for (unsigned v = 0; v < mesh->mNumVertices; ++v) {
       const aiVector3D& p = mesh->mVertices[v];
       soup.vertices.emplace_back(p.x, p.y, p.z);
+      if (!soup.vertices.back().allFinite()) {
+        aiReleaseImport(scene);
+        throw InputError(path, 0, "vertex " + std::to_string(soup.vertices.size()),
+                         std::to_string(p.x) + " " + std::to_string(p.y) + " " + std::to_string(p.z),
+                         "finite coordinates");
+      }
     }
     for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
       const aiFace& face = mesh->mFaces[f];
@@ -36,9 +45,9 @@ TriangleSoup readMeshFile(const std::string& path) {
     }
   }
   aiReleaseImport(scene);
-  if (soup.triangles.empty()) {
+  if (soup.triangles.empty() && !allow_points_only) {
     throw InputError(path, 0, "file", std::to_string(soup.vertices.size()) + " points, no faces",
-                     "a triangle mesh (point clouds are not supported yet)");
+                     "a triangle mesh");
   }
   return soup;
 }
