@@ -96,5 +96,8 @@ target_include_directories(glissade_app_commands PUBLIC ${CMAKE_CURRENT_SOURCE_D
 target_link_libraries(glissade_app_commands PUBLIC glissade::engine glissade_gui
                       nlohmann_json::nlohmann_json)
 
+# Statistics for analysing user studies (scipy-matched non-parametric tests).
+add_subdirectory(analysis)
+
 add_executable(glissade main.cc)
 target_link_libraries(glissade PRIVATE glissade_app_commands CLI11::CLI11)

@@ -48,6 +48,12 @@ foreach(src ${app_view_tests})
   glissade_test(${name} ${src} LIBS glissade_app_commands)
 endforeach()
 
+# the user-study statistics, compared case by case with scipy (Debian's python3-scipy)
+glissade_test(statistics_test ${CMAKE_CURRENT_SOURCE_DIR}/app/analysis/statistics_test.cc
+              LIBS glissade_analysis)
+target_compile_definitions(statistics_test PRIVATE
+  GLISSADE_SCIPY_REFERENCE="${CMAKE_CURRENT_SOURCE_DIR}/app/analysis/scipy_reference.py")
+
 add_subdirectory(extra)
 
 # the controllers package, installed and used from a project of its own
