@@ -12,6 +12,7 @@ add_library(glissade_engine
   src/collision_world.cc
   src/command_script.cc
   src/convex_decomposition.cc
+  src/enclosing_capsule.cc
   src/input_error.cc
   src/limitation_builder.cc
   src/mesh_file.cc

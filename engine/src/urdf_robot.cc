@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cstdlib>
 #include <exception>
+#include <filesystem>
 #include <fstream>
 #include <functional>
 #include <memory>
@@ -13,7 +15,10 @@
 #include <urdf_model/model.h>
 #include <urdf_parser/urdf_parser.h>
 
+#include "enclosing_capsule.h"
+#include "glissade/engine/convex_decomposition.h"
 #include "glissade/engine/input_error.h"
+#include "glissade/engine/mesh_file.h"
 
 namespace glissade {
 namespace {
@@ -85,38 +90,104 @@ struct MassPart {
   Eigen::Matrix3d I_com = Eigen::Matrix3d::Zero();    // [kg m^2]
 };
 
-// The capsule containing one collision primitive, in the primitive's own frame.
-CapsuleModel primitiveCapsule(const UrdfSource& src, const urdf::Link& link, std::size_t k,
-                              const urdf::Geometry& geometry) {
-  CapsuleModel cap;
+// The file a URDF <mesh filename> names: "package://PKG/REST" in a directory PKG found on
+// $ROS_PACKAGE_PATH or above the URDF file, "file://PATH", or a path relative to the URDF file.
+// Empty when it cannot be found.
+std::string meshPath(const UrdfSource& src, const std::string& filename) {
+  namespace fs = std::filesystem;
+  const fs::path urdf_dir = fs::absolute(src.path).parent_path();
+  auto existing = [](const fs::path& p) { return fs::is_regular_file(p) ? p.string() : std::string(); };
+  const std::string package = "package://", file = "file://";
+  if (filename.rfind(file, 0) == 0) return existing(filename.substr(file.size()));
+  if (filename.rfind(package, 0) != 0) {
+    const fs::path p(filename);
+    return existing(p.is_absolute() ? p : urdf_dir / p);
+  }
+  const std::string rest = filename.substr(package.size());
+  const std::size_t slash = rest.find('/');
+  if (slash == std::string::npos) return "";
+  const std::string name = rest.substr(0, slash), inside = rest.substr(slash + 1);
+  std::vector<fs::path> roots;
+  if (const char* ros = std::getenv("ROS_PACKAGE_PATH")) {
+    std::stringstream dirs(ros);
+    for (std::string dir; std::getline(dirs, dir, ':');) {
+      if (!dir.empty()) roots.emplace_back(dir);
+    }
+  }
+  // the package's own directory, as a description package is laid out (PKG/urdf/robot.urdf)
+  for (fs::path up = urdf_dir; !up.empty(); up = up.parent_path()) {
+    if (up.filename() == name) roots.push_back(up.parent_path());
+    if (up == up.parent_path()) break;
+  }
+  for (const fs::path& root : roots) {
+    if (std::string found = existing(root / name / inside); !found.empty()) return found;
+  }
+  return "";
+}
+
+// The capsules containing one collision element, in the element's own frame: a primitive gives
+// one; a mesh goes through the convex decomposition of scans (at most options.mesh_parts
+// convex parts, each enclosing its share of the mesh's vertices within a margin) and each part
+// becomes the capsule that encloses it, so that the capsules enclose every mesh vertex.
+std::vector<CapsuleModel> collisionCapsules(const UrdfSource& src, const urdf::Link& link,
+                                            std::size_t k, const urdf::Geometry& geometry,
+                                            const UrdfOptions& options) {
   const std::string field = "collision " + std::to_string(k);
-  if (geometry.type == urdf::Geometry::CYLINDER) {
-    // URDF cylinders lie along their local z: the capsule on that axis covers them
-    const auto& c = static_cast<const urdf::Cylinder&>(geometry);
-    cap.p_L_a = Eigen::Vector3d(0, 0, -0.5 * c.length);
-    cap.p_L_b = Eigen::Vector3d(0, 0, 0.5 * c.length);
-    cap.radius = c.radius;
-  } else if (geometry.type == urdf::Geometry::SPHERE) {
-    cap.radius = static_cast<const urdf::Sphere&>(geometry).radius;
-  } else if (geometry.type == urdf::Geometry::BOX) {
-    // along the longest axis, wide enough for the cross-section's diagonal
-    const auto& b = static_cast<const urdf::Box&>(geometry);
-    const Eigen::Vector3d dim(b.dim.x, b.dim.y, b.dim.z);
-    Eigen::Index longest = 0;
-    dim.maxCoeff(&longest);
-    cap.p_L_a = -0.5 * dim[longest] * Eigen::Vector3d::Unit(longest);
-    cap.p_L_b = 0.5 * dim[longest] * Eigen::Vector3d::Unit(longest);
-    cap.radius = 0.5 * std::sqrt(dim.squaredNorm() - dim[longest] * dim[longest]);
-  } else {
+  std::vector<CapsuleModel> capsules;
+  if (geometry.type == urdf::Geometry::MESH) {
     const auto& m = static_cast<const urdf::Mesh&>(geometry);
-    src.fail("link", link.name, field,
-             "mesh " + m.filename + ": mesh collision geometry is not supported yet",
-             "box, cylinder or sphere");
+    const std::string path = meshPath(src, m.filename);
+    if (path.empty()) {
+      src.fail("link", link.name, field + " mesh", m.filename,
+               "a mesh file (package://PKG/... on $ROS_PACKAGE_PATH or above the URDF, "
+               "file://PATH, or a path relative to the URDF)");
+    }
+    const Eigen::Vector3d scale(m.scale.x, m.scale.y, m.scale.z);
+    if (!scale.allFinite() || scale.minCoeff() <= 0.0) {
+      src.fail("link", link.name, field + " mesh scale",
+               number(scale.x()) + " " + number(scale.y()) + " " + number(scale.z()),
+               "three positive factors");
+    }
+    TriangleSoup mesh;
+    std::vector<ConvexPart> parts;
+    try {
+      mesh = readMeshFile(path);
+      for (Eigen::Vector3d& v : mesh.vertices) v = v.cwiseProduct(scale);
+      DecompositionOptions decomposition;
+      decomposition.max_parts = options.mesh_parts;
+      parts = decomposeConvex(mesh, decomposition, nullptr);
+    } catch (const InputError& e) {
+      src.fail("link", link.name, field + " mesh", m.filename, std::string("a mesh assimp can read (") + e.what() + ")");
+    }
+    for (const ConvexPart& part : parts) capsules.push_back(enclosingCapsule(part.points, part.margin));
+  } else {
+    CapsuleModel cap;
+    if (geometry.type == urdf::Geometry::CYLINDER) {
+      // URDF cylinders lie along their local z: the capsule on that axis covers them
+      const auto& c = static_cast<const urdf::Cylinder&>(geometry);
+      cap.p_L_a = Eigen::Vector3d(0, 0, -0.5 * c.length);
+      cap.p_L_b = Eigen::Vector3d(0, 0, 0.5 * c.length);
+      cap.radius = c.radius;
+    } else if (geometry.type == urdf::Geometry::SPHERE) {
+      cap.radius = static_cast<const urdf::Sphere&>(geometry).radius;
+    } else {
+      // a box: along its longest axis, wide enough for the cross-section's diagonal
+      const auto& b = static_cast<const urdf::Box&>(geometry);
+      const Eigen::Vector3d dim(b.dim.x, b.dim.y, b.dim.z);
+      Eigen::Index longest = 0;
+      dim.maxCoeff(&longest);
+      cap.p_L_a = -0.5 * dim[longest] * Eigen::Vector3d::Unit(longest);
+      cap.p_L_b = 0.5 * dim[longest] * Eigen::Vector3d::Unit(longest);
+      cap.radius = 0.5 * std::sqrt(dim.squaredNorm() - dim[longest] * dim[longest]);
+    }
+    capsules.push_back(cap);
   }
-  if (!(cap.radius >= 1e-4 && cap.radius <= 1.0)) {
-    src.fail("link", link.name, field + " radius", number(cap.radius), "a radius in [1e-4, 1] m");
+  for (const CapsuleModel& cap : capsules) {
+    if (!(cap.radius >= 1e-4 && cap.radius <= 1.0)) {
+      src.fail("link", link.name, field + " radius", number(cap.radius), "a radius in [1e-4, 1] m");
+    }
   }
-  return cap;
+  return capsules;
 }
 
 // The inertial element of `link` in the body frame L, where the link's frame is X_L_U.
@@ -148,7 +219,8 @@ MassPart readInertial(const UrdfSource& src, const urdf::Link& link,
 
 // The rigid body that glissade's link frame L carries: `child` (whose frame is X_L_U in L) and
 // every link hanging from it by fixed joints, merged into one mass and one set of capsules.
-LinkModel readBody(const UrdfSource& src, const urdf::Link& child, const Eigen::Isometry3d& X_L_U) {
+LinkModel readBody(const UrdfSource& src, const urdf::Link& child, const Eigen::Isometry3d& X_L_U,
+                   const UrdfOptions& options) {
   LinkModel body;
   body.name = child.name;
   std::vector<MassPart> parts;
@@ -160,9 +232,10 @@ LinkModel readBody(const UrdfSource& src, const urdf::Link& child, const Eigen::
           if (!c.geometry) {
             src.fail("link", link.name, "collision " + std::to_string(k), "", "a geometry");
           }
-          const CapsuleModel local = primitiveCapsule(src, link, k, *c.geometry);
           const Eigen::Isometry3d X_L_C = X_L_link * toIsometry(c.origin);
-          body.capsules.push_back({X_L_C * local.p_L_a, X_L_C * local.p_L_b, local.radius});
+          for (const CapsuleModel& local : collisionCapsules(src, link, k, *c.geometry, options)) {
+            body.capsules.push_back({X_L_C * local.p_L_a, X_L_C * local.p_L_b, local.radius});
+          }
         }
         // links on fixed joints move with this one
         for (const urdf::JointSharedPtr& j : link.child_joints) {
@@ -309,6 +382,9 @@ void checkOptions(const std::string& path, const UrdfOptions& o) {
     throw InputError(path, 0, "default_speed_limit", number(o.default_speed_limit),
                      "a speed limit in (0, 100] rad/s");
   }
+  if (o.mesh_parts < 1 || o.mesh_parts > 64) {
+    throw InputError(path, 0, "mesh_parts", std::to_string(o.mesh_parts), "1 to 64 capsules per mesh");
+  }
   if (!(o.default_torque_limit >= 0.0 && o.default_torque_limit <= 1e5)) {
     throw InputError(path, 0, "default_torque_limit", number(o.default_torque_limit),
                      "a torque limit in [0, 1e5] N m");
@@ -382,7 +458,7 @@ RobotModel loadUrdfRobot(const std::string& path, const UrdfOptions& options) {
     j.X_parent_joint = X_G_U * X_origin * R_U_G;
     robot.joints.push_back(j);
     X_G_U = R_U_G.inverse();
-    robot.links.push_back(readBody(src, *model->getLink(joint->child_link_name), X_G_U));
+    robot.links.push_back(readBody(src, *model->getLink(joint->child_link_name), X_G_U, options));
   }
   robot.X_Ln_E = X_G_U;
 

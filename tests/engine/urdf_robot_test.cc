@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -14,6 +15,7 @@
 
 #include "engine/test_robots.h"
 #include "glissade/engine/input_error.h"
+#include "glissade/engine/mesh_file.h"
 #include "glissade/engine/robot_file.h"
 
 namespace glissade {
@@ -427,12 +429,18 @@ TEST_F(UrdfRobotTest, MistakesNameTheFileAndTheElement) {
   EXPECT_EQ(errorOf(prismatic, translation),
             prismatic + ":6: joint slider: type: prismatic: expected revolute, continuous or fixed");
 
-  // a mesh
+  // a mesh file that is not there, and one that is not a mesh
   const std::string mesh = write("mesh.urdf", twoJointUrdf("revolute", "<mesh filename=\"handle.stl\"/>"));
   const std::string mesh_error = errorOf(mesh, translation);
-  EXPECT_NE(mesh_error.find(mesh + ":9: link handle"), std::string::npos) << mesh_error;
-  EXPECT_NE(mesh_error.find("mesh collision geometry is not supported yet: expected box, cylinder or sphere"),
+  EXPECT_NE(mesh_error.find(mesh + ":9: link handle: collision 0 mesh: handle.stl: expected a mesh file"),
             std::string::npos) << mesh_error;
+  write("handle.stl", "solid nothing\nthis is not STL\n");
+  const std::string bad_mesh_error = errorOf(mesh, translation);
+  EXPECT_NE(bad_mesh_error.find(mesh + ":9: link handle: collision 0 mesh: handle.stl: expected a mesh assimp can read"),
+            std::string::npos) << bad_mesh_error;
+  const std::string scaled = write("scaled.urdf", twoJointUrdf("revolute", "<mesh filename=\"handle.stl\" scale=\"1 0 1\"/>"));
+  EXPECT_NE(errorOf(scaled, translation).find("collision 0 mesh scale: 1 0 1: expected three positive factors"),
+            std::string::npos) << errorOf(scaled, translation);
 
   // a missing file
   const std::string missing = (dir_ / "missing.urdf").string();
@@ -467,6 +475,77 @@ TEST_F(UrdfRobotTest, MistakesNameTheFileAndTheElement) {
   // too few joints for a twist task
   left.task_space = TaskSpace::kTwist;
   EXPECT_NE(errorOf(branching, left).find("task_space: twist: expected translation"), std::string::npos);
+}
+
+// Mesh collision elements go through the scans' convex decomposition: every vertex of the real
+// mesh (CGAL's cactus, scaled to 12 cm, placed by the collision origin) ends up inside one of
+// the link's capsules, found by package://, file:// or a relative path.
+TEST_F(UrdfRobotTest, MeshCollisionsBecomeEnclosingCapsules) {
+  const std::string archive = "tar xzf /usr/share/doc/libcgal-dev/data.tar.gz -C '" + dir_.string() +
+                              "' data/meshes/cactus.off";
+  ASSERT_EQ(std::system(archive.c_str()), 0) << "libcgal-demo's data.tar.gz is missing";
+  std::filesystem::create_directories(dir_ / "arm_description" / "urdf");
+  std::filesystem::create_directories(dir_ / "arm_description" / "meshes");
+  std::filesystem::copy_file(dir_ / "data/meshes/cactus.off", dir_ / "arm_description/meshes/cactus.off");
+  const TriangleSoup cactus = readMeshFile((dir_ / "data/meshes/cactus.off").string());
+  Eigen::AlignedBox3d box;
+  for (const Eigen::Vector3d& v : cactus.vertices) box.extend(v);
+  // a scale written exactly as the test uses it
+  const double s = std::stod(std::to_string(0.12 / box.diagonal().norm()));
+  const std::string scale = std::to_string(0.12 / box.diagonal().norm());
+  const std::string scales = scale + " " + scale + " " + scale;
+  // the third link's collision frame at q = 0, composed directly (as in CapsulesContainTheirPrimitives)
+  const Eigen::Isometry3d X_W_l3 = pose({0, 0, 0.1}, {0.2, 0, 0}) * pose({0.3, 0, 0}, {0, 0.5, 0}) *
+                                   pose({0, 0.2, 0}, {0, 0, -0.7});
+  const Eigen::Isometry3d X_W_C = X_W_l3 * pose({0.1, 0.1, 0}, {-0.6, 0.8, 0.3});
+  for (const std::string& name : {std::string("package://arm_description/meshes/cactus.off"),
+                                  "file://" + (dir_ / "arm_description/meshes/cactus.off").string(),
+                                  std::string("../meshes/cactus.off")}) {
+    const std::string urdf = write("arm_description/urdf/arm.urdf",
+                                   primitivesUrdf("<sphere radius=\"0.05\"/>", "<sphere radius=\"0.05\"/>",
+                                                  "<mesh filename=\"" + name + "\" scale=\"" + scales + "\"/>"));
+    UrdfOptions options;
+    options.task_space = TaskSpace::kTranslation;
+    options.mesh_parts = 3;
+    const RobotModel robot = [&] {
+      try {
+        return loadUrdfRobot(urdf, options);
+      } catch (const InputError& e) {
+        ADD_FAILURE() << name << ": " << e.what();
+        return RobotModel{};
+      }
+    }();
+    if (robot.dof() != 3) continue;
+    const LinkModel& handle = robot.links[2];
+    ASSERT_GE(handle.capsules.size(), 1u) << name;
+    EXPECT_LE(handle.capsules.size(), 3u) << name;
+    KinematicsData data(robot);
+    forwardKinematics(robot, VectorQ::Zero(3), &data);
+    int outside = 0;
+    double largest_radius = 0.0;
+    for (const Eigen::Vector3d& v : cactus.vertices) {
+      const Eigen::Vector3d p_W = X_W_C * (s * v);
+      double best = 1e9;
+      for (const CapsuleModel& cap : handle.capsules) {
+        best = std::min(best, segmentDistance(p_W, data.X_W_L[2] * cap.p_L_a, data.X_W_L[2] * cap.p_L_b) - cap.radius);
+      }
+      outside += best > 1e-9 ? 1 : 0;
+    }
+    for (const CapsuleModel& cap : handle.capsules) largest_radius = std::max(largest_radius, cap.radius);
+    EXPECT_EQ(outside, 0) << name;
+    EXPECT_LT(largest_radius, 0.12) << name;  // capsules about the mesh, not around the world
+    // and the check can fail: the vertices moved by the mesh's size are outside
+    int moved_outside = 0;
+    for (const Eigen::Vector3d& v : cactus.vertices) {
+      const Eigen::Vector3d p_W = X_W_C * (s * v) + Eigen::Vector3d(0.3, 0, 0);
+      double best = 1e9;
+      for (const CapsuleModel& cap : handle.capsules) {
+        best = std::min(best, segmentDistance(p_W, data.X_W_L[2] * cap.p_L_a, data.X_W_L[2] * cap.p_L_b) - cap.radius);
+      }
+      moved_outside += best > 1e-9 ? 1 : 0;
+    }
+    EXPECT_GT(moved_outside, static_cast<int>(cactus.vertices.size()) / 2) << name;
+  }
 }
 
 TEST_F(UrdfRobotTest, RobotFilesDispatchOnTheExtension) {

@@ -16,6 +16,7 @@ struct UrdfOptions {
   double point_spacing = 0.05;                 // collision points along each capsule [m]
   double default_speed_limit = M_PI;           // where <limit velocity> is 0 or missing [rad/s]
   double default_torque_limit = 100;           // where <limit effort> is 0 or missing [N m]
+  int mesh_parts = 4;                          // most capsules one collision mesh becomes
 };
 
 // Reads the chain from options.base_link to options.tip_link of the URDF file at `path`.
@@ -28,7 +29,11 @@ struct UrdfOptions {
 // exactly; every link quantity (mass, CoM, inertia, capsules) is expressed in that frame.
 // The end effector is the tip link's frame. Collision elements become capsules that contain
 // them (cylinder: its axis and radius; sphere: a point and its radius; box: its longest axis
-// and half its cross-section's diagonal); meshes are rejected. Collision points are placed
+// and half its cross-section's diagonal; mesh: read with assimp, scaled, split by the scans'
+// convex decomposition into at most mesh_parts parts, each enclosed by a capsule, so that every
+// mesh vertex is inside a capsule). Mesh files are found as package://PKG/... (PKG on
+// $ROS_PACKAGE_PATH or a directory above the URDF), file://PATH, or relative to the URDF.
+// Collision points are placed
 // along every capsule, at most min(point_spacing, capsule radius) apart, ends included, so
 // that they cover the links. URDF has no singularity models: none are made, and the
 // Jacobian-conditioning margin of the controller is what keeps the arm from singularities.
