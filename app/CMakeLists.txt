@@ -98,6 +98,10 @@ target_link_libraries(glissade_app_commands PUBLIC glissade::engine glissade_gui
 
 # Statistics for analysing user studies (scipy-matched non-parametric tests).
 add_subdirectory(analysis)
+# User-study protocols and the order of their conditions.
+add_subdirectory(study)
+# The crash-safe record of a user study (SQLite) and its CSV export.
+add_subdirectory(record)
 
 add_executable(glissade main.cc)
 target_link_libraries(glissade PRIVATE glissade_app_commands CLI11::CLI11)

@@ -54,6 +54,18 @@ glissade_test(statistics_test ${CMAKE_CURRENT_SOURCE_DIR}/app/analysis/statistic
 target_compile_definitions(statistics_test PRIVATE
   GLISSADE_SCIPY_REFERENCE="${CMAKE_CURRENT_SOURCE_DIR}/app/analysis/scipy_reference.py")
 
+# the user-study protocols (the shipped ones against the thesis) and the condition orders
+glissade_test(protocol_test ${CMAKE_CURRENT_SOURCE_DIR}/app/study/protocol_test.cc
+              LIBS glissade_study_protocol)
+glissade_test(condition_order_test ${CMAKE_CURRENT_SOURCE_DIR}/app/study/condition_order_test.cc
+              LIBS glissade_study_protocol)
+
+# the study record: schema, read-back, batches, a writer killed with SIGKILL, errors, CSV export
+glissade_test(study_database_test ${CMAKE_CURRENT_SOURCE_DIR}/app/record/study_database_test.cc
+              LIBS glissade_study_record)
+glissade_test(csv_export_test ${CMAKE_CURRENT_SOURCE_DIR}/app/record/csv_export_test.cc
+              LIBS glissade_study_record)
+
 add_subdirectory(extra)
 
 # the controllers package, installed and used from a project of its own

@@ -392,9 +392,15 @@ void validate(const TriangleSoup& mesh, const DecompositionOptions& options) {
 }  // namespace
 
 double meshVolume(const TriangleSoup& mesh) {
+  // tetrahedra from the vertices' centroid: the same as from the origin for a closed mesh, and
+  // for a mesh with holes (a scan) it does not change when the mesh is moved
+  Vector3d o = Vector3d::Zero();
+  for (const Vector3d& v : mesh.vertices) o += v;
+  if (!mesh.vertices.empty()) o /= static_cast<double>(mesh.vertices.size());
   double volume = 0.0;
   for (const auto& t : mesh.triangles) {
-    volume += mesh.vertices[t[0]].dot(mesh.vertices[t[1]].cross(mesh.vertices[t[2]])) / 6.0;
+    const Vector3d a = mesh.vertices[t[0]] - o, b = mesh.vertices[t[1]] - o, c = mesh.vertices[t[2]] - o;
+    volume += a.dot(b.cross(c)) / 6.0;
   }
   return volume;
 }

@@ -63,7 +63,9 @@ std::vector<ConvexPart> decomposeConvex(const TriangleSoup& mesh,
                                         const std::function<void(double fraction)>& progress = {});
 
 // The volume enclosed by `mesh` by the divergence theorem, signed positive for triangles
-// counter-clockwise seen from outside [m^3]. Meaningful for a closed mesh only.
+// counter-clockwise seen from outside [m^3]. Exact for a closed mesh; for one with holes (a
+// scan, a surface through a cloud) an estimate, taken about the vertices' centroid so that it
+// does not depend on where the mesh is.
 double meshVolume(const TriangleSoup& mesh);
 
 // The volume of the convex hull of `points` [m^3]; 0 for fewer than 4 points or a flat set.
