@@ -14,6 +14,7 @@
 #include <imgui.h>
 #include <imgui_impl_opengl3.h>
 #include <imgui_impl_sdl.h>
+#include <yaml-cpp/yaml.h>
 
 #include "glissade/engine/input_error.h"
 #include "glissade/engine/robot_file.h"
@@ -35,12 +36,18 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-// The scenes under assets/scenes/, sorted by name, with their robots.
+// The scenes under assets/scenes/, sorted by name, with their robots (fragments, which only
+// scenes include, are left out; a broken file is listed with robot "?").
 void listScenes(std::vector<std::string>* names, std::vector<std::string>* robots) {
   const std::filesystem::path dir = std::filesystem::path(assetDirectory()) / "scenes";
   std::error_code ec;
   for (const auto& entry : std::filesystem::directory_iterator(dir, ec)) {
-    if (entry.path().extension() == ".yaml") names->push_back(entry.path().stem().string());
+    if (entry.path().extension() != ".yaml") continue;
+    try {
+      if (YAML::LoadFile(entry.path().string())["fragment"]) continue;
+    } catch (const std::exception&) {
+    }
+    names->push_back(entry.path().stem().string());
   }
   std::sort(names->begin(), names->end());
   for (const std::string& name : *names) {
