@@ -54,11 +54,13 @@ glissade_test(statistics_test ${CMAKE_CURRENT_SOURCE_DIR}/app/analysis/statistic
 target_compile_definitions(statistics_test PRIVATE
   GLISSADE_SCIPY_REFERENCE="${CMAKE_CURRENT_SOURCE_DIR}/app/analysis/scipy_reference.py")
 
-# the user-study protocols (the shipped ones against the thesis) and the condition orders
-glissade_test(protocol_test ${CMAKE_CURRENT_SOURCE_DIR}/app/study/protocol_test.cc
-              LIBS glissade_study_protocol)
-glissade_test(condition_order_test ${CMAKE_CURRENT_SOURCE_DIR}/app/study/condition_order_test.cc
-              LIBS glissade_study_protocol)
+# the user studies: protocols (the shipped ones against the thesis), condition orders, the
+# trial's measures, the Stroop task
+file(GLOB study_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/study/*_test.cc)
+foreach(src ${study_tests})
+  get_filename_component(name ${src} NAME_WE)
+  glissade_test(${name} ${src} LIBS glissade_study)
+endforeach()
 
 # the study record: schema, read-back, batches, a writer killed with SIGKILL, errors, CSV export
 glissade_test(study_database_test ${CMAKE_CURRENT_SOURCE_DIR}/app/record/study_database_test.cc
