@@ -87,13 +87,16 @@ target_link_libraries(glissade_gui PUBLIC glissade_render glissade_app_input gli
 
 add_library(glissade_app_commands
   bench_command.cc
+  export_command.cc
   frame_recorder.cc
   inspect_command.cc
   render_command.cc
+  replay_command.cc
   run_command.cc
-  scan_command.cc)
+  scan_command.cc
+  study_command.cc)
 target_include_directories(glissade_app_commands PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(glissade_app_commands PUBLIC glissade::engine glissade_gui
+target_link_libraries(glissade_app_commands PUBLIC glissade::engine glissade_gui glissade_study
                       nlohmann_json::nlohmann_json)
 
 # Statistics for analysing user studies (scipy-matched non-parametric tests).

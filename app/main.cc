@@ -5,11 +5,14 @@
 
 #include "glissade/engine/input_error.h"
 #include "bench_command.h"
+#include "export_command.h"
 #include "gui/gui_session.h"
 #include "inspect_command.h"
 #include "render_command.h"
+#include "replay_command.h"
 #include "run_command.h"
 #include "scan_command.h"
+#include "study_command.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"glissade: shared-control teleoperation that slides along limitations"};
@@ -128,6 +131,34 @@ int main(int argc, char** argv) {
   scan_cmd->add_option("--decimate", scan.decimate, "faces to decimate to first");
   scan_cmd->add_flag("--quiet", scan_quiet, "no progress bar");
 
+  glissade::StudyOptions study;
+  CLI::App* study_cmd = app.add_subcommand(
+      "study", "run a user-study protocol; --synthetic N runs N synthetic participants headless");
+  study_cmd->add_option("protocol", study.protocol, "protocol file or name in assets/studies/")
+      ->required();
+  study_cmd->add_option("--db", study.db, "study database (default: PROTOCOL_NAME.sqlite)");
+  study_cmd->add_option("--participant", study.participant, "participant id (GUI study mode)");
+  study_cmd->add_option("--synthetic", study.synthetic, "synthetic participants to run headless");
+  study_cmd->add_option("--seed", study.seed, "seed of the synthetic participants");
+  study_cmd->add_option("--first-participant", study.first_participant,
+                        "number of the first synthetic participant (S01 is 1)");
+  study_cmd->add_option("--decimation", study.decimation,
+                        "record every k-th tick (1: all, needed to replay)");
+  study_cmd->add_option("--timeout", study.timeout, "abort a trial not done by then [s]");
+  study_cmd->add_flag("--kinematic", study.kinematic, "integrate joint velocities exactly");
+
+  glissade::ExportOptions export_options;
+  CLI::App* export_cmd = app.add_subcommand("export", "a study database as tidy CSV files");
+  export_cmd->add_option("db", export_options.db, "study database")->required();
+  export_cmd->add_option("--csv", export_options.csv_dir, "directory for the CSV files")->required();
+
+  glissade::ReplayOptions replay_options;
+  CLI::App* replay_cmd = app.add_subcommand(
+      "replay", "play a recorded trial back headless and check it reproduces its record");
+  replay_cmd->add_option("db", replay_options.db, "study database")->required();
+  replay_cmd->add_option("--trial", replay_options.trial, "trial id (trials.csv: trial_id)")->required();
+  replay_cmd->add_option("--out", replay_options.out, "directory for the replay's trace.csv");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -150,6 +181,14 @@ int main(int argc, char** argv) {
     } else if (*render_cmd) {
       render.panel = !render_no_panel;
       glissade::renderFrame(render);
+    } else if (*study_cmd) {
+      std::cout << glissade::runStudy(study).dump(2) << "\n";
+    } else if (*export_cmd) {
+      std::cout << glissade::exportStudy(export_options).dump(2) << "\n";
+    } else if (*replay_cmd) {
+      const nlohmann::json r = glissade::replay(replay_options);
+      std::cout << r.dump(2) << "\n";
+      if (!r["identical"].get<bool>()) return 1;  // the record is not reproduced
     } else if (*run_cmd) {
       if (run.compare) {
         std::cout << glissade::compareModes(run);

@@ -6,7 +6,15 @@ add_library(glissade_study_protocol STATIC
 target_include_directories(glissade_study_protocol PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(glissade_study_protocol PUBLIC glissade::engine)
 
+# running studies: recorded trials, the synthetic participants
+find_package(nlohmann_json REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(XXHASH REQUIRED IMPORTED_TARGET libxxhash)
 add_library(glissade_study STATIC
-  stroop_task.cc
+  stroop_run.cc
+  study_trial.cc
+  synthetic_study.cc
+  trial_replay.cc
   trial_meter.cc)
-target_link_libraries(glissade_study PUBLIC glissade_study_protocol)
+target_link_libraries(glissade_study PUBLIC glissade_study_protocol glissade_study_record
+                      nlohmann_json::nlohmann_json PRIVATE PkgConfig::XXHASH)

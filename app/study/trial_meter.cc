@@ -1,6 +1,6 @@
 #include "study/trial_meter.h"
 
-namespace glissade {
+namespace glissade::study {
 
 TrialTickEvents TrialMeter::observe(const SimulationStep& step, double period) {
   TrialTickEvents e;
@@ -20,7 +20,8 @@ TrialTickEvents TrialMeter::observe(const SimulationStep& step, double period) {
     m.contacts += step.contact_onsets;
     m.contacts_unprotected += step.contact_onsets_unprotected;
     const bool held = step.status != FilterStatus::kFree;
-    e.activation_onset = held && !was_held_;
+    if (!held && was_held_) free_since_ = step.t - period;
+    e.activation_onset = held && !was_held_ && step.t - period - free_since_ >= options_.activation_debounce;
     m.activations += e.activation_onset ? 1 : 0;
     was_held_ = held;
     const double executed = step.v_executed.head<3>().norm();
@@ -45,4 +46,4 @@ TrialTickEvents TrialMeter::observe(const SimulationStep& step, double period) {
   return e;
 }
 
-}  // namespace glissade
+}  // namespace glissade::study

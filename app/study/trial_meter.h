@@ -8,7 +8,7 @@
 
 #include "glissade/engine/simulation.h"
 
-namespace glissade {
+namespace glissade::study {
 
 // When the meter counts the arm as stuck, and when the clock starts.
 struct TrialMeterOptions {
@@ -19,6 +19,9 @@ struct TrialMeterOptions {
   // `stuck_ratio` of it (a limitation holds the arm, or the user pushes into a corner).
   double stuck_command = 0.01;  // [m/s]
   double stuck_ratio = 0.1;     // [-]
+  // An activation counts when the arm is held after being free at least this long: the filter
+  // may let go and take hold again from one tick to the next along one limitation [s].
+  double activation_debounce = 0.1;
 };
 
 // What happened at one tick, for the record's events.
@@ -65,7 +68,8 @@ class TrialMeter {
   bool have_previous_ = false;
   Eigen::Vector3d p_previous_ = Eigen::Vector3d::Zero();
   bool was_held_ = false;
+  double free_since_ = -1e300;  // when the arm was last let go by the limitations [s]
   int targets_seen_ = 0;
 };
 
-}  // namespace glissade
+}  // namespace glissade::study

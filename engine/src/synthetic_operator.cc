@@ -57,6 +57,9 @@ VectorT SyntheticOperator::command(double t, const Eigen::Isometry3d& X_W_E, int
     Eigen::Vector3d side(normal_(rng_), normal_(rng_), normal_(rng_));
     side -= side.dot(to_goal) * to_goal;
     if (side.norm() > 1e-9) detour_.head<3>() = params_.detour_speed * side.normalized();
+    // and back away a little: a person stopped by the arm lets go of the stick and backs off
+    // (under `stop` nothing that pushes on into the limitation moves the arm at all)
+    detour_.head<3>() -= params_.detour_back_off * to_goal;
     if (dim == 6) {
       const Eigen::Vector3d axis(normal_(rng_), normal_(rng_), normal_(rng_));
       detour_.tail<3>() = params_.detour_angular_speed * axis.normalized();
@@ -64,7 +67,8 @@ VectorT SyntheticOperator::command(double t, const Eigen::Isometry3d& X_W_E, int
     detour_until_ = t + params_.detour_time;
     error_history_.clear();
   }
-  if (t < detour_until_) v += detour_;
+  // during a detour the operator does only the detour: the pursuit is what got stuck
+  if (t < detour_until_) v = detour_;
 
   // smooth seeded noise (first-order filtered white noise)
   const double a = std::exp(-scene_.period() / std::max(1e-6, params_.noise_correlation));

@@ -4,7 +4,7 @@
 
 #include <gtest/gtest.h>
 
-namespace glissade {
+namespace glissade::study {
 namespace {
 
 SimulationStep tick(double t, double x, double command, double executed, int target,
@@ -71,8 +71,11 @@ TEST(TrialMeterTest, StuckTimeActivationsAndContacts) {
     meter.observe(tick(t += dt, 0, 0.1, 0.005, 0, FilterStatus::kSliding, i == 0 ? 1 : 0), dt);
   }
   for (int i = 0; i < 20; ++i) meter.observe(tick(t += dt, 0, 0.1, 0.05, 0, FilterStatus::kSliding), dt);
-  // free again, then held again: a second activation
+  // let go for one tick and held again: the same activation (debounced)...
   meter.observe(tick(t += dt, 0, 0.1, 0.1, 0), dt);
+  EXPECT_FALSE(meter.observe(tick(t += dt, 0, 0.1, 0.1, 0, FilterStatus::kSliding), dt).activation_onset);
+  // ...free for 0.2 s, then held again: a second activation
+  for (int i = 0; i < 20; ++i) meter.observe(tick(t += dt, 0, 0.1, 0.1, 0), dt);
   const TrialTickEvents again = meter.observe(tick(t += dt, 0, 0.1, 0.1, 0, FilterStatus::kBlocked), dt);
   EXPECT_TRUE(again.activation_onset);
   const TrialMeasures& m = meter.measures();
@@ -88,4 +91,4 @@ TEST(TrialMeterTest, StuckTimeActivationsAndContacts) {
 }
 
 }  // namespace
-}  // namespace glissade
+}  // namespace glissade::study

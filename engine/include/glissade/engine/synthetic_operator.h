@@ -23,12 +23,14 @@ struct OperatorParameters {
   bool one_axis_at_a_time = false; // command only the axis with the largest error
   double timeout = 120.0;          // gives up after this long [s]
   // When the tool has come less than `stall_distance` nearer the target over `stall_time`, the
-  // operator tries something else for `detour_time`, as participants did: a rotation about a
-  // random axis (6-D robots) and a sideways translation.
+  // operator tries something else for `detour_time`, as participants did: it stops pursuing
+  // and makes a rotation about a random axis (6-D robots), a sideways translation and a small
+  // step back from the target.
   double stall_time = 1.5;         // [s]
   double stall_distance = 0.01;    // [m]
   double detour_time = 1.0;        // [s]
   double detour_speed = 0.08;      // sideways speed of a detour [m/s]
+  double detour_back_off = 0.03;   // speed away from the target during a detour [m/s]
   double detour_angular_speed = 0.5;  // rotation speed of a detour [rad/s]
 };
 

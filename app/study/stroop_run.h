@@ -6,25 +6,17 @@
 
 #include <optional>
 #include <random>
-#include <string>
-#include <vector>
 
-namespace glissade {
+#include "study/protocol.h"
 
-struct StroopOptions {
-  double interval = 2.0;  // a new word this often [s]
-  std::vector<std::string> colours = {"red", "green", "blue", "yellow"};
-  int omission_penalty = 2;
-  int wrong_penalty = 1;
-  int collision_penalty = 3;
-};
+namespace glissade::study {
 
 // One word on the screen: the colour it spells and the ink it is drawn in (never the same).
 struct StroopWord {
   int number = 0;        // 0, 1, 2, ... in order of showing
   double t_shown = 0.0;  // [s]
-  int word = 0;          // index into StroopOptions::colours
-  int ink = 0;           // index into StroopOptions::colours, != word
+  int word = 0;          // index into StroopTask::colours
+  int ink = 0;           // index into StroopTask::colours, != word
 };
 
 // How a keyed answer was taken.
@@ -37,13 +29,15 @@ struct StroopTally {
   int wrong = 0;
   int omitted = 0;
   int collisions = 0;
-  int mistakes = 0;  // omitted * omission + wrong * wrong_penalty + collisions * collision
+  int mistakes = 0;  // the penalties of the omissions, wrong colours and collisions
 };
 
-// The word sequence (seeded: the same seed gives the same words) and the score.
-class StroopTask {
+// One run of the task (a trial): the word sequence, seeded (the same seed gives the same
+// words), and the score.
+class StroopRun {
  public:
-  StroopTask(const StroopOptions& options, unsigned seed);
+  // `task` must have at least two colours and a positive interval (loadProtocol checks).
+  StroopRun(const StroopTask& task, unsigned seed);
 
   // Advances to time t [s] (from the trial's start); returns the word shown now if one is due,
   // closing the previous one (an omission if it went unanswered).
@@ -57,13 +51,13 @@ class StroopTask {
 
   const StroopTally& tally() const { return tally_; }
   const std::optional<StroopWord>& current() const { return current_; }
-  const StroopOptions& options() const { return options_; }
+  const StroopTask& task() const { return task_; }
 
  private:
   void close();
   void recount();
 
-  StroopOptions options_;
+  StroopTask task_;
   std::mt19937 rng_;
   std::optional<StroopWord> current_;
   bool answered_ = false;
@@ -71,4 +65,4 @@ class StroopTask {
   StroopTally tally_;
 };
 
-}  // namespace glissade
+}  // namespace glissade::study

@@ -1,13 +1,20 @@
 // The Stroop task: a word every 2 s in another colour's ink, seeded; the thesis's scoring.
-#include "study/stroop_task.h"
+#include "study/stroop_run.h"
 
 #include <gtest/gtest.h>
 
-namespace glissade {
+namespace glissade::study {
 namespace {
 
-TEST(StroopTaskTest, AWordEveryIntervalInAnotherColoursInk) {
-  StroopTask task(StroopOptions{}, 5);
+// The thesis's task: a word every 2 s, four colours, penalties 2, 1 and 3.
+StroopTask thesisTask() {
+  StroopTask t;
+  t.colours = {"red", "green", "blue", "yellow"};
+  return t;
+}
+
+TEST(StroopRunTest, AWordEveryIntervalInAnotherColoursInk) {
+  StroopRun task(thesisTask(), 5);
   std::vector<StroopWord> shown;
   for (int i = 0; i <= 6000; ++i) {  // 60 s at 100 Hz
     if (auto w = task.update(0.01 * i)) shown.push_back(*w);
@@ -24,7 +31,7 @@ TEST(StroopTaskTest, AWordEveryIntervalInAnotherColoursInk) {
   }
   for (int c = 0; c < 4; ++c) EXPECT_GT(inks[c], 0) << c;  // every colour comes up
   // the same seed, the same words; another seed, other words
-  StroopTask same(StroopOptions{}, 5), other(StroopOptions{}, 6);
+  StroopRun same(thesisTask(), 5), other(thesisTask(), 6);
   int differ = 0;
   for (std::size_t k = 0; k < shown.size(); ++k) {
     const auto a = same.update(2.0 * k), b = other.update(2.0 * k);
@@ -35,8 +42,8 @@ TEST(StroopTaskTest, AWordEveryIntervalInAnotherColoursInk) {
   EXPECT_GT(differ, 5);
 }
 
-TEST(StroopTaskTest, OmissionsCountTwoWrongColoursOneCollisionsThree) {
-  StroopTask task(StroopOptions{}, 1);
+TEST(StroopRunTest, OmissionsCountTwoWrongColoursOneCollisionsThree) {
+  StroopRun task(thesisTask(), 1);
   auto w = task.update(0.0);
   ASSERT_TRUE(w);
   EXPECT_EQ(task.answer(w->ink), StroopAnswer::kCorrect);
@@ -58,4 +65,4 @@ TEST(StroopTaskTest, OmissionsCountTwoWrongColoursOneCollisionsThree) {
 }
 
 }  // namespace
-}  // namespace glissade
+}  // namespace glissade::study

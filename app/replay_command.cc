@@ -1,0 +1,35 @@
+#include "replay_command.h"
+
+#include <filesystem>
+#include <memory>
+
+#include "glissade/engine/input_error.h"
+#include "study/trial_replay.h"
+#include "trace_writer.h"
+
+namespace glissade {
+
+nlohmann::json replay(const ReplayOptions& o) {
+  if (!std::filesystem::is_regular_file(o.db)) {
+    throw InputError(o.db, 0, "DB", o.db, "a study database (glissade study --db)");
+  }
+  std::unique_ptr<TraceWriter> trace;
+  FilterMode mode = FilterMode::kTrTr;
+  const study::ReplayResult r = study::replayTrial(o.db, o.trial, [&](const Simulation& sim, const SimulationStep& s) {
+    if (o.out.empty()) return;
+    if (!trace) {
+      std::filesystem::create_directories(o.out);
+      trace = std::make_unique<TraceWriter>(o.out + "/trace.csv", sim.scene().robot);
+    }
+    trace->write(s, mode);
+  });
+  if (trace) trace->flush();
+  return {{"trial", r.trial},
+          {"ticks", r.ticks},
+          {"identical", r.identical()},
+          {"mismatched_ticks", r.mismatched_ticks},
+          {"max_q_difference_rad", r.max_q_difference},
+          {"max_v_difference", r.max_v_difference}};
+}
+
+}  // namespace glissade

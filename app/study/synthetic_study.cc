@@ -1,0 +1,205 @@
+#include "study/synthetic_study.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <random>
+#include <sstream>
+
+#include <xxhash.h>
+
+#include "glissade/engine/input_error.h"
+#include "record/study_database.h"
+#include "study/condition_order.h"
+#include "study/study_trial.h"
+
+namespace glissade::study {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double secondsSince(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+std::string readText(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// XXH3-128 of the protocol text, in hex: identifies the protocol version run.
+std::string textHash(const std::string& text) {
+  const XXH128_hash_t h = XXH3_128bits(text.data(), text.size());
+  char hex[48];
+  std::snprintf(hex, sizeof hex, "xxh3-128:%016llx%016llx", static_cast<unsigned long long>(h.high64),
+                static_cast<unsigned long long>(h.low64));
+  return hex;
+}
+
+// The time a straight-line pursuit through the targets at the participant's top speed takes.
+double idealTime(const Scene& scene, double speed) {
+  KinematicsData data(scene.robot);
+  forwardKinematics(scene.robot, scene.q_start, &data);
+  Eigen::Vector3d p = data.X_W_E.translation();
+  double length = 0.0;
+  for (const TaskTarget& t : scene.task) {
+    length += std::max(0.0, (t.p_W - p).norm() - t.tolerance);
+    p = t.p_W;
+  }
+  return length / speed;
+}
+
+// The synthetic participant's answers to the Stroop words: after a reaction time, the ink, the
+// word (the Stroop error) or nothing.
+class StroopAnswerer {
+ public:
+  StroopAnswerer(const SyntheticParticipant& p, unsigned seed) : p_(p), rng_(seed) {}
+
+  void tick(StudyTrial& trial, double t) {
+    const auto& run = trial.stroop();
+    if (!run || !run->current()) return;
+    const StroopWord& word = *run->current();
+    if (word.number != seen_) {
+      seen_ = word.number;
+      const double u = uniform_(rng_);
+      answer_ = u < p_.stroop_omission ? -1 : u < p_.stroop_omission + p_.stroop_wrong ? word.word : word.ink;
+      answer_at_ = t + p_.stroop_reaction * (0.7 + 0.6 * uniform_(rng_));
+    }
+    if (answer_ >= 0 && t >= answer_at_) {
+      trial.stroopAnswer(answer_);
+      answer_ = -1;
+    }
+  }
+
+ private:
+  SyntheticParticipant p_;
+  std::mt19937 rng_;
+  std::uniform_real_distribution<double> uniform_{0.0, 1.0};
+  int seen_ = -1;
+  int answer_ = -1;
+  double answer_at_ = 0.0;
+};
+
+}  // namespace
+
+SyntheticParticipant syntheticParticipant(unsigned seed, int number) {
+  std::seed_seq seq{seed, static_cast<unsigned>(number), 0x5eedu};
+  std::mt19937 rng(seq);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  SyntheticParticipant p;
+  char id[16];
+  std::snprintf(id, sizeof id, "S%02d", number);
+  p.id = id;
+  const double skill = u(rng);  // 0: a novice, 1: an expert
+  p.op.gain = 1.2 + 1.6 * skill;
+  p.op.max_speed = 0.08 + 0.10 * u(rng);
+  p.op.reaction_delay = 0.35 - 0.2 * skill;
+  p.op.noise = 0.006 + 0.012 * u(rng);
+  p.op.one_axis_at_a_time = u(rng) < 0.6;  // most thesis participants drove one axis at a time
+  p.op.stall_time = 1.0 + 1.5 * u(rng);
+  p.stroop_omission = 0.04 + 0.12 * (1.0 - skill);
+  p.stroop_wrong = 0.03 + 0.10 * u(rng);
+  p.stroop_reaction = 0.6 + 0.6 * u(rng);
+  p.rating_bias = -0.8 + 1.6 * u(rng);
+  return p;
+}
+
+int syntheticRating(const SyntheticParticipant& p, double completion_time, double ideal_time,
+                    int contacts, int scale_points, unsigned noise_seed) {
+  std::mt19937 rng(noise_seed);
+  std::normal_distribution<double> noise(0.0, 0.5);
+  // the rating falls as the task takes longer than a clean pursuit would; a task not done
+  // rates as taking three times the ideal
+  const double ratio = completion_time > 0.0 ? completion_time / std::max(ideal_time, 1e-3) : 3.0;
+  const double top = static_cast<double>(scale_points);
+  const double rating = top + 0.5 - 1.2 * (ratio - 1.0) - 0.7 * contacts + p.rating_bias + noise(rng);
+  return static_cast<int>(std::clamp(std::round(rating), 1.0, top));
+}
+
+SyntheticStudyResult runSyntheticStudy(const SyntheticStudyOptions& options,
+                                       const std::function<void(const std::string&)>& progress) {
+  if (options.participants < 1 || options.participants > 1000) {
+    throw InputError("--synthetic: " + std::to_string(options.participants) +
+                     ": expected 1 to 1000 participants");
+  }
+  if (options.sample_decimation < 1) {
+    throw InputError("--decimation: " + std::to_string(options.sample_decimation) + ": expected >= 1");
+  }
+  const StudyProtocol protocol = loadProtocol(options.protocol);
+  const std::string text = readText(options.protocol);
+  record::StudyDatabase db(options.db);
+  const Clock::time_point start = Clock::now();
+  SyntheticStudyResult result;
+  for (int k = 0; k < options.participants; ++k) {
+    const int number = options.first_participant + k;
+    const SyntheticParticipant person = syntheticParticipant(options.seed, number);
+    if (db.participant(person.id)) {
+      throw InputError(options.db, 0, "participant", person.id,
+                       "a participant not yet in the database (another --db, or --first-participant)");
+    }
+    if (progress) progress(person.id);
+    db.addParticipant(person.id, "synthetic (seed " + std::to_string(options.seed) + ")");
+    const std::int64_t session = db.startSession({person.id, protocol.name, textHash(text), text});
+    int ordinal = 0;
+    for (int part_index = 0; part_index < static_cast<int>(protocol.parts.size()); ++part_index) {
+      const StudyPart& part = protocol.parts[part_index];
+      for (int c : conditionOrder(part, number - 1)) {
+        const StudyCondition& condition = part.conditions[c];
+        double last_time = -1.0;
+        int last_contacts = 0;
+        double ideal = 1.0;
+        const int runs = part.practice.trials + part.trials;
+        for (int run = 0; run < runs; ++run) {
+          const bool practice = run < part.practice.trials;
+          StudyTrialPlan plan;
+          plan.start = {session, part_index, condition.name, "", practice,
+                        practice ? run : run - part.practice.trials, ordinal++, 0.0};
+          if (!practice) plan.stroop = part.stroop;
+          plan.stroop_seed = options.seed * 7919u + static_cast<unsigned>(number * 131 + ordinal);
+          plan.sample_decimation = options.sample_decimation;
+          plan.timeout = options.trial_timeout;
+          StudyTrial trial(db, part, condition, options.dynamics, plan);
+          SyntheticOperator op(trial.simulation().scene(), person.op,
+                               options.seed * 104729u + static_cast<unsigned>(number * 1009 + ordinal));
+          StroopAnswerer answers(person, plan.stroop_seed + 1);
+          ideal = idealTime(trial.simulation().scene(), person.op.max_speed);
+          while (!trial.done()) {
+            const SimulationStep& before = trial.simulation().last();
+            const double t = trial.simulation().time();
+            const SimulationStep& s =
+                trial.tick(op.command(t, before.X_W_E, before.target), secondsSince(start));
+            answers.tick(trial, s.t);
+          }
+          trial.finish();
+          ++result.trials;
+          result.simulated_seconds += trial.simulation().time();
+          const TrialMeasures& m = trial.measures();
+          (m.completed ? result.completed_trials : result.aborted_trials) += 1;
+          last_time = m.completed ? m.completion_time : -1.0;
+          last_contacts = m.contacts + m.contacts_unprotected;
+        }
+        // the questionnaire after the condition, rating its last recorded trial
+        if (part.questionnaire && protocol.questionnaire) {
+          const Questionnaire& q = *protocol.questionnaire;
+          for (std::size_t item = 0; item < q.items.size(); ++item) {
+            const unsigned noise_seed = options.seed ^ static_cast<unsigned>(number * 7 + ordinal * 31 + item);
+            db.recordAnswer({session, part_index, condition.name, q.items[item].id,
+                             syntheticRating(person, last_time, ideal, last_contacts, q.scale_points,
+                                             noise_seed),
+                             ""});
+          }
+        }
+      }
+    }
+    db.endSession(session, record::SessionState::kCompleted);
+    ++result.participants;
+  }
+  result.wall_seconds = secondsSince(start);
+  return result;
+}
+
+}  // namespace glissade::study

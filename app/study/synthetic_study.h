@@ -1,0 +1,61 @@
+// A study anyone can run without people: N synthetic participants (the engine's operator model,
+// each with a seeded, varied skill) go through a protocol headless, into a study database, so
+// that protocols, trials, the record, the export and the analysis run in CI. A model, not
+// people: its numbers say what the filters do for this operator model, nothing about persons.
+#pragma once
+
+#include <functional>
+#include <string>
+
+#include "glissade/engine/simulation.h"
+#include "glissade/engine/synthetic_operator.h"
+#include "study/protocol.h"
+
+namespace glissade::study {
+
+struct SyntheticStudyOptions {
+  std::string protocol;  // protocol file
+  std::string db;        // study database (created if missing)
+  int participants = 13;
+  unsigned seed = 1;
+  int first_participant = 1;      // ids S01, S02, ... from this number
+  int sample_decimation = 1;      // 1: every control tick is a sample
+  Dynamics dynamics = Dynamics::kMultiBody;
+  double trial_timeout = 180.0;   // a trial not done by then is aborted [s]
+};
+
+// One synthetic participant's traits, drawn from the study seed and the participant number.
+struct SyntheticParticipant {
+  std::string id;
+  OperatorParameters op;   // pursuit gain, speed, delay, noise, one axis at a time
+  double stroop_omission = 0.1;   // probability of leaving a word unnamed
+  double stroop_wrong = 0.1;      // probability of naming the word instead of the ink
+  double stroop_reaction = 0.8;   // time to answer a word [s]
+  double rating_bias = 0.0;       // added to every Likert rating [points]
+};
+
+// The traits of participant `number` (1-based) of a study seeded with `seed`.
+SyntheticParticipant syntheticParticipant(unsigned seed, int number);
+
+// A Likert rating of a condition by the participant model: higher for a task done faster
+// relative to a straight-line pursuit at the participant's speed, lower per contact, with the
+// participant's bias and seeded noise, clamped to [1, scale_points].
+int syntheticRating(const SyntheticParticipant& p, double completion_time, double ideal_time,
+                    int contacts, int scale_points, unsigned noise_seed);
+
+// What a synthetic study did.
+struct SyntheticStudyResult {
+  int participants = 0;
+  int trials = 0;
+  int completed_trials = 0;
+  int aborted_trials = 0;
+  double simulated_seconds = 0.0;
+  double wall_seconds = 0.0;
+};
+
+// Runs the study; `progress` is told each participant's id as it starts. InputError for a bad
+// protocol or a participant already in the database.
+SyntheticStudyResult runSyntheticStudy(const SyntheticStudyOptions& options,
+                                       const std::function<void(const std::string&)>& progress = {});
+
+}  // namespace glissade::study

@@ -1,0 +1,59 @@
+#include "study_command.h"
+
+#include <cstdio>
+#include <filesystem>
+
+#include "glissade/engine/input_error.h"
+#include "glissade/engine/robot_file.h"
+#include "study/protocol.h"
+#include "study/synthetic_study.h"
+
+namespace glissade {
+
+std::string resolveProtocolPath(const std::string& name_or_path) {
+  if (std::filesystem::is_regular_file(name_or_path)) return name_or_path;
+  const std::string candidate = assetDirectory() + "/studies/" + name_or_path + ".yaml";
+  if (std::filesystem::is_regular_file(candidate)) return candidate;
+  throw InputError("protocol: " + name_or_path + ": expected a protocol file or a name in " +
+                   assetDirectory() + "/studies/");
+}
+
+nlohmann::json runStudy(const StudyOptions& o) {
+  const std::string protocol_path = resolveProtocolPath(o.protocol);
+  if (o.synthetic <= 0) {
+    if (o.participant.empty()) {
+      throw InputError("study: expected --synthetic N (headless synthetic participants) or "
+                       "--participant ID");
+    }
+    throw InputError("study --participant " + o.participant +
+                     ": the GUI study mode (experimenter and participant views) is not built "
+                     "yet: expected --synthetic N");
+  }
+  if (!o.participant.empty()) {
+    throw InputError("--participant: " + o.participant + ": expected either it or --synthetic, not both");
+  }
+  study::SyntheticStudyOptions s;
+  s.protocol = protocol_path;
+  s.db = o.db.empty() ? study::loadProtocol(protocol_path).name + ".sqlite" : o.db;
+  s.participants = o.synthetic;
+  s.seed = o.seed;
+  s.first_participant = o.first_participant;
+  s.sample_decimation = o.decimation;
+  s.dynamics = o.kinematic ? Dynamics::kKinematic : Dynamics::kMultiBody;
+  if (!(o.timeout > 0.0 && o.timeout <= 3600.0)) {
+    throw InputError("--timeout: " + std::to_string(o.timeout) + ": expected (0, 3600] s");
+  }
+  s.trial_timeout = o.timeout;
+  const study::SyntheticStudyResult r = study::runSyntheticStudy(
+      s, [](const std::string& id) { std::fprintf(stderr, "glissade study: participant %s\n", id.c_str()); });
+  return {{"protocol", protocol_path},
+          {"db", s.db},
+          {"participants", r.participants},
+          {"trials", r.trials},
+          {"completed_trials", r.completed_trials},
+          {"aborted_trials", r.aborted_trials},
+          {"simulated_s", r.simulated_seconds},
+          {"wall_s", r.wall_seconds}};
+}
+
+}  // namespace glissade

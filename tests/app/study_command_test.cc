@@ -1,0 +1,147 @@
+// `glissade study --synthetic`, `export` and `replay` end to end: a synthetic ch3 study into a
+// database, its tidy CSV, a trial replayed exactly (and a tampered one not), and bad arguments.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "run_glissade.h"
+#include "test_files.h"
+
+namespace glissade {
+namespace {
+
+// The rows of a CSV file without quoted commas or newlines in the columns read (Python's csv
+// module reads the file, so that the quoting is checked too).
+std::vector<std::map<std::string, std::string>> readCsv(const std::string& path,
+                                                        const std::vector<std::string>& columns) {
+  std::string script = "import csv,sys\nfor r in csv.DictReader(open(sys.argv[1], newline='')):\n  print('|'.join(r[c] for c in sys.argv[2:]))\n";
+  const std::string py = testing::testDirectory("csv_") + "/read.py";
+  std::ofstream(py) << script;
+  std::string cmd = "/usr/bin/python3 " + py + " '" + path + "'";
+  for (const std::string& c : columns) cmd += " " + c;
+  const auto [code, out] = testing::runShell(cmd);
+  EXPECT_EQ(code, 0) << out;
+  std::vector<std::map<std::string, std::string>> rows;
+  std::istringstream lines(out);
+  for (std::string line; std::getline(lines, line);) {
+    std::map<std::string, std::string> row;
+    std::istringstream fields(line);
+    std::string field;
+    for (const std::string& c : columns) {
+      std::getline(fields, field, '|');
+      row[c] = field;
+    }
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+TEST(StudyCommand, ASyntheticStudyIsRecordedExportedAndReplayedExactly) {
+  const std::string dir = testing::testDirectory("study_");
+  const std::string db = dir + "/ch3.sqlite";
+  const auto [code, out] = testing::runGlissadeOut("study ch3-study --synthetic 2 --seed 5 --timeout 60 --db " + db);
+  ASSERT_EQ(code, 0) << out;
+  const nlohmann::json summary = nlohmann::json::parse(out);
+  EXPECT_EQ(summary["participants"], 2);
+  EXPECT_EQ(summary["trials"], 10);  // ch3: 3 conditions of the full task, 2 of the partial one
+
+  // the tidy CSV: one row per trial, the questionnaire after each full-task condition
+  ASSERT_EQ(testing::runGlissade("export " + db + " --csv " + dir + "/csv").first, 0);
+  const auto trials = readCsv(dir + "/csv/trials.csv", {"trial", "participant", "part", "condition", "mode",
+                                                        "state", "completion_time", "practice"});
+  ASSERT_EQ(trials.size(), 10u);
+  std::map<std::string, int> per_condition;
+  for (const auto& t : trials) {
+    ++per_condition[t.at("part") + "/" + t.at("condition")];
+    EXPECT_EQ(t.at("practice"), "0");
+    if (t.at("state") == "completed") {
+      EXPECT_GT(std::stod(t.at("completion_time")), 1.0) << t.at("trial");
+    } else {
+      EXPECT_EQ(t.at("state"), "aborted");
+      EXPECT_EQ(t.at("completion_time"), "");
+    }
+  }
+  EXPECT_EQ(per_condition["0/tr-tr"], 2);
+  EXPECT_EQ(per_condition["0/tt-rr"], 2);
+  EXPECT_EQ(per_condition["0/vsd"], 2);
+  EXPECT_EQ(per_condition["1/tr-tr"], 2);
+  EXPECT_EQ(per_condition["1/stop"], 2);
+  const auto answers = readCsv(dir + "/csv/answers.csv", {"participant", "part", "condition", "item", "value"});
+  EXPECT_EQ(answers.size(), 2u * 3u * 5u);  // 2 participants, 3 conditions, 5 QUEAD items
+  for (const auto& a : answers) {
+    EXPECT_GE(std::stoi(a.at("value")), 1);
+    EXPECT_LE(std::stoi(a.at("value")), 7);
+  }
+
+  // a recorded trial replays tick for tick
+  const std::string first = trials.front().at("trial");
+  const auto [replay_code, replay_out] = testing::runGlissadeOut("replay " + db + " --trial " + first + " --out " + dir + "/replay");
+  ASSERT_EQ(replay_code, 0) << replay_out;
+  const nlohmann::json replay = nlohmann::json::parse(replay_out);
+  EXPECT_TRUE(replay["identical"].get<bool>());
+  EXPECT_GT(replay["ticks"].get<int>(), 100);
+  EXPECT_EQ(replay["max_q_difference_rad"].get<double>(), 0.0);
+  EXPECT_TRUE(std::filesystem::exists(dir + "/replay/trace.csv"));
+  // ...and a record changed by a hair does not
+  const std::string tamper = "/usr/bin/python3 -c \"import sqlite3; c = sqlite3.connect('" + db +
+                             "'); c.execute('UPDATE samples SET user_vx = user_vx + 1e-3 WHERE trial_id = " +
+                             first + " AND tick = 50'); c.commit()\"";
+  ASSERT_EQ(testing::runShell(tamper).first, 0);
+  const auto [tampered_code, tampered_out] = testing::runGlissadeOut("replay " + db + " --trial " + first);
+  EXPECT_EQ(tampered_code, 1) << tampered_out;
+  EXPECT_FALSE(nlohmann::json::parse(tampered_out)["identical"].get<bool>());
+
+  // the same seed gives the same study
+  const std::string again = dir + "/again.sqlite";
+  ASSERT_EQ(testing::runGlissade("study ch3-study --synthetic 2 --seed 5 --timeout 60 --db " + again).first, 0);
+  ASSERT_EQ(testing::runGlissade("export " + again + " --csv " + dir + "/again").first, 0);
+  const auto repeated = readCsv(dir + "/again/trials.csv", {"trial", "participant", "part", "condition", "mode",
+                                                            "state", "completion_time", "practice"});
+  ASSERT_EQ(repeated.size(), trials.size());
+  for (std::size_t i = 0; i < trials.size(); ++i) {
+    EXPECT_EQ(repeated[i].at("completion_time"), trials[i].at("completion_time")) << i;
+    EXPECT_EQ(repeated[i].at("condition"), trials[i].at("condition")) << i;
+  }
+}
+
+TEST(StudyCommand, BadArgumentsExitWithCodeTwo) {
+  const std::string dir = testing::testDirectory("study_");
+  auto [code, err] = testing::runGlissade("study ch3-study");
+  EXPECT_EQ(code, 2);
+  EXPECT_NE(err.find("--synthetic"), std::string::npos) << err;
+  std::tie(code, err) = testing::runGlissade("study no-such-study --synthetic 1");
+  EXPECT_EQ(code, 2);
+  EXPECT_NE(err.find("no-such-study"), std::string::npos) << err;
+  std::tie(code, err) = testing::runGlissade("study ch3-study --synthetic 0");
+  EXPECT_EQ(code, 2);
+  std::tie(code, err) = testing::runGlissade("export " + dir + "/none.sqlite --csv " + dir + "/out");
+  EXPECT_EQ(code, 2);
+  EXPECT_NE(err.find(dir + "/none.sqlite"), std::string::npos) << err;
+  std::ofstream(dir + "/not-a-db.sqlite") << "hello";
+  std::tie(code, err) = testing::runGlissade("replay " + dir + "/not-a-db.sqlite --trial 1");
+  EXPECT_EQ(code, 2);
+  EXPECT_NE(err.find("not-a-db.sqlite"), std::string::npos) << err;
+  // the same participants twice into one database
+  const std::string db = dir + "/one.sqlite";
+  ASSERT_EQ(testing::runGlissade("study ch3-study --synthetic 1 --timeout 20 --decimation 50 --db " + db).first, 0);
+  std::tie(code, err) = testing::runGlissade("study ch3-study --synthetic 1 --timeout 20 --db " + db);
+  EXPECT_EQ(code, 2);
+  EXPECT_NE(err.find("S01"), std::string::npos) << err;
+  std::tie(code, err) = testing::runGlissade("replay " + db + " --trial 999");
+  EXPECT_EQ(code, 2);
+  EXPECT_NE(err.find("999"), std::string::npos) << err;
+  // a trial recorded with a decimation cannot be replayed tick for tick
+  std::tie(code, err) = testing::runGlissade("replay " + db + " --trial 1");
+  EXPECT_EQ(code, 2);
+  EXPECT_NE(err.find("every tick"), std::string::npos) << err;
+}
+
+}  // namespace
+}  // namespace glissade
