@@ -86,6 +86,7 @@ target_link_libraries(glissade_gui PUBLIC glissade_render glissade_app_input gli
                       glissade_imgui_gl3 PkgConfig::SDL2 Threads::Threads)
 
 add_library(glissade_app_commands
+  analyze_command.cc
   bench_command.cc
   export_command.cc
   frame_recorder.cc
@@ -97,7 +98,7 @@ add_library(glissade_app_commands
   study_command.cc)
 target_include_directories(glissade_app_commands PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(glissade_app_commands PUBLIC glissade::engine glissade_gui glissade_study
-                      nlohmann_json::nlohmann_json)
+                      glissade_study_analysis nlohmann_json::nlohmann_json)
 
 # Statistics for analysing user studies (scipy-matched non-parametric tests).
 add_subdirectory(analysis)

@@ -4,6 +4,7 @@
 #include <CLI/CLI.hpp>
 
 #include "glissade/engine/input_error.h"
+#include "analyze_command.h"
 #include "bench_command.h"
 #include "export_command.h"
 #include "gui/gui_session.h"
@@ -152,6 +153,12 @@ int main(int argc, char** argv) {
   export_cmd->add_option("db", export_options.db, "study database")->required();
   export_cmd->add_option("--csv", export_options.csv_dir, "directory for the CSV files")->required();
 
+  glissade::AnalyzeOptions analyze;
+  CLI::App* analyze_cmd = app.add_subcommand(
+      "analyze", "a study's tables, figures and tests from its database (report.md, stats.json, fig-*.svg)");
+  analyze_cmd->add_option("db", analyze.db, "the study database (SQLite)")->required();
+  analyze_cmd->add_option("--out", analyze.out, "directory for the report")->required();
+
   glissade::ReplayOptions replay_options;
   CLI::App* replay_cmd = app.add_subcommand(
       "replay", "play a recorded trial back headless and check it reproduces its record");
@@ -185,6 +192,8 @@ int main(int argc, char** argv) {
       std::cout << glissade::runStudy(study).dump(2) << "\n";
     } else if (*export_cmd) {
       std::cout << glissade::exportStudy(export_options).dump(2) << "\n";
+    } else if (*analyze_cmd) {
+      std::cout << glissade::analyze(analyze).dump(2) << "\n";
     } else if (*replay_cmd) {
       const nlohmann::json r = glissade::replay(replay_options);
       std::cout << r.dump(2) << "\n";

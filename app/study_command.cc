@@ -52,6 +52,8 @@ nlohmann::json runStudy(const StudyOptions& o) {
           {"trials", r.trials},
           {"completed_trials", r.completed_trials},
           {"aborted_trials", r.aborted_trials},
+          {"resumed_sessions", r.resumed_sessions},
+          {"kept_trials", r.skipped_trials},
           {"simulated_s", r.simulated_seconds},
           {"wall_s", r.wall_seconds}};
 }

@@ -54,6 +54,13 @@ glissade_test(statistics_test ${CMAKE_CURRENT_SOURCE_DIR}/app/analysis/statistic
 target_compile_definitions(statistics_test PRIVATE
   GLISSADE_SCIPY_REFERENCE="${CMAKE_CURRENT_SOURCE_DIR}/app/analysis/scipy_reference.py")
 
+# the study report from a database built here (tables, tests, figures, stats.json, errors),
+# with `glissade analyze`'s command function; and the SVG bar charts
+glissade_test(study_report_test ${CMAKE_CURRENT_SOURCE_DIR}/app/analysis/study_report_test.cc
+              LIBS glissade_app_commands)
+glissade_test(svg_chart_test ${CMAKE_CURRENT_SOURCE_DIR}/app/analysis/svg_chart_test.cc
+              LIBS glissade_study_analysis)
+
 # the user studies: protocols (the shipped ones against the thesis), condition orders, the
 # trial's measures, the Stroop task
 file(GLOB study_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/study/*_test.cc)

@@ -98,7 +98,8 @@ StudyTrial::StudyTrial(record::StudyDatabase& db, const StudyPart& part,
   meter_ = TrialMeter(static_cast<int>(scene_.task.size()));
   mode_name_ = toString(setup.options.mode);
   plan_.start.mode = mode_name_;
-  id_ = db_.startTrial(plan_.start);
+  id_ = plan_.repeats != 0 ? db_.repeatTrial(plan_.repeats, plan_.repeat_reason, 0.0)
+                          : db_.startTrial(plan_.start);
   db_.addEvent(id_, {0.0, "setup", setup_json.dump()});
   simulation_ = std::make_unique<Simulation>(scene_, setup.options);
   if (plan_.stroop) stroop_.emplace(*plan_.stroop, plan_.stroop_seed);

@@ -42,6 +42,8 @@ struct StudyTrialPlan {
   unsigned stroop_seed = 0;
   int sample_decimation = 1;        // 1: every control tick is a sample
   double timeout = 300.0;           // the trial is aborted past this simulation time [s]
+  std::int64_t repeats = 0;         // a trial to repeat in its place (an interrupted one), or 0
+  std::string repeat_reason;        // why it is repeated
 };
 
 class StudyTrial {

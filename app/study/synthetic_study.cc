@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <map>
 #include <random>
 #include <sstream>
 
@@ -137,13 +138,31 @@ SyntheticStudyResult runSyntheticStudy(const SyntheticStudyOptions& options,
   for (int k = 0; k < options.participants; ++k) {
     const int number = options.first_participant + k;
     const SyntheticParticipant person = syntheticParticipant(options.seed, number);
+    // a new participant, or one whose session was cut short: resumed where it stopped
+    std::int64_t session = 0;
+    std::map<int, record::Trial> done;  // by ordinal, what an interrupted session already did
+    std::int64_t interrupted_trial = 0;
     if (db.participant(person.id)) {
-      throw InputError(options.db, 0, "participant", person.id,
-                       "a participant not yet in the database (another --db, or --first-participant)");
+      const std::optional<record::ResumePoint> resume = db.findInterruptedSession(person.id);
+      if (!resume) {
+        throw InputError(options.db, 0, "participant", person.id,
+                         "a participant not yet in the database, or one whose session was "
+                         "interrupted (another --db, or --first-participant)");
+      }
+      session = resume->session_id;
+      db.resumeSession(session);
+      for (const record::Trial& t : db.trials(session)) {
+        if (t.state == record::TrialState::kCompleted || t.state == record::TrialState::kAborted) {
+          done[t.start.ordinal] = t;
+        }
+      }
+      if (resume->interrupted) interrupted_trial = resume->interrupted->trial_id;
+      ++result.resumed_sessions;
+    } else {
+      db.addParticipant(person.id, "synthetic (seed " + std::to_string(options.seed) + ")");
+      session = db.startSession({person.id, protocol.name, textHash(text), text});
     }
     if (progress) progress(person.id);
-    db.addParticipant(person.id, "synthetic (seed " + std::to_string(options.seed) + ")");
-    const std::int64_t session = db.startSession({person.id, protocol.name, textHash(text), text});
     int ordinal = 0;
     for (int part_index = 0; part_index < static_cast<int>(protocol.parts.size()); ++part_index) {
       const StudyPart& part = protocol.parts[part_index];
@@ -155,6 +174,16 @@ SyntheticStudyResult runSyntheticStudy(const SyntheticStudyOptions& options,
         const int runs = part.practice.trials + part.trials;
         for (int run = 0; run < runs; ++run) {
           const bool practice = run < part.practice.trials;
+          if (const auto kept = done.find(ordinal); kept != done.end()) {
+            // recorded before the interruption: kept, and rated from its record
+            const record::Trial& t = kept->second;
+            last_time = t.metrics && t.metrics->completion_time ? *t.metrics->completion_time : -1.0;
+            last_contacts = t.metrics ? t.metrics->contacts : 0;
+            ideal = idealTime(trialSetup(part, condition, options.dynamics).scene, person.op.max_speed);
+            ++ordinal;
+            ++result.skipped_trials;
+            continue;
+          }
           StudyTrialPlan plan;
           plan.start = {session, part_index, condition.name, "", practice,
                         practice ? run : run - part.practice.trials, ordinal++, 0.0};
@@ -162,6 +191,11 @@ SyntheticStudyResult runSyntheticStudy(const SyntheticStudyOptions& options,
           plan.stroop_seed = options.seed * 7919u + static_cast<unsigned>(number * 131 + ordinal);
           plan.sample_decimation = options.sample_decimation;
           plan.timeout = options.trial_timeout;
+          if (interrupted_trial != 0 && db.trial(interrupted_trial).start.ordinal == plan.start.ordinal) {
+            plan.repeats = interrupted_trial;
+            plan.repeat_reason = "interrupted (the session was cut short and resumed)";
+            interrupted_trial = 0;
+          }
           StudyTrial trial(db, part, condition, options.dynamics, plan);
           SyntheticOperator op(trial.simulation().scene(), person.op,
                                options.seed * 104729u + static_cast<unsigned>(number * 1009 + ordinal));

@@ -49,12 +49,17 @@ struct SyntheticStudyResult {
   int trials = 0;
   int completed_trials = 0;
   int aborted_trials = 0;
+  int resumed_sessions = 0;
+  int skipped_trials = 0;  // done before an interruption, kept as recorded
   double simulated_seconds = 0.0;
   double wall_seconds = 0.0;
 };
 
-// Runs the study; `progress` is told each participant's id as it starts. InputError for a bad
-// protocol or a participant already in the database.
+// Runs the study; `progress` is told each participant's id as it starts. A participant already
+// in the database whose session was cut short (a crash, kill -9, power loss) is resumed: the
+// trials completed before are kept, the interrupted one is repeated (marked `repeated`, reason
+// "interrupted"), and the session goes on from there. InputError for a bad protocol or a
+// participant whose session is not interrupted.
 SyntheticStudyResult runSyntheticStudy(const SyntheticStudyOptions& options,
                                        const std::function<void(const std::string&)>& progress = {});
 

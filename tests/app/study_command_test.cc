@@ -1,8 +1,14 @@
 // `glissade study --synthetic`, `export` and `replay` end to end: a synthetic ch3 study into a
 // database, its tidy CSV, a trial replayed exactly (and a tampered one not), and bad arguments.
 #include <gtest/gtest.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
+#include <chrono>
 #include <filesystem>
+#include <thread>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -80,6 +86,15 @@ TEST(StudyCommand, ASyntheticStudyIsRecordedExportedAndReplayedExactly) {
     EXPECT_LE(std::stoi(a.at("value")), 7);
   }
 
+  // the analysis reads the same database
+  const auto [analyze_code, analyze_out] = testing::runGlissadeOut("analyze " + db + " --out " + dir + "/report");
+  ASSERT_EQ(analyze_code, 0) << analyze_out;
+  EXPECT_TRUE(std::filesystem::exists(dir + "/report/report.md"));
+  std::ifstream stats_file(dir + "/report/stats.json");
+  const nlohmann::json stats = nlohmann::json::parse(stats_file);
+  ASSERT_EQ(stats["parts"].size(), 2u);
+  EXPECT_EQ(stats["parts"][0]["conditions"].size(), 3u);
+
   // a recorded trial replays tick for tick
   const std::string first = trials.front().at("trial");
   const auto [replay_code, replay_out] = testing::runGlissadeOut("replay " + db + " --trial " + first + " --out " + dir + "/replay");
@@ -109,6 +124,60 @@ TEST(StudyCommand, ASyntheticStudyIsRecordedExportedAndReplayedExactly) {
     EXPECT_EQ(repeated[i].at("completion_time"), trials[i].at("completion_time")) << i;
     EXPECT_EQ(repeated[i].at("condition"), trials[i].at("condition")) << i;
   }
+}
+
+// One number from the database, read by Python's sqlite3 (another reader, as R or pandas would).
+std::string sqlValue(const std::string& db, const std::string& query) {
+  const auto [code, out] = testing::runShell("/usr/bin/python3 -c \"import sqlite3; c = sqlite3.connect('file:" +
+                                             db + "?mode=ro', uri=True); print(c.execute(\\\"" + query +
+                                             "\\\").fetchone()[0])\" 2>&1");
+  return code == 0 ? out.substr(0, out.find('\n')) : "error: " + out;
+}
+
+TEST(StudyCommand, AStudyKilledMidTrialResumesAndRepeatsTheTrial) {
+  const std::string dir = testing::testDirectory("study_");
+  const std::string db = dir + "/killed.sqlite";
+  // a real child process, killed with SIGKILL once its second trial has committed samples
+  std::vector<std::string> args = {GLISSADE_BINARY, "study", "ch3-study", "--synthetic", "1",
+                                   "--timeout", "60", "--db", db};
+  std::vector<char*> argv;
+  for (std::string& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  pid_t child = 0;
+  ASSERT_EQ(posix_spawn(&child, argv[0], nullptr, nullptr, argv.data(), environ), 0);
+  std::string samples = "0";
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    if (!std::filesystem::exists(db)) continue;
+    samples = sqlValue(db, "SELECT count(*) FROM samples s JOIN trials t ON t.id = s.trial_id WHERE t.ordinal = 1");
+    if (samples.rfind("error", 0) != 0 && samples != "0") break;
+  }
+  ASSERT_EQ(kill(child, SIGKILL), 0);
+  int status = 0;
+  waitpid(child, &status, 0);
+  ASSERT_TRUE(WIFSIGNALED(status)) << "the study ended before it was killed";
+  ASSERT_NE(samples, "0") << "no sample of the second trial was committed in 60 s";
+
+  // the database is intact, the session is as the crash left it, the samples committed are there
+  EXPECT_EQ(sqlValue(db, "PRAGMA integrity_check"), "ok");
+  EXPECT_EQ(sqlValue(db, "SELECT state FROM sessions"), "running");
+  EXPECT_GE(std::stol(sqlValue(db, "SELECT count(*) FROM samples s JOIN trials t ON t.id = s.trial_id WHERE t.ordinal = 1")),
+            std::stol(samples));
+  EXPECT_EQ(sqlValue(db, "SELECT state FROM trials WHERE ordinal = 0"), "completed");
+
+  // the same command again resumes: the first trial kept, the second repeated, the rest run
+  const auto [code, out] = testing::runGlissadeOut("study ch3-study --synthetic 1 --timeout 60 --db " + db);
+  ASSERT_EQ(code, 0) << out;
+  const nlohmann::json summary = nlohmann::json::parse(out);
+  EXPECT_EQ(summary["resumed_sessions"], 1);
+  EXPECT_EQ(summary["kept_trials"], 1);
+  EXPECT_EQ(summary["trials"], 4);
+  EXPECT_EQ(sqlValue(db, "SELECT state FROM sessions"), "completed");
+  EXPECT_EQ(sqlValue(db, "SELECT count(*) FROM trials WHERE state = 'repeated' AND ordinal = 1 AND reason LIKE 'interrupted%'"), "1");
+  EXPECT_EQ(sqlValue(db, "SELECT count(*) FROM trials WHERE state != 'repeated'"), "5");
+  EXPECT_EQ(sqlValue(db, "SELECT count(DISTINCT ordinal) FROM trials"), "5");
+  EXPECT_EQ(sqlValue(db, "PRAGMA integrity_check"), "ok");
 }
 
 TEST(StudyCommand, BadArgumentsExitWithCodeTwo) {
