@@ -83,7 +83,7 @@ add_library(glissade_gui
   gui/panel_snapshot.cc)
 target_include_directories(glissade_gui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(glissade_gui PUBLIC glissade_render glissade_app_input glissade_app_output
-                      glissade_imgui_gl3 PkgConfig::SDL2 Threads::Threads)
+                      glissade_imgui_gl3 glissade_study PkgConfig::SDL2 Threads::Threads)
 
 add_library(glissade_app_commands
   analyze_command.cc

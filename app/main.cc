@@ -165,6 +165,9 @@ int main(int argc, char** argv) {
   replay_cmd->add_option("db", replay_options.db, "study database")->required();
   replay_cmd->add_option("--trial", replay_options.trial, "trial id (trials.csv: trial_id)")->required();
   replay_cmd->add_option("--out", replay_options.out, "directory for the replay's trace.csv");
+  replay_cmd->add_flag("--gui", replay_options.gui, "play it in the desktop app, in real time");
+  replay_cmd->add_option("--exit-after", replay_options.exit_after,
+                         "--gui: quit after this much simulated time [s] (default: the trial's)");
 
   try {
     app.parse(argc, argv);
@@ -194,6 +197,8 @@ int main(int argc, char** argv) {
       std::cout << glissade::exportStudy(export_options).dump(2) << "\n";
     } else if (*analyze_cmd) {
       std::cout << glissade::analyze(analyze).dump(2) << "\n";
+    } else if (*replay_cmd && replay_options.gui) {
+      return glissade::replayInGui(replay_options);
     } else if (*replay_cmd) {
       const nlohmann::json r = glissade::replay(replay_options);
       std::cout << r.dump(2) << "\n";

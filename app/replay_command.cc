@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "glissade/engine/input_error.h"
+#include "gui/gui_session.h"
 #include "study/trial_replay.h"
 #include "trace_writer.h"
 
@@ -30,6 +31,24 @@ nlohmann::json replay(const ReplayOptions& o) {
           {"mismatched_ticks", r.mismatched_ticks},
           {"max_q_difference_rad", r.max_q_difference},
           {"max_v_difference", r.max_v_difference}};
+}
+
+int replayInGui(const ReplayOptions& o) {
+  if (!std::filesystem::is_regular_file(o.db)) {
+    throw InputError(o.db, 0, "DB", o.db, "a study database (glissade study --db)");
+  }
+  GuiOptions gui;
+  gui.replay_db = o.db;
+  gui.replay_trial = o.trial;
+  gui.out = o.out;
+  if (o.exit_after >= 0.0) {
+    gui.exit_after = o.exit_after;
+  } else {
+    // the recorded trial's length
+    const study::RecordedTrial trial = study::loadRecordedTrial(o.db, o.trial);
+    gui.exit_after = static_cast<double>(trial.commands.size()) * trial.setup.scene.period();
+  }
+  return runGui(gui);
 }
 
 }  // namespace glissade

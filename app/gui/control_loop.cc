@@ -50,6 +50,13 @@ void ControlLoop::driveWithOperator(unsigned seed) {
   operator_ = std::make_unique<SyntheticOperator>(scene_, OperatorParameters{}, seed);
 }
 
+void ControlLoop::driveWithCommands(std::vector<VectorT> commands) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  commands_ = std::move(commands);
+  replaying_ = true;
+  command_index_ = 0;
+}
+
 void ControlLoop::start() {
   if (running_.exchange(true)) return;
   thread_ = std::thread([this] { run(); });
@@ -163,6 +170,7 @@ void ControlLoop::tick() {
     if (operator_) {
       operator_ = std::make_unique<SyntheticOperator>(scene_, OperatorParameters{}, operator_seed_);
     }
+    command_index_ = 0;  // a replay starts again with the attempt
     applied_ = ControlSettings{};
     applied_.mode = sim_->controller().mode();
     applied_.limitations.activation_distance = -1.0;  // forces the settings below through
@@ -191,6 +199,10 @@ void ControlLoop::tick() {
     const SimulationStep& last = sim_->last();
     V_W_user.setZero();
     V_W_user.head(task_dim) = operator_->command(last.t, last.X_W_E, last.target);
+  } else if (replaying_) {
+    V_W_user.setZero();
+    if (command_index_ < commands_.size()) V_W_user.head(task_dim) = commands_[command_index_];
+    ++command_index_;
   } else if (!lock_step_ &&
              std::chrono::duration<double>(Clock::now() - command_time_).count() >
                  kCommandTimeout) {

@@ -11,6 +11,7 @@
 #include <memory>
 #include <mutex>
 #include <string>
+#include <vector>
 #include <thread>
 
 #include <nlohmann/json.hpp>
@@ -60,6 +61,9 @@ class ControlLoop {
   // Lets the synthetic operator drive instead of setCommand() (a demo, or a benchmark of the
   // app under load); call before start().
   void driveWithOperator(unsigned seed);
+  // Replays recorded commands instead of setCommand(): command k drives tick k of each attempt,
+  // zero after the last (a study trial played back); call before start().
+  void driveWithCommands(std::vector<VectorT> commands);
 
   // Starts ticking in real time.
   void start();
@@ -114,6 +118,9 @@ class ControlLoop {
   std::unique_ptr<TraceWriter> trace_;
   std::unique_ptr<SyntheticOperator> operator_;
   unsigned operator_seed_ = 0;
+  std::vector<VectorT> commands_;  // recorded commands to replay (driveWithCommands)
+  bool replaying_ = false;
+  std::size_t command_index_ = 0;  // the next tick's command in `commands_`
 
   bool lock_step_;
 

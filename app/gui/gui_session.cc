@@ -26,6 +26,7 @@
 #include "gui/panel.h"
 #include "input/pad_teleop.h"
 #include "input/virtual_gamepad_script.h"
+#include "study/trial_replay.h"
 #include "render/offscreen_framebuffer.h"
 #include "render/png_writer.h"
 #include "render/scene_renderer.h"
@@ -102,6 +103,7 @@ double percentile(std::vector<double> v, double p) {
 struct GuiInputs {
   Scene scene;
   FilterMode mode = FilterMode::kTrTr;
+  std::optional<study::RecordedTrial> replay;  // a recorded trial to play back
   GamepadMapping mapping;
   std::optional<VirtualGamepadScript> script;
 };
@@ -111,7 +113,17 @@ GuiInputs loadGuiInputs(const GuiOptions& options) {
   if (!parseFilterMode(options.mode.c_str(), &in.mode)) {
     throw InputError("--mode: " + options.mode + ": expected off, stop, vsd, tr-tr, tt-rr or qp");
   }
-  in.scene = loadScene(resolveScenePath(options.scene));
+  if (!options.replay_db.empty()) {
+    // the trial's own scene, mode and dynamics, from its record
+    if (!isFile(options.replay_db)) {
+      throw InputError(options.replay_db, 0, "DB", options.replay_db, "a study database");
+    }
+    in.replay = study::loadRecordedTrial(options.replay_db, options.replay_trial);
+    in.scene = in.replay->setup.scene;
+    in.mode = in.replay->setup.options.mode;
+  } else {
+    in.scene = loadScene(resolveScenePath(options.scene));
+  }
   in.mapping = options.mapping.empty()
                    ? loadGamepadMapping(assetDirectory() + "/input/default.yaml")
                    : loadGamepadMapping(options.mapping);
@@ -150,6 +162,7 @@ class GuiSession {
   ImGuiLayer imgui_;
   GamepadDevices devices_;
   std::optional<VirtualGamepadScript> script_;
+  std::optional<study::RecordedTrial> replay_;
   GamepadMapping mapping_;
   std::unique_ptr<PadTeleop> teleop_;
   std::unique_ptr<ControlLoop> loop_;
@@ -179,6 +192,7 @@ GuiSession::GuiSession(const GuiOptions& options, GuiInputs inputs)
       window_(openWindow(options.width, options.height, options.vsync, options.msaa)),
       imgui_(*window_),
       script_(std::move(inputs.script)),
+      replay_(std::move(inputs.replay)),
       mapping_(inputs.mapping) {
   if (!options.controller_db.empty() &&
       SDL_GameControllerAddMappingsFromFile(options.controller_db.c_str()) < 0) {
@@ -202,14 +216,16 @@ void GuiSession::startScene(const Scene& scene, FilterMode mode) {
   }
   loop_.reset();
   SimulationOptions sim_options;
+  if (replay_) sim_options = replay_->setup.options;  // the recorded trial's, exactly
   sim_options.mode = mode;
-  sim_options.dynamics = options_.kinematic ? Dynamics::kKinematic : Dynamics::kMultiBody;
+  if (!replay_) sim_options.dynamics = options_.kinematic ? Dynamics::kKinematic : Dynamics::kMultiBody;
   const std::string trace = options_.out.empty() ? "" : options_.out + "/trace.csv";
   // a scripted pad runs in lock-step with the loop: each row takes effect at its own tick
   loop_ = std::make_unique<ControlLoop>(scene, sim_options, trace, options_.exit_after,
                                         script_.has_value());
   horizon_ = 0.0;
   if (options_.synthetic_operator) loop_->driveWithOperator(options_.seed);
+  if (replay_) loop_->driveWithCommands(replay_->commands);
   renderer_ = std::make_unique<SceneRenderer>(loop_->scene());
   camera_ = defaultCamera(loop_->scene());
   history_ = PanelHistory(scene.robot.dof());

@@ -25,6 +25,8 @@ struct GuiOptions {
   bool vsync = true;                // sync to the display (and cap at 60 fps); false: uncapped
   int msaa = -1;                    // multisamples of the window; -1: 4, or none on a
                                     // software rasteriser (llvmpipe) where they cost 2.5x
+  std::string replay_db;            // play a recorded study trial back (glissade replay --gui)
+  long long replay_trial = 0;       // its id; its setup replaces scene, mode and dynamics
 };
 
 // Runs the app until the window closes or `exit_after` passes. Throws InputError for bad

@@ -7,7 +7,10 @@
 #include <functional>
 #include <string>
 
+#include <vector>
+
 #include "glissade/engine/simulation.h"
+#include "study/study_trial.h"
 
 namespace glissade::study {
 
@@ -19,6 +22,18 @@ struct ReplayResult {
   double max_v_difference = 0.0; // largest |v_executed replay - recorded| [m/s, rad/s]
   bool identical() const { return ticks > 0 && mismatched_ticks == 0; }
 };
+
+// A recorded trial as a replay needs it: its setup and the command of every tick.
+struct RecordedTrial {
+  TrialSetup setup;
+  std::vector<VectorT> commands;  // the user's command at tick 0, 1, ...
+  std::vector<VectorQ> q;         // the recorded joint positions after each tick
+  std::vector<VectorT> executed;  // the recorded executed twists
+};
+
+// Reads trial `trial_id` of `db_path`. InputError when the database, the trial or its setup is
+// missing, or it was recorded with a decimation (a replay needs every tick).
+RecordedTrial loadRecordedTrial(const std::string& db_path, std::int64_t trial_id);
 
 // Replays trial `trial_id` of the study database `db_path`. `on_tick`, when set, sees every
 // replayed tick (to draw it, or to write a trace). InputError when the database, the trial or

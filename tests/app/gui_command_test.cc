@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <map>
 #include <sstream>
 #include <string>
@@ -123,6 +124,24 @@ TEST(GuiCommand, VirtualPadMovesTheArmDetachHaltsItAndAButtonSwitchesTheMode) {
 
   // the last frame, at the window's size
   EXPECT_EQ(testing::pngSize(dir + "/last.png"), std::make_pair(1280, 720));
+}
+
+// A recorded study trial played back in the app, in real time, gives the very trace of the
+// headless replay (and so of the record): every tick takes its own recorded command.
+TEST(GuiCommand, AStudyTrialReplaysInTheAppExactly) {
+  const std::string dir = testing::testDirectory("gui_");
+  const std::string db = dir + "/study.sqlite";
+  ASSERT_EQ(testing::runGlissade("study ch1-study --synthetic 1 --seed 3 --timeout 30 --db " + db).first, 0);
+  ASSERT_EQ(testing::runGlissade("replay " + db + " --trial 1 --out " + dir + "/headless").first, 0);
+  ASSERT_EQ(runUnderXvfb("replay " + db + " --trial 1 --gui --out " + dir + "/gui"), 0);
+  auto bytes = [](const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  };
+  const std::string headless = bytes(dir + "/headless/trace.csv");
+  ASSERT_GT(headless.size(), 1000u);
+  EXPECT_EQ(bytes(dir + "/gui/trace.csv"), headless);
+  EXPECT_GT(readTrace(dir + "/gui/trace.csv").rows(), 1000u);
 }
 
 TEST(GuiCommand, BadPadScriptIsRejectedBeforeAnyWindowOpens) {
