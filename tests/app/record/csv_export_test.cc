@@ -314,7 +314,8 @@ TEST(CsvExport, WritesTidyFilesThatReadBackExactly) {
 
 TEST(CsvExport, PythonsCsvModuleReadsTheSameValues) {
   const char* python = "/usr/bin/python3";
-  if (access(python, X_OK) != 0) GTEST_SKIP() << python << " is not installed";
+  // python3 comes with python3-scipy (scripts/install-deps): its absence is a failure
+  ASSERT_EQ(access(python, X_OK), 0) << python << " is not installed (apt-get install python3)";
   const std::string dir = glissade::testing::testDirectory("record_");
   const RecordedStudy study = recordStudy(dir);
   const std::string out = dir + "/csv";
