@@ -1,5 +1,7 @@
 #include "record/study_database.h"
 
+#include "record/study_rows.h"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -98,16 +100,6 @@ CREATE TABLE samples (
 );
 )sql";
 
-// The columns a Trial is read from, in readTrial's order.
-constexpr const char* kTrialColumns =
-    "id, session_id, part, condition, mode, practice, repetition, ordinal, started_sim, "
-    "replaces_trial_id, started_utc, ended_utc, ended_sim, state, reason, completion_time, "
-    "contacts, activations, stuck_time, path_length, stroop_score";
-
-constexpr const char* kSessionColumns =
-    "id, participant_id, protocol_name, protocol_hash, protocol_text, started_utc, ended_utc, "
-    "state";
-
 const char* kSessionStateNames[] = {"running", "completed", "aborted", "interrupted"};
 const char* kTrialStateNames[] = {"running", "completed", "aborted", "interrupted", "repeated"};
 
@@ -129,50 +121,6 @@ std::string isoUtc(double seconds_since_epoch) {
 }
 
 std::string quoted(const std::string& text) { return "'" + text + "'"; }
-
-Session readSession(const SqliteStatement& q) {
-  Session s;
-  s.id = q.columnInt(0);
-  s.start.participant_id = q.columnText(1);
-  s.start.protocol_name = q.columnText(2);
-  s.start.protocol_hash = q.columnText(3);
-  s.start.protocol_text = q.columnText(4);
-  s.started_utc = q.columnText(5);
-  s.ended_utc = q.columnText(6);
-  parseSessionState(q.columnText(7), &s.state);
-  return s;
-}
-
-Trial readTrial(const SqliteStatement& q) {
-  Trial t;
-  t.id = q.columnInt(0);
-  t.start.session_id = q.columnInt(1);
-  t.start.part = static_cast<int>(q.columnInt(2));
-  t.start.condition = q.columnText(3);
-  t.start.mode = q.columnText(4);
-  t.start.practice = q.columnInt(5) != 0;
-  t.start.repetition = static_cast<int>(q.columnInt(6));
-  t.start.ordinal = static_cast<int>(q.columnInt(7));
-  t.start.started_sim = q.columnDouble(8);
-  t.replaces_trial_id = q.columnOptionalInt(9).value_or(0);
-  t.started_utc = q.columnText(10);
-  t.ended_utc = q.columnText(11);
-  t.ended_sim = q.columnOptionalDouble(12);
-  parseTrialState(q.columnText(13), &t.state);
-  t.reason = q.columnText(14);
-  // the metrics are written together: contacts stands for all of them
-  if (!q.isNull(16)) {
-    TrialMetrics m;
-    m.completion_time = q.columnOptionalDouble(15);
-    m.contacts = static_cast<int>(q.columnInt(16));
-    m.activations = static_cast<int>(q.columnInt(17));
-    m.stuck_time = q.columnDouble(18);
-    m.path_length = q.columnDouble(19);
-    m.stroop_score = q.columnOptionalDouble(20);
-    t.metrics = m;
-  }
-  return t;
-}
 
 TrialPosition readPosition(const SqliteStatement& q) {
   TrialPosition p;

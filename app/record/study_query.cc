@@ -2,66 +2,19 @@
 
 #include <stdexcept>
 
+#include "record/study_rows.h"
+
 namespace glissade::record {
 namespace {
 
-// The columns a RecordedTrial is read from, in readRecordedTrial's order: the participant, then
-// the trial's columns as study_database.cc reads them.
-constexpr const char* kRecordedTrialColumns =
-    "sessions.participant_id, trials.id, trials.session_id, trials.part, trials.condition, "
-    "trials.mode, trials.practice, trials.repetition, trials.ordinal, trials.started_sim, "
-    "trials.replaces_trial_id, trials.started_utc, trials.ended_utc, trials.ended_sim, "
-    "trials.state, trials.reason, trials.completion_time, trials.contacts, trials.activations, "
-    "trials.stuck_time, trials.path_length, trials.stroop_score";
-
-constexpr const char* kSessionColumns =
-    "id, participant_id, protocol_name, protocol_hash, protocol_text, started_utc, ended_utc, "
-    "state";
+// A RecordedTrial's columns: the participant, then the trial's.
+const std::string kRecordedTrialColumns = std::string("sessions.participant_id, ") + kTrialColumns;
 
 RecordedTrial readRecordedTrial(const SqliteStatement& q) {
   RecordedTrial r;
   r.participant_id = q.columnText(0);
-  Trial& t = r.trial;
-  t.id = q.columnInt(1);
-  t.start.session_id = q.columnInt(2);
-  t.start.part = static_cast<int>(q.columnInt(3));
-  t.start.condition = q.columnText(4);
-  t.start.mode = q.columnText(5);
-  t.start.practice = q.columnInt(6) != 0;
-  t.start.repetition = static_cast<int>(q.columnInt(7));
-  t.start.ordinal = static_cast<int>(q.columnInt(8));
-  t.start.started_sim = q.columnDouble(9);
-  t.replaces_trial_id = q.columnOptionalInt(10).value_or(0);
-  t.started_utc = q.columnText(11);
-  t.ended_utc = q.columnText(12);
-  t.ended_sim = q.columnOptionalDouble(13);
-  parseTrialState(q.columnText(14), &t.state);
-  t.reason = q.columnText(15);
-  // the metrics are written together: contacts stands for all of them
-  if (!q.isNull(17)) {
-    TrialMetrics m;
-    m.completion_time = q.columnOptionalDouble(16);
-    m.contacts = static_cast<int>(q.columnInt(17));
-    m.activations = static_cast<int>(q.columnInt(18));
-    m.stuck_time = q.columnDouble(19);
-    m.path_length = q.columnDouble(20);
-    m.stroop_score = q.columnOptionalDouble(21);
-    t.metrics = m;
-  }
+  r.trial = readTrial(q, 1);
   return r;
-}
-
-Session readSession(const SqliteStatement& q) {
-  Session s;
-  s.id = q.columnInt(0);
-  s.start.participant_id = q.columnText(1);
-  s.start.protocol_name = q.columnText(2);
-  s.start.protocol_hash = q.columnText(3);
-  s.start.protocol_text = q.columnText(4);
-  s.started_utc = q.columnText(5);
-  s.ended_utc = q.columnText(6);
-  parseSessionState(q.columnText(7), &s.state);
-  return s;
 }
 
 // The integer a pragma answers.

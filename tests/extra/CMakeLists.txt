@@ -22,7 +22,8 @@ file(GLOB glissade_controller_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/co
 add_executable(no_allocation_test no_allocation_test.cc ${glissade_controller_sources}
   ${PROJECT_SOURCE_DIR}/engine/kinematics/src/kinematics.cc)
 target_include_directories(no_allocation_test PRIVATE
-  ${PROJECT_SOURCE_DIR}/controllers/include ${PROJECT_SOURCE_DIR}/engine/kinematics/include)
+  ${PROJECT_SOURCE_DIR}/controllers/include ${PROJECT_SOURCE_DIR}/engine/kinematics/include
+  ${PROJECT_SOURCE_DIR}/tests)
 target_compile_definitions(no_allocation_test PRIVATE EIGEN_RUNTIME_NO_MALLOC)
 target_compile_options(no_allocation_test PRIVATE -UNDEBUG)
 target_link_libraries(no_allocation_test PRIVATE Eigen3::Eigen GTest::gtest GTest::gtest_main)

@@ -26,24 +26,7 @@
 #error "no_allocation_test must be built with EIGEN_RUNTIME_NO_MALLOC"
 #endif
 
-// GCC flags new/delete pairs that it sees inlined down to malloc/free; they do match here.
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-
-namespace {
-std::atomic<bool> g_counting{false};
-std::atomic<long> g_news{0};
-}  // namespace
-
-void* operator new(std::size_t size) {
-  if (g_counting.load(std::memory_order_relaxed)) g_news.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t size) { return operator new(size); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+#include "allocation_counter.h"
 
 namespace glissade {
 namespace {
@@ -51,16 +34,14 @@ namespace {
 // Opens a window in which heap allocation is forbidden (Eigen) or counted (operator new).
 class NoAllocation {
  public:
-  NoAllocation() {
-    g_news = 0;
-    g_counting = true;
+  NoAllocation() : before_(testing::allocations()) {
     Eigen::internal::set_is_malloc_allowed(false);
   }
-  ~NoAllocation() {
-    Eigen::internal::set_is_malloc_allowed(true);
-    g_counting = false;
-  }
-  long news() const { return g_news.load(); }
+  ~NoAllocation() { Eigen::internal::set_is_malloc_allowed(true); }
+  long news() const { return testing::allocations() - before_; }
+
+ private:
+  long before_;
 };
 
 VectorT randomVector(std::mt19937& rng, int dim) {

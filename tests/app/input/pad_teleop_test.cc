@@ -11,18 +11,7 @@
 #include <new>
 #include <random>
 
-// every allocation of this test program is counted, to check that update() makes none
-namespace {
-std::atomic<long> g_allocations{0};
-}  // namespace
-
-void* operator new(std::size_t size) {
-  ++g_allocations;
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+#include "allocation_counter.h"  // every allocation of this program is counted
 
 namespace glissade {
 namespace {
@@ -386,7 +375,7 @@ TEST(PadTeleop, UpdateDoesNotAllocate) {
   GamepadState pad = connectedPad();
   SixAxisState six;
   six.connected = true;
-  const long before = g_allocations.load();
+  const long before = glissade::testing::allocations();
   for (int i = 0; i < 1000; ++i) {
     for (double& a : pad.axes) a = value(rng);
     for (double& a : six.axes) a = value(rng);
@@ -394,7 +383,7 @@ TEST(PadTeleop, UpdateDoesNotAllocate) {
     pad.connected = i % 7 != 0;
     teleop.update(pad, six);
   }
-  EXPECT_EQ(g_allocations.load() - before, 0);
+  EXPECT_EQ(glissade::testing::allocations() - before, 0);
 }
 
 }  // namespace

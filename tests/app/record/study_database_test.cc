@@ -29,22 +29,9 @@
 #include "app/test_files.h"
 #include "record/sample_writer.h"
 
-// Counts the C++ allocations of this process, for the test that adding and committing samples
-// allocates nothing (SQLite's own allocations go through malloc and are not counted).
-namespace {
-std::atomic<long> g_allocations{0};
-}  // namespace
-
-void* operator new(std::size_t size) {
-  ++g_allocations;
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t size) { return operator new(size); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+// every allocation of this program is counted, for the test that adding and committing
+// samples allocates nothing
+#include "allocation_counter.h"
 
 namespace glissade::record {
 namespace {
@@ -515,10 +502,10 @@ TEST(SampleWriter, AddsAndCommitsWithoutAllocating) {
 
   std::vector<Sample> samples;
   for (int tick = 2; tick < 1002; ++tick) samples.push_back(sampleAt(tick));
-  const long before = g_allocations.load();
+  const long before = glissade::testing::allocations();
   for (const Sample& s : samples) writer.add(s);
   writer.flush();
-  EXPECT_EQ(g_allocations.load() - before, 0);
+  EXPECT_EQ(glissade::testing::allocations() - before, 0);
   EXPECT_EQ(db.sampleCount(r.trial_id), 1002);
 }
 
