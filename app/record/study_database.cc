@@ -290,6 +290,15 @@ std::optional<Participant> StudyDatabase::participant(const std::string& id) {
   return p;
 }
 
+std::vector<Participant> StudyDatabase::participants() {
+  SqliteStatement q(db_, "SELECT id, created_utc, note FROM participants ORDER BY rowid");
+  std::vector<Participant> out;
+  while (q.step("reading the participants")) {
+    out.push_back({q.columnText(0), q.columnText(1), q.columnText(2)});
+  }
+  return out;
+}
+
 std::int64_t StudyDatabase::startSession(const SessionStart& start) {
   if (!participant(start.participant_id)) {
     throw std::invalid_argument("startSession: participant " + quoted(start.participant_id) +

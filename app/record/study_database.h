@@ -190,6 +190,8 @@ class StudyDatabase {
   void addParticipant(const std::string& id, const std::string& note = "");
   // Returns the participant `id`, if there is one.
   std::optional<Participant> participant(const std::string& id);
+  // Returns every participant, in the order they were added.
+  std::vector<Participant> participants();
 
   // Starts a running session and returns its id.
   std::int64_t startSession(const SessionStart& start);

@@ -12,7 +12,9 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(XXHASH REQUIRED IMPORTED_TARGET libxxhash)
 add_library(glissade_study STATIC
   stroop_run.cc
+  study_session.cc
   study_trial.cc
+  trial_recorder.cc
   synthetic_study.cc
   trial_replay.cc
   trial_meter.cc)

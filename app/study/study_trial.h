@@ -1,7 +1,7 @@
-// One recorded trial of a study: the task's scene under a condition, run tick by tick from the
-// operator's commands (a person's pad in the GUI, the synthetic operator headless), measured
-// (TrialMeter), with the Stroop task when the part has one, and written to the study's record
-// as it goes: samples in batches, events as they happen, the measures at the end.
+// One recorded trial of a study run headless: the task's scene under a condition, stepped tick
+// by tick from the operator's commands (the synthetic operator, a test) and recorded as it goes
+// (TrialRecorder). The GUI runs its simulation on the control thread instead, and hands the
+// ticks to a TrialRecorder itself.
 #pragma once
 
 #include <cstdint>
@@ -9,42 +9,10 @@
 #include <optional>
 #include <string>
 
-#include <nlohmann/json.hpp>
-
 #include "glissade/engine/simulation.h"
-#include "record/sample_writer.h"
-#include "record/study_database.h"
-#include "study/protocol.h"
-#include "study/stroop_run.h"
-#include "study/trial_meter.h"
+#include "study/trial_recorder.h"
 
 namespace glissade::study {
-
-// The scene and simulation settings a condition of a part gives: the part's targets, in order,
-// and the condition's mode and parameters over the scene's.
-struct TrialSetup {
-  Scene scene;
-  SimulationOptions options;
-};
-
-// Builds the setup of `condition` in `part` (loads the part's scene).
-TrialSetup trialSetup(const StudyPart& part, const StudyCondition& condition, Dynamics dynamics);
-
-// The setup as JSON (the trial's "setup" event), and back: a replay needs nothing but the record.
-nlohmann::json setupToJson(const StudyPart& part, const StudyCondition& condition,
-                           Dynamics dynamics);
-TrialSetup setupFromJson(const nlohmann::json& setup);
-
-// Where the trial is in the study, and how to record it.
-struct StudyTrialPlan {
-  record::TrialStart start;         // session, part, condition, mode, practice, ordinal, ...
-  std::optional<StroopTask> stroop; // the secondary task, when the part has one
-  unsigned stroop_seed = 0;
-  int sample_decimation = 1;        // 1: every control tick is a sample
-  double timeout = 300.0;           // the trial is aborted past this simulation time [s]
-  std::int64_t repeats = 0;         // a trial to repeat in its place (an interrupted one), or 0
-  std::string repeat_reason;        // why it is repeated
-};
 
 class StudyTrial {
  public:
@@ -56,30 +24,21 @@ class StudyTrial {
   // sample batches. Returns the tick's result.
   const SimulationStep& tick(const VectorT& v_user, double wall_now);
   // The experimenter keyed the colour the participant named (an index into the colours).
-  StroopAnswer stroopAnswer(int colour);
+  StroopAnswer stroopAnswer(int colour) { return recorder_->stroopAnswer(colour); }
   // True once the last target is reached or the timeout has passed.
-  bool done() const;
+  bool done() const { return recorder_->done(); }
   // Commits the last samples and finishes the row: completed if the task was done, else
   // aborted with `reason` (default: the timeout). Returns the trial's id.
-  std::int64_t finish(const std::string& reason = "");
+  std::int64_t finish(const std::string& reason = "") { return recorder_->finish(reason); }
 
-  std::int64_t id() const { return id_; }
+  std::int64_t id() const { return recorder_->id(); }
   const Simulation& simulation() const { return *simulation_; }
-  const TrialMeasures& measures() const { return meter_.measures(); }
-  const std::optional<StroopRun>& stroop() const { return stroop_; }
+  const TrialMeasures& measures() const { return recorder_->measures(); }
+  const std::optional<StroopRun>& stroop() const { return recorder_->stroop(); }
 
  private:
-  record::StudyDatabase& db_;
-  StudyTrialPlan plan_;
-  std::int64_t id_ = 0;
-  Scene scene_;
   std::unique_ptr<Simulation> simulation_;
-  TrialMeter meter_;
-  std::optional<StroopRun> stroop_;
-  std::unique_ptr<record::SampleWriter> samples_;
-  std::int64_t ticks_ = 0;
-  std::string mode_name_;
-  bool finished_ = false;
+  std::unique_ptr<TrialRecorder> recorder_;
 };
 
 }  // namespace glissade::study

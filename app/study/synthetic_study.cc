@@ -5,15 +5,12 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
-#include <map>
 #include <random>
 #include <sstream>
 
-#include <xxhash.h>
-
 #include "glissade/engine/input_error.h"
 #include "record/study_database.h"
-#include "study/condition_order.h"
+#include "study/study_session.h"
 #include "study/study_trial.h"
 
 namespace glissade::study {
@@ -30,15 +27,6 @@ std::string readText(const std::string& path) {
   std::stringstream text;
   text << in.rdbuf();
   return text.str();
-}
-
-// XXH3-128 of the protocol text, in hex: identifies the protocol version run.
-std::string textHash(const std::string& text) {
-  const XXH128_hash_t h = XXH3_128bits(text.data(), text.size());
-  char hex[48];
-  std::snprintf(hex, sizeof hex, "xxh3-128:%016llx%016llx", static_cast<unsigned long long>(h.high64),
-                static_cast<unsigned long long>(h.low64));
-  return hex;
 }
 
 // The time a straight-line pursuit through the targets at the participant's top speed takes.
@@ -139,97 +127,68 @@ SyntheticStudyResult runSyntheticStudy(const SyntheticStudyOptions& options,
     const int number = options.first_participant + k;
     const SyntheticParticipant person = syntheticParticipant(options.seed, number);
     // a new participant, or one whose session was cut short: resumed where it stopped
-    std::int64_t session = 0;
-    std::map<int, record::Trial> done;  // by ordinal, what an interrupted session already did
-    std::int64_t interrupted_trial = 0;
-    if (db.participant(person.id)) {
-      const std::optional<record::ResumePoint> resume = db.findInterruptedSession(person.id);
-      if (!resume) {
-        throw InputError(options.db, 0, "participant", person.id,
-                         "a participant not yet in the database, or one whose session was "
-                         "interrupted (another --db, or --first-participant)");
-      }
-      session = resume->session_id;
-      db.resumeSession(session);
-      for (const record::Trial& t : db.trials(session)) {
-        if (t.state == record::TrialState::kCompleted || t.state == record::TrialState::kAborted) {
-          done[t.start.ordinal] = t;
-        }
-      }
-      if (resume->interrupted) interrupted_trial = resume->interrupted->trial_id;
-      ++result.resumed_sessions;
-    } else {
-      db.addParticipant(person.id, "synthetic (seed " + std::to_string(options.seed) + ")");
-      session = db.startSession({person.id, protocol.name, textHash(text), text});
-    }
+    StudySessionOptions session_options;
+    session_options.participant = person.id;
+    session_options.note = "synthetic (seed " + std::to_string(options.seed) + ")";
+    session_options.order_row = number - 1;
+    session_options.seed = options.seed;
+    session_options.sample_decimation = options.sample_decimation;
+    session_options.dynamics = options.dynamics;
+    session_options.trial_timeout = options.trial_timeout;
+    StudySession session(db, protocol, text, session_options);
+    if (session.resumed()) ++result.resumed_sessions;
     if (progress) progress(person.id);
-    int ordinal = 0;
-    for (int part_index = 0; part_index < static_cast<int>(protocol.parts.size()); ++part_index) {
-      const StudyPart& part = protocol.parts[part_index];
-      for (int c : conditionOrder(part, number - 1)) {
-        const StudyCondition& condition = part.conditions[c];
-        double last_time = -1.0;
-        int last_contacts = 0;
-        double ideal = 1.0;
-        const int runs = part.practice.trials + part.trials;
-        for (int run = 0; run < runs; ++run) {
-          const bool practice = run < part.practice.trials;
-          if (const auto kept = done.find(ordinal); kept != done.end()) {
-            // recorded before the interruption: kept, and rated from its record
-            const record::Trial& t = kept->second;
-            last_time = t.metrics && t.metrics->completion_time ? *t.metrics->completion_time : -1.0;
-            last_contacts = t.metrics ? t.metrics->contacts : 0;
-            ideal = idealTime(trialSetup(part, condition, options.dynamics).scene, person.op.max_speed);
-            ++ordinal;
-            ++result.skipped_trials;
-            continue;
-          }
-          StudyTrialPlan plan;
-          plan.start = {session, part_index, condition.name, "", practice,
-                        practice ? run : run - part.practice.trials, ordinal++, 0.0};
-          if (!practice) plan.stroop = part.stroop;
-          plan.stroop_seed = options.seed * 7919u + static_cast<unsigned>(number * 131 + ordinal);
-          plan.sample_decimation = options.sample_decimation;
-          plan.timeout = options.trial_timeout;
-          if (interrupted_trial != 0 && db.trial(interrupted_trial).start.ordinal == plan.start.ordinal) {
-            plan.repeats = interrupted_trial;
-            plan.repeat_reason = "interrupted (the session was cut short and resumed)";
-            interrupted_trial = 0;
-          }
-          StudyTrial trial(db, part, condition, options.dynamics, plan);
-          SyntheticOperator op(trial.simulation().scene(), person.op,
-                               options.seed * 104729u + static_cast<unsigned>(number * 1009 + ordinal));
-          StroopAnswerer answers(person, plan.stroop_seed + 1);
-          ideal = idealTime(trial.simulation().scene(), person.op.max_speed);
-          while (!trial.done()) {
-            const SimulationStep& before = trial.simulation().last();
-            const double t = trial.simulation().time();
-            const SimulationStep& s =
-                trial.tick(op.command(t, before.X_W_E, before.target), secondsSince(start));
-            answers.tick(trial, s.t);
-          }
-          trial.finish();
-          ++result.trials;
-          result.simulated_seconds += trial.simulation().time();
-          const TrialMeasures& m = trial.measures();
-          (m.completed ? result.completed_trials : result.aborted_trials) += 1;
-          last_time = m.completed ? m.completion_time : -1.0;
-          last_contacts = m.contacts + m.contacts_unprotected;
+    // the condition's last recorded trial, which its questionnaire rates
+    double last_time = -1.0;
+    int last_contacts = 0;
+    double ideal = 1.0;
+    while (!session.finished()) {
+      const SessionStep& step = session.step();
+      if (step.kind == SessionStepKind::kTrial && step.kept) {
+        // recorded before the interruption: kept, and rated from its record
+        const record::Trial& t = *step.kept;
+        last_time = t.metrics && t.metrics->completion_time ? *t.metrics->completion_time : -1.0;
+        last_contacts = t.metrics ? t.metrics->contacts : 0;
+        ideal = idealTime(trialSetup(*session.part(), *session.condition(), options.dynamics).scene,
+                          person.op.max_speed);
+        ++result.skipped_trials;
+      } else if (step.kind == SessionStepKind::kTrial) {
+        const StudyTrialPlan plan = session.trialPlan();
+        StudyTrial trial(db, *session.part(), *session.condition(), options.dynamics, plan);
+        SyntheticOperator op(trial.simulation().scene(), person.op,
+                             options.seed * 104729u + static_cast<unsigned>(number * 1009 + step.ordinal + 1));
+        StroopAnswerer answers(person, plan.stroop_seed + 1);
+        ideal = idealTime(trial.simulation().scene(), person.op.max_speed);
+        while (!trial.done()) {
+          const SimulationStep& before = trial.simulation().last();
+          const double t = trial.simulation().time();
+          const SimulationStep& s =
+              trial.tick(op.command(t, before.X_W_E, before.target), secondsSince(start));
+          answers.tick(trial, s.t);
         }
-        // the questionnaire after the condition, rating its last recorded trial
-        if (part.questionnaire && protocol.questionnaire) {
-          const Questionnaire& q = *protocol.questionnaire;
-          for (std::size_t item = 0; item < q.items.size(); ++item) {
-            const unsigned noise_seed = options.seed ^ static_cast<unsigned>(number * 7 + ordinal * 31 + item);
-            db.recordAnswer({session, part_index, condition.name, q.items[item].id,
-                             syntheticRating(person, last_time, ideal, last_contacts, q.scale_points,
-                                             noise_seed),
-                             ""});
-          }
+        trial.finish();
+        ++result.trials;
+        result.simulated_seconds += trial.simulation().time();
+        const TrialMeasures& m = trial.measures();
+        (m.completed ? result.completed_trials : result.aborted_trials) += 1;
+        last_time = m.completed ? m.completion_time : -1.0;
+        last_contacts = m.contacts + m.contacts_unprotected;
+      } else if (step.kind == SessionStepKind::kQuestionnaire) {
+        // rating the condition's last recorded trial
+        const Questionnaire& q = *protocol.questionnaire;
+        const int ordinal = session.steps()[session.stepIndex() - 1].ordinal + 1;
+        std::vector<int> ratings;
+        for (std::size_t item = 0; item < q.items.size(); ++item) {
+          const unsigned noise_seed = options.seed ^ static_cast<unsigned>(number * 7 + ordinal * 31 + item);
+          ratings.push_back(syntheticRating(person, last_time, ideal, last_contacts, q.scale_points,
+                                            noise_seed));
         }
+        session.submitAnswers(ratings);
+        continue;
       }
+      // instructions are read at once; practice given as a duration is not simulated
+      session.next();
     }
-    db.endSession(session, record::SessionState::kCompleted);
     ++result.participants;
   }
   result.wall_seconds = secondsSince(start);

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "glissade/engine/simulation.h"
-#include "study/study_trial.h"
+#include "study/trial_recorder.h"
 
 namespace glissade::study {
 
