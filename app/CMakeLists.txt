@@ -80,7 +80,8 @@ add_library(glissade_gui
   gui/keyboard_teleop.cc
   gui/panel.cc
   gui/panel_history.cc
-  gui/panel_snapshot.cc)
+  gui/panel_snapshot.cc
+  gui/study_gui.cc)
 target_include_directories(glissade_gui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(glissade_gui PUBLIC glissade_render glissade_app_input glissade_app_output
                       glissade_imgui_gl3 glissade_study PkgConfig::SDL2 Threads::Threads)

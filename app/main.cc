@@ -147,6 +147,26 @@ int main(int argc, char** argv) {
                         "record every k-th tick (1: all, needed to replay)");
   study_cmd->add_option("--timeout", study.timeout, "abort a trial not done by then [s]");
   study_cmd->add_flag("--kinematic", study.kinematic, "integrate joint velocities exactly");
+  bool study_no_vsync = false;
+  study_cmd->add_option("--order-row", study.order_row,
+                        "--participant: row of the condition orders (default: by enrolment, the "
+                        "database's first participant is 0)");
+  study_cmd->add_flag("--operator", study.synthetic_operator,
+                      "--participant: the synthetic operator drives and answers (a demo; CI)");
+  study_cmd->add_option("--mapping", study.mapping, "--participant: gamepad mapping file");
+  study_cmd->add_option("--controller-db", study.controller_db,
+                        "--participant: SDL game controller database (gamecontrollerdb.txt)");
+  study_cmd->add_option("--width", study.width, "--participant: participant window width [px]");
+  study_cmd->add_option("--height", study.height, "--participant: participant window height [px]");
+  study_cmd->add_flag("--no-vsync", study_no_vsync, "--participant: draw as fast as possible");
+  study_cmd->add_option("--msaa", study.msaa, "--participant: multisamples (0, 2, 4, 8)")
+      ->check(CLI::IsMember({0, 2, 4, 8}));
+  study_cmd->add_option("--screenshot", study.screenshot,
+                        "--participant: PNG of the participant's last frame");
+  study_cmd->add_option("--experimenter-screenshot", study.experimenter_screenshot,
+                        "--participant: PNG of the experimenter's last frame");
+  study_cmd->add_option("--screens", study.screens,
+                        "--participant: directory for both windows' screens at each step");
 
   glissade::ExportOptions export_options;
   CLI::App* export_cmd = app.add_subcommand("export", "a study database as tidy CSV files");
@@ -192,6 +212,7 @@ int main(int argc, char** argv) {
       render.panel = !render_no_panel;
       glissade::renderFrame(render);
     } else if (*study_cmd) {
+      study.vsync = !study_no_vsync;
       std::cout << glissade::runStudy(study).dump(2) << "\n";
     } else if (*export_cmd) {
       std::cout << glissade::exportStudy(export_options).dump(2) << "\n";

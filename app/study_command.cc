@@ -5,6 +5,7 @@
 
 #include "glissade/engine/input_error.h"
 #include "glissade/engine/robot_file.h"
+#include "gui/study_gui.h"
 #include "study/protocol.h"
 #include "study/synthetic_study.h"
 
@@ -25,9 +26,29 @@ nlohmann::json runStudy(const StudyOptions& o) {
       throw InputError("study: expected --synthetic N (headless synthetic participants) or "
                        "--participant ID");
     }
-    throw InputError("study --participant " + o.participant +
-                     ": the GUI study mode (experimenter and participant views) is not built "
-                     "yet: expected --synthetic N");
+    StudyGuiOptions g;
+    g.protocol = protocol_path;
+    g.db = o.db.empty() ? study::loadProtocol(protocol_path).name + ".sqlite" : o.db;
+    g.participant = o.participant;
+    g.order_row = o.order_row;
+    g.seed = o.seed;
+    g.decimation = o.decimation;
+    g.kinematic = o.kinematic;
+    g.timeout = o.timeout;
+    g.mapping = o.mapping;
+    g.controller_db = o.controller_db;
+    g.synthetic_operator = o.synthetic_operator;
+    g.width = o.width;
+    g.height = o.height;
+    g.vsync = o.vsync;
+    g.msaa = o.msaa;
+    g.screenshot = o.screenshot;
+    g.experimenter_screenshot = o.experimenter_screenshot;
+    g.screens = o.screens;
+    return runStudyGui(g);
+  }
+  if (o.synthetic_operator || o.order_row >= 0 || !o.screenshot.empty() || !o.screens.empty()) {
+    throw InputError("--operator/--order-row/--screenshot/--screens: expected with --participant, not --synthetic");
   }
   if (!o.participant.empty()) {
     throw InputError("--participant: " + o.participant + ": expected either it or --synthetic, not both");

@@ -1,5 +1,6 @@
-// `glissade study PROTOCOL`: a study session. With --synthetic N, N synthetic participants run
-// the protocol headless into the database (the GUI's study mode with people is still to come).
+// `glissade study PROTOCOL`: a study session. With --participant ID, the app's study mode
+// (gui/study_gui.h) runs the participant's session; with --synthetic N, N synthetic
+// participants run the protocol headless into the database.
 #pragma once
 
 #include <string>
@@ -18,6 +19,14 @@ struct StudyOptions {
   int decimation = 1;       // keep every k-th tick as a sample (1: all, needed for replay)
   bool kinematic = false;
   double timeout = 180.0;   // a trial not done by then is aborted [s]
+  // the app's study mode (--participant)
+  int order_row = -1;       // the row of the condition orders; -1: by enrolment
+  bool synthetic_operator = false;  // the synthetic operator drives (a demo; CI)
+  std::string mapping, controller_db;
+  int width = 1280, height = 720;
+  bool vsync = true;
+  int msaa = -1;
+  std::string screenshot, experimenter_screenshot, screens;
 };
 
 // Runs the study and returns a summary; InputError for bad arguments or files.

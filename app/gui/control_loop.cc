@@ -57,6 +57,26 @@ void ControlLoop::driveWithCommands(std::vector<VectorT> commands) {
   command_index_ = 0;
 }
 
+void ControlLoop::keepSteps(std::size_t capacity) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  kept_.assign(std::max<std::size_t>(capacity, 1), SimulationStep{});
+  kept_first_ = kept_count_ = 0;
+}
+
+void ControlLoop::takeSteps(std::vector<SimulationStep>* steps) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  for (std::size_t k = 0; k < kept_count_; ++k) {
+    steps->push_back(kept_[(kept_first_ + k) % kept_.size()]);
+  }
+  kept_first_ = (kept_first_ + kept_count_) % std::max<std::size_t>(kept_.size(), 1);
+  kept_count_ = 0;
+}
+
+void ControlLoop::stopWhenCompleted() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  stop_when_completed_ = true;
+}
+
 void ControlLoop::start() {
   if (running_.exchange(true)) return;
   thread_ = std::thread([this] { run(); });
@@ -209,8 +229,18 @@ void ControlLoop::tick() {
     V_W_user.setZero();
     ++stats_.stale_ticks;
   }
+  if (!kept_.empty() && kept_count_ == kept_.size()) {
+    // the kept ticks were not taken: hold rather than run a tick nobody records
+    ++stats_.held_unrecorded;
+    if (replaying_) --command_index_;
+    return;
+  }
   const SimulationStep& step = sim_->step(V_W_user.head(task_dim));
   if (trace_) trace_->write(step, sim_->controller().mode());
+  if (!kept_.empty()) {
+    kept_[(kept_first_ + kept_count_) % kept_.size()] = step;
+    ++kept_count_;
+  }
 
   const int decimation = std::max(1, static_cast<int>(scene_.control_rate / 100.0));
   // the panel's rate, and every single step while paused
@@ -244,7 +274,8 @@ void ControlLoop::loop() {
     bool hold = false, step_once = false, paused = false;
     {
       std::unique_lock<std::mutex> lock(mutex_);
-      if (stop_at_ > 0 && sim_->time() >= stop_at_ - 0.5 * scene_.period()) {
+      if ((stop_at_ > 0 && sim_->time() >= stop_at_ - 0.5 * scene_.period()) ||
+          (stop_when_completed_ && sim_->completed())) {
         stats_.finished = true;
         publish();
         changed_.notify_all();

@@ -34,6 +34,7 @@ struct ControlStats {
   long stale_ticks = 0;        // ticks held still because the command had not been renewed
   int attempts = 1;            // 1 + the number of resets
   bool paused = false;         // the loop has seen the pause and is holding
+  long held_unrecorded = 0;    // ticks held because the kept steps were not taken in time
   bool finished = false;       // reached the stop time, or failed (see ControlLoop::stop)
 };
 
@@ -64,6 +65,15 @@ class ControlLoop {
   // Replays recorded commands instead of setCommand(): command k drives tick k of each attempt,
   // zero after the last (a study trial played back); call before start().
   void driveWithCommands(std::vector<VectorT> commands);
+
+  // Keeps every tick's result for takeSteps() (a study trial recorded off this thread), up to
+  // `capacity` not yet taken: when that many wait, the loop holds still rather than run a tick
+  // that could not be recorded. Call before start().
+  void keepSteps(std::size_t capacity);
+  // Moves the ticks kept since the last call to the end of `steps`, oldest first.
+  void takeSteps(std::vector<SimulationStep>* steps);
+  // Stops the loop once the task's last target is reached (a trial); call before start().
+  void stopWhenCompleted();
 
   // Starts ticking in real time.
   void start();
@@ -123,6 +133,11 @@ class ControlLoop {
   std::size_t command_index_ = 0;  // the next tick's command in `commands_`
 
   bool lock_step_;
+  bool stop_when_completed_ = false;
+
+  // the kept ticks (keepSteps): a ring, guarded by the mutex
+  std::vector<SimulationStep> kept_;
+  std::size_t kept_first_ = 0, kept_count_ = 0;
 
   mutable std::mutex mutex_;  // guards everything below
   std::condition_variable changed_;  // horizon moved, or reached

@@ -62,10 +62,29 @@ GlWindow::GlWindow(const std::string& title, int width, int height, bool vsync, 
   }
   SDL_GL_SetSwapInterval(vsync ? 1 : 0);
 }
+GlWindow::GlWindow(const std::string& title, int width, int height, const GlWindow& shared)
+    : context(shared.context), owns_context(false) {
+  // the attributes set for the first window still hold: the same pixel format
+  window = SDL_CreateWindow(title.c_str(), SDL_WINDOWPOS_UNDEFINED, SDL_WINDOWPOS_UNDEFINED, width,
+                            height, SDL_WINDOW_OPENGL | SDL_WINDOW_RESIZABLE | SDL_WINDOW_ALLOW_HIGHDPI);
+  if (window == nullptr) {
+    throw std::runtime_error(std::string("SDL could not open a window: ") + SDL_GetError());
+  }
+  if (SDL_GL_MakeCurrent(window, context) != 0) {
+    SDL_DestroyWindow(window);
+    throw std::runtime_error(std::string("the OpenGL context cannot draw into a second window: ") +
+                             SDL_GetError());
+  }
+  SDL_GL_SetSwapInterval(0);  // the first window's swap paces the frames
+  SDL_GL_MakeCurrent(shared.window, context);
+}
+
 GlWindow::~GlWindow() {
-  SDL_GL_DeleteContext(context);
+  if (owns_context) SDL_GL_DeleteContext(context);
   SDL_DestroyWindow(window);
 }
+
+void GlWindow::makeCurrent() const { SDL_GL_MakeCurrent(window, context); }
 
 bool softwareRenderer() {
   const char* renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
@@ -85,16 +104,20 @@ std::unique_ptr<GlWindow> openWindow(int width, int height, bool vsync, int msaa
 
 ImGuiLayer::ImGuiLayer(const GlWindow& w) {
   IMGUI_CHECKVERSION();
-  ImGui::CreateContext();
+  context = ImGui::CreateContext();
+  ImGui::SetCurrentContext(context);  // CreateContext makes only the first context current
   ImGui::GetIO().IniFilename = nullptr;
   ImGui::StyleColorsDark();
   ImGui_ImplSDL2_InitForOpenGL(w.window, w.context);
   ImGui_ImplOpenGL3_Init("#version 330 core");
 }
 ImGuiLayer::~ImGuiLayer() {
+  ImGui::SetCurrentContext(context);
   ImGui_ImplOpenGL3_Shutdown();
   ImGui_ImplSDL2_Shutdown();
-  ImGui::DestroyContext();
+  ImGui::DestroyContext(context);
 }
+
+void ImGuiLayer::makeCurrent() const { ImGui::SetCurrentContext(context); }
 
 }  // namespace glissade

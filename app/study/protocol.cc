@@ -10,14 +10,10 @@
 #include "glissade/engine/robot_file.h"
 #include "glissade/engine/scene.h"
 #include "glissade/engine/yaml_reader.h"
+#include "study/stroop_palette.h"
 
 namespace glissade::study {
 namespace {
-
-// The colour names a Stroop task may use: the ones a display can draw as an unambiguous ink.
-const std::vector<std::string> kStroopPalette = {"red",    "green", "blue",  "yellow",
-                                                 "orange", "purple", "pink", "brown",
-                                                 "black",  "white", "grey"};
 
 // A non-empty string of letters, digits, '_', '-' and '.' (names key the results).
 std::string readName(const YamlField& f) {
@@ -231,13 +227,13 @@ StroopTask readStroop(const YamlField& f) {
   for (std::size_t i = 0; i < colours.size(); ++i) {
     const YamlField c = colours.at(i);
     const std::string name = c.asString();
-    std::string palette;
-    bool known = false;
-    for (const auto& p : kStroopPalette) {
-      known = known || p == name;
-      palette += (palette.empty() ? "" : ", ") + p;
+    if (findStroopInk(name) == nullptr) {
+      std::string palette;
+      for (const StroopInk& ink : kStroopPalette) {
+        palette += (palette.empty() ? "" : ", ") + std::string(ink.name);
+      }
+      c.fail("a colour of the palette (" + palette + ")");
     }
-    if (!known) c.fail("a colour of the palette (" + palette + ")");
     expectUnique(c, name, &seen, "colour");
     s.colours.push_back(name);
   }
