@@ -31,4 +31,13 @@ inline std::pair<int, std::string> runGlissadeOut(const std::string& args) {
   return runShell(std::string(GLISSADE_BINARY) + " " + args);
 }
 
+// One value from a SQLite database, read by Python's sqlite3 read-only (another reader, as R or
+// pandas would be); "error: ..." if the query fails.
+inline std::string sqlValue(const std::string& db, const std::string& query) {
+  const auto [code, out] = runShell("/usr/bin/python3 -c \"import sqlite3; c = sqlite3.connect('file:" +
+                                    db + "?mode=ro', uri=True); print(c.execute(\\\"" + query +
+                                    "\\\").fetchone()[0])\" 2>&1");
+  return code == 0 ? out.substr(0, out.find('\n')) : "error: " + out;
+}
+
 }  // namespace glissade::testing

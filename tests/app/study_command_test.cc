@@ -126,13 +126,7 @@ TEST(StudyCommand, ASyntheticStudyIsRecordedExportedAndReplayedExactly) {
   }
 }
 
-// One number from the database, read by Python's sqlite3 (another reader, as R or pandas would).
-std::string sqlValue(const std::string& db, const std::string& query) {
-  const auto [code, out] = testing::runShell("/usr/bin/python3 -c \"import sqlite3; c = sqlite3.connect('file:" +
-                                             db + "?mode=ro', uri=True); print(c.execute(\\\"" + query +
-                                             "\\\").fetchone()[0])\" 2>&1");
-  return code == 0 ? out.substr(0, out.find('\n')) : "error: " + out;
-}
+using testing::sqlValue;
 
 TEST(StudyCommand, AStudyKilledMidTrialResumesAndRepeatsTheTrial) {
   const std::string dir = testing::testDirectory("study_");

@@ -1,0 +1,182 @@
+// `glissade study PROTOCOL --participant ID` for real, under Xvfb: the app's study mode runs a
+// whole session (the synthetic operator drives, an automatic experimenter keys the Stroop
+// answers and fills the questionnaire), records trials that replay exactly, and a session
+// killed with SIGKILL mid-trial resumes in the app with the interrupted trial repeated.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <tuple>
+
+#include <nlohmann/json.hpp>
+
+#include "run_glissade.h"
+#include "test_files.h"
+
+namespace glissade {
+namespace {
+
+using testing::sqlValue;
+
+// A short protocol: one way point of ch1-waypoints under two conditions, free practice, the
+// Stroop task every 0.5 s, and a two-item questionnaire.
+std::string writeProtocol(const std::string& dir) {
+  const std::string path = dir + "/short-study.yaml";
+  std::ofstream(path) << R"(name: short-study
+instructions: Welcome.
+questionnaire:
+  scale_points: 7
+  anchors: [disagree, agree]
+  items:
+    - {id: comfort, text: The arm was comfortable to drive.}
+    - {id: help, text: The help was welcome.}
+parts:
+  - name: one
+    instructions: Reach the way point.
+    task:
+      scene: ch1-waypoints
+      targets: [way_point_1]
+    conditions:
+      - {name: sliding, mode: tr-tr}
+      - {name: stop, mode: stop}
+    order: {kind: latin_square}
+    practice: {duration_s: 0.5}
+    trials: 1
+    questionnaire: true
+    secondary_task:
+      kind: stroop
+      interval_s: 0.5
+      colours: [red, green, blue, yellow]
+      penalties: {omission: 2, wrong_colour: 1, collision: 3}
+)";
+  return path;
+}
+
+// Runs `glissade ARGS` with an X server of its own; returns the exit code and standard output.
+std::pair<int, std::string> underXvfb(const std::string& args) {
+  return testing::runShell("timeout 120 xvfb-run -a -s '-screen 0 1920x1080x24' " +
+                           std::string(GLISSADE_BINARY) + " " + args + " 2>/dev/null");
+}
+
+TEST(StudyGui, ASessionRunsInTheAppAndItsTrialsReplayExactly) {
+  const std::string dir = testing::testDirectory("study_gui_");
+  const std::string protocol = writeProtocol(dir), db = dir + "/study.sqlite";
+  const auto [code, out] = underXvfb("study " + protocol + " --participant P01 --db " + db +
+                                     " --operator --kinematic --screens " + dir + "/screens");
+  ASSERT_EQ(code, 0) << out;
+  const nlohmann::json summary = nlohmann::json::parse(out);
+  EXPECT_EQ(summary["state"], "completed");
+  EXPECT_EQ(summary["trials_recorded"], 2);
+  EXPECT_EQ(summary["resumed"], false);
+
+  // the record: both conditions' trials completed in the Latin square's first order, the
+  // Stroop words shown and answered, the questionnaire answered per condition
+  EXPECT_EQ(sqlValue(db, "SELECT state FROM sessions"), "completed");
+  EXPECT_EQ(sqlValue(db, "SELECT group_concat(condition, ' ') FROM (SELECT condition FROM trials ORDER BY ordinal)"),
+            "sliding stop");
+  EXPECT_EQ(sqlValue(db, "SELECT count(*) FROM trials WHERE state = 'completed'"), "2");
+  EXPECT_GT(std::stoi(sqlValue(db, "SELECT count(*) FROM events WHERE kind = 'stroop_word'")), 2);
+  EXPECT_GT(std::stoi(sqlValue(db, "SELECT count(*) FROM events WHERE kind = 'stroop_answer'")), 2);
+  EXPECT_EQ(sqlValue(db, "SELECT count(*) FROM answers"), "4");
+  EXPECT_EQ(sqlValue(db, "SELECT count(DISTINCT condition) FROM answers"), "2");
+  // every tick a sample: from 0 to the trial's end at the scene's 500 Hz
+  EXPECT_EQ(sqlValue(db, "SELECT (SELECT count(*) FROM samples WHERE trial_id = 1) - round(ended_sim * 500) "
+                         "FROM trials WHERE id = 1"),
+            "0.0");
+
+  // the ticks recorded from the app's control thread replay headless, tick for tick
+  for (int trial : {1, 2}) {
+    const auto [replay_code, replay_out] =
+        testing::runGlissadeOut("replay " + db + " --trial " + std::to_string(trial));
+    EXPECT_EQ(replay_code, 0) << replay_out;
+    EXPECT_TRUE(nlohmann::json::parse(replay_out)["identical"].get<bool>()) << replay_out;
+  }
+
+  // a screen per step for each window, at the participant window's size
+  EXPECT_EQ(testing::pngSize(dir + "/screens/step04-trial-participant.png"), std::make_pair(1280, 720));
+  EXPECT_EQ(testing::pngSize(dir + "/screens/step05-questionnaire-participant.png"), std::make_pair(1280, 720));
+  EXPECT_NE(testing::pngSize(dir + "/screens/step04-trial-experimenter.png").first, 0);
+  EXPECT_TRUE(std::filesystem::exists(dir + "/screens/step09-finished-participant.png"));
+
+  // the participant is done: the same id again is refused, naming it and the database
+  const auto [again, again_err] = testing::runGlissade("study " + protocol + " --participant P01 --db " + db +
+                                                       " --operator");
+  EXPECT_EQ(again, 2);
+  EXPECT_NE(again_err.find("P01"), std::string::npos) << again_err;
+  EXPECT_NE(again_err.find(db), std::string::npos) << again_err;
+}
+
+TEST(StudyGui, ASessionKilledMidTrialResumesInTheApp) {
+  const std::string dir = testing::testDirectory("study_gui_");
+  const std::string protocol = writeProtocol(dir), db = dir + "/study.sqlite";
+  // the app under one X server, killed with SIGKILL once its second trial has committed samples
+  const std::string count =
+      "/usr/bin/python3 -c \"import sqlite3; c = sqlite3.connect('file:" + db +
+      "?mode=ro', uri=True); print(c.execute('SELECT count(*) FROM samples s JOIN trials t ON "
+      "t.id = s.trial_id WHERE t.ordinal = 1').fetchone()[0])\" 2>/dev/null || echo 0";
+  const std::string script = std::string(GLISSADE_BINARY) + " study " + protocol +
+                             " --participant P07 --db " + db +
+                             " --operator --kinematic >/dev/null 2>&1 & pid=$!; n=0; "
+                             "for i in $(seq 600); do sleep 0.1; n=$(" + count +
+                             "); [ \"$n\" -gt 0 ] && break; done; kill -9 $pid; wait $pid; "
+                             "echo $? $n";
+  std::ofstream(dir + "/kill.sh") << script << "\n";
+  const auto [code, out] =
+      testing::runShell("timeout 120 xvfb-run -a -s '-screen 0 1920x1080x24' sh " + dir + "/kill.sh");
+  ASSERT_EQ(code, 0) << out;
+  int status = 0;
+  long samples = 0;
+  ASSERT_EQ(std::sscanf(out.c_str(), "%d %ld", &status, &samples), 2) << out;
+  ASSERT_EQ(status, 137) << "the app ended before it was killed: " << out;
+  ASSERT_GT(samples, 0);
+
+  // intact, and as the crash left it
+  EXPECT_EQ(sqlValue(db, "PRAGMA integrity_check"), "ok");
+  EXPECT_EQ(sqlValue(db, "SELECT state FROM sessions"), "running");
+  EXPECT_EQ(sqlValue(db, "SELECT state FROM trials WHERE ordinal = 0"), "completed");
+  EXPECT_GE(std::stol(sqlValue(db, "SELECT count(*) FROM samples s JOIN trials t ON t.id = s.trial_id "
+                                   "WHERE t.ordinal = 1")),
+            samples);
+
+  // the same command resumes: the first trial kept, the interrupted one repeated in its place,
+  // the first condition's answers not asked again
+  const auto [resumed_code, resumed_out] =
+      underXvfb("study " + protocol + " --participant P07 --db " + db + " --operator --kinematic");
+  ASSERT_EQ(resumed_code, 0) << resumed_out;
+  const nlohmann::json summary = nlohmann::json::parse(resumed_out);
+  EXPECT_EQ(summary["resumed"], true);
+  EXPECT_EQ(summary["state"], "completed");
+  EXPECT_EQ(summary["trials_recorded"], 1);
+  EXPECT_EQ(sqlValue(db, "SELECT count(*) FROM trials WHERE state = 'repeated' AND ordinal = 1 AND "
+                         "reason LIKE 'interrupted%'"),
+            "1");
+  EXPECT_EQ(sqlValue(db, "SELECT count(*) FROM trials WHERE state = 'completed'"), "2");
+  EXPECT_EQ(sqlValue(db, "SELECT count(*) FROM answers"), "4");
+  EXPECT_EQ(sqlValue(db, "PRAGMA integrity_check"), "ok");
+  const std::string repeat = sqlValue(db, "SELECT id FROM trials WHERE ordinal = 1 AND state = 'completed'");
+  const auto [replay_code, replay_out] = testing::runGlissadeOut("replay " + db + " --trial " + repeat);
+  EXPECT_EQ(replay_code, 0) << replay_out;
+}
+
+TEST(StudyGui, BadArgumentsExitWithCodeTwo) {
+  const std::string dir = testing::testDirectory("study_gui_");
+  const std::string protocol = writeProtocol(dir);
+  auto [code, err] = testing::runGlissade("study " + protocol + " --participant P01 --synthetic 2");
+  EXPECT_EQ(code, 2);
+  EXPECT_NE(err.find("--synthetic"), std::string::npos) << err;
+  std::tie(code, err) = testing::runGlissade("study " + protocol + " --synthetic 1 --operator --db " + dir + "/x.sqlite");
+  EXPECT_EQ(code, 2);
+  EXPECT_NE(err.find("--participant"), std::string::npos) << err;
+  std::tie(code, err) = testing::runGlissade("study " + protocol + " --participant P01 --decimation 0 --db " +
+                                             dir + "/x.sqlite");
+  EXPECT_EQ(code, 2);
+  EXPECT_NE(err.find("--decimation"), std::string::npos) << err;
+  std::tie(code, err) = testing::runGlissade("study " + protocol + " --participant ' P01' --db " + dir + "/x.sqlite");
+  EXPECT_EQ(code, 2);
+  EXPECT_NE(err.find("P01"), std::string::npos) << err;
+}
+
+}  // namespace
+}  // namespace glissade
