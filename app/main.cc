@@ -153,6 +153,8 @@ int main(int argc, char** argv) {
                         "database's first participant is 0)");
   study_cmd->add_flag("--operator", study.synthetic_operator,
                       "--participant: the synthetic operator drives and answers (a demo; CI)");
+  study_cmd->add_option("--experimenter-script", study.experimenter_script,
+                        "--participant: experimenter actions to play (pause, abort, repeat, key)");
   study_cmd->add_option("--mapping", study.mapping, "--participant: gamepad mapping file");
   study_cmd->add_option("--controller-db", study.controller_db,
                         "--participant: SDL game controller database (gamecontrollerdb.txt)");

@@ -38,6 +38,7 @@ nlohmann::json runStudy(const StudyOptions& o) {
     g.mapping = o.mapping;
     g.controller_db = o.controller_db;
     g.synthetic_operator = o.synthetic_operator;
+    g.experimenter_script = o.experimenter_script;
     g.width = o.width;
     g.height = o.height;
     g.vsync = o.vsync;
@@ -47,7 +48,8 @@ nlohmann::json runStudy(const StudyOptions& o) {
     g.screens = o.screens;
     return runStudyGui(g);
   }
-  if (o.synthetic_operator || o.order_row >= 0 || !o.screenshot.empty() || !o.screens.empty()) {
+  if (o.synthetic_operator || o.order_row >= 0 || !o.screenshot.empty() || !o.screens.empty() ||
+      !o.experimenter_script.empty()) {
     throw InputError("--operator/--order-row/--screenshot/--screens: expected with --participant, not --synthetic");
   }
   if (!o.participant.empty()) {

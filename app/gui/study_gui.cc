@@ -30,6 +30,7 @@
 #include "render/png_writer.h"
 #include "render/scene_renderer.h"
 #include "run_summary.h"
+#include "study/experimenter_script.h"
 #include "study/participant_screen.h"
 #include "study/protocol.h"
 #include "study/study_session.h"
@@ -107,6 +108,26 @@ std::unique_ptr<study::StudySession> startSession(const StudyGuiOptions& options
   return std::make_unique<study::StudySession>(db, protocol, readText(options.protocol), s);
 }
 
+// The script's actions, checked against the session's plan: a key names a colour of the
+// Stroop task its trial has.
+std::vector<study::ExperimenterAction> loadScript(const std::string& path,
+                                                  const study::StudySession& session) {
+  std::vector<study::ExperimenterAction> actions = study::loadExperimenterScript(path);
+  for (const study::ExperimenterAction& a : actions) {
+    if (a.kind != study::ExperimenterActionKind::kKey) continue;
+    const study::StudyPart* part = nullptr;
+    for (const SessionStep& s : session.steps()) {
+      if (s.kind == SessionStepKind::kTrial && s.ordinal == a.trial) part = &session.protocol().parts[s.part];
+    }
+    const auto& stroop = part != nullptr ? part->stroop : std::nullopt;
+    if (!stroop || std::find(stroop->colours.begin(), stroop->colours.end(), a.colour) == stroop->colours.end()) {
+      throw InputError(a.file, a.line, "colour", a.colour,
+                       "a colour of the Stroop task of trial " + std::to_string(a.trial) + "'s part");
+    }
+  }
+  return actions;
+}
+
 class StudyGui {
  public:
   explicit StudyGui(const StudyGuiOptions& options);
@@ -121,6 +142,7 @@ class StudyGui {
   void repeatTrial(const std::string& reason);
   void setPaused(bool paused);
   void automaticExperimenter();
+  void playScript();
   void drawParticipant();
   void drawExperimenter();
   void leave();
@@ -133,6 +155,7 @@ class StudyGui {
   study::StudyProtocol protocol_;
   record::StudyDatabase db_;
   std::unique_ptr<study::StudySession> session_;  // before any window opens: a bad id fails fast
+  std::vector<study::ExperimenterAction> script_;  // --experimenter-script, checked as early
   GamepadMapping mapping_;
 
   SdlLibrary sdl_;
@@ -167,6 +190,9 @@ class StudyGui {
   Clock::time_point next_frame_ = Clock::now();
   double auto_answer_at_ = -1.0;  // the automatic experimenter's next Stroop answer [s]
   int auto_word_ = -1;
+  std::vector<bool> fired_;                         // the script's actions done
+  Clock::time_point resume_at_{};                   // a scripted pause ends
+  bool script_paused_ = false;
   int screens_step_ = -1;     // the last step whose screens were saved (--screens)
   bool screens_due_ = false;  // this frame's
 };
@@ -176,6 +202,9 @@ StudyGui::StudyGui(const StudyGuiOptions& options)
       protocol_(study::loadProtocol(options.protocol)),
       db_(options.db),
       session_(startSession(options, protocol_, db_)),
+      script_(options.experimenter_script.empty()
+                  ? std::vector<study::ExperimenterAction>{}
+                  : loadScript(options.experimenter_script, *session_)),
       mapping_(options.mapping.empty() ? loadGamepadMapping(assetDirectory() + "/input/default.yaml")
                                        : loadGamepadMapping(options.mapping)),
       participant_window_(openWindow(options.width, options.height, options.vsync, options.msaa)),
@@ -192,9 +221,11 @@ StudyGui::StudyGui(const StudyGuiOptions& options)
   log(std::string(session_->resumed() ? "resumed" : "started") + " session " +
       std::to_string(session_->sessionId()) + " of " + options.participant + " (order row " +
       std::to_string(session_->orderRow()) + ")");
+  fired_.assign(script_.size(), false);
   teleop_ = std::make_unique<PadTeleop>(mapping_);
   devices_.openPresent();
 }
+
 
 void StudyGui::log(const std::string& line) {
   log_.push_back(line);
@@ -435,7 +466,7 @@ void StudyGui::automaticExperimenter() {
     // the scale's middle for every item
     session_->submitAnswers(std::vector<int>(answers_.size(), (protocol_.questionnaire->scale_points + 1) / 2));
   }
-  if (trial_ && trial_->stroop() && trial_->stroop()->current()) {
+  if (script_.empty() && trial_ && trial_->stroop() && trial_->stroop()->current()) {
     // the ink, 0.6 s after the word is shown (or half its time on the screen)
     const study::StroopWord& w = *trial_->stroop()->current();
     if (w.number != auto_word_) {
@@ -445,6 +476,39 @@ void StudyGui::automaticExperimenter() {
     if (auto_answer_at_ >= 0.0 && trial_->time() >= auto_answer_at_) {
       trial_->stroopAnswer(w.ink);
       auto_answer_at_ = -1.0;
+    }
+  }
+}
+
+void StudyGui::playScript() {
+  if (script_paused_ && Clock::now() >= resume_at_) {
+    script_paused_ = false;
+    setPaused(false);
+  }
+  for (std::size_t i = 0; i < script_.size(); ++i) {
+    if (!trial_ || script_paused_) return;
+    const study::ExperimenterAction& a = script_[i];
+    if (fired_[i] || a.trial != session_->step().ordinal || trial_->time() < a.t - 1e-9) continue;
+    fired_[i] = true;
+    switch (a.kind) {
+      case study::ExperimenterActionKind::kPause:
+        setPaused(true);
+        script_paused_ = true;
+        resume_at_ = Clock::now() + std::chrono::microseconds(static_cast<long>(a.for_s * 1e6));
+        break;
+      case study::ExperimenterActionKind::kKey: {
+        const auto& colours = stroopTask()->colours;
+        const int colour = static_cast<int>(std::find(colours.begin(), colours.end(), a.colour) - colours.begin());
+        trial_->stroopAnswer(colour);
+        log("Stroop (script): " + a.colour);
+        break;
+      }
+      case study::ExperimenterActionKind::kAbort:
+        finishTrial("aborted by the experimenter: " + a.reason);
+        return;
+      case study::ExperimenterActionKind::kRepeat:
+        repeatTrial(a.reason);
+        return;
     }
   }
 }
@@ -709,6 +773,7 @@ nlohmann::json StudyGui::run() {
     handleEvents();
     updateInput();
     automaticExperimenter();
+    playScript();
     recordTicks();
     prepareStep();
     // with the synthetic operator the app ends with the session

@@ -28,6 +28,9 @@ struct StudyGuiOptions {
   // (instructions, Stroop words, questionnaire): a demo, and the app's test in CI. The app
   // quits when the session is over.
   bool synthetic_operator = false;
+  // Experimenter actions to play (study/experimenter_script.h); with it, the Stroop answers
+  // are the script's only.
+  std::string experimenter_script;
   int width = 1280, height = 720;  // the participant's window [px]
   bool vsync = true;
   int msaa = -1;

@@ -11,6 +11,7 @@ find_package(nlohmann_json REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(XXHASH REQUIRED IMPORTED_TARGET libxxhash)
 add_library(glissade_study STATIC
+  experimenter_script.cc
   participant_screen.cc
   stroop_run.cc
   study_session.cc

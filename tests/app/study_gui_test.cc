@@ -160,6 +160,44 @@ TEST(StudyGui, ASessionKilledMidTrialResumesInTheApp) {
   EXPECT_EQ(replay_code, 0) << replay_out;
 }
 
+// The experimenter's actions, played from a script through the code the window's buttons and
+// keys call: a pause, a keyed Stroop answer, a repeat and an abort, each with its reason.
+TEST(StudyGui, TheExperimentersActionsAreRecorded) {
+  const std::string dir = testing::testDirectory("study_gui_");
+  const std::string protocol = writeProtocol(dir), db = dir + "/study.sqlite";
+  std::ofstream(dir + "/actions.yaml") << "actions:\n"
+                                          "  - {trial: 0, t: 0.2, action: pause, for_s: 0.3}\n"
+                                          "  - {trial: 0, t: 0.3, action: key, colour: red}\n"
+                                          "  - {trial: 0, t: 0.6, action: repeat, reason: the participant sneezed}\n"
+                                          "  - {trial: 1, t: 0.5, action: abort, reason: the participant felt unwell}\n";
+  const auto [code, out] = underXvfb("study " + protocol + " --participant P02 --db " + db +
+                                     " --operator --kinematic --experimenter-script " + dir + "/actions.yaml");
+  ASSERT_EQ(code, 0) << out;
+  EXPECT_EQ(nlohmann::json::parse(out)["state"], "completed");
+  // the first trial repeated with its reason, its repetition completed in its place
+  EXPECT_EQ(sqlValue(db, "SELECT reason FROM trials WHERE ordinal = 0 AND state = 'repeated'"), "the participant sneezed");
+  EXPECT_EQ(sqlValue(db, "SELECT replaces_trial_id FROM trials WHERE ordinal = 0 AND state = 'completed'"),
+            sqlValue(db, "SELECT id FROM trials WHERE ordinal = 0 AND state = 'repeated'"));
+  // what happened in it before the repeat stays recorded: the pause, the resume, the answer
+  const std::string first = sqlValue(db, "SELECT id FROM trials WHERE ordinal = 0 AND state = 'repeated'");
+  EXPECT_EQ(sqlValue(db, "SELECT group_concat(kind, ' ') FROM (SELECT kind FROM events WHERE trial_id = " + first +
+                         " AND kind IN ('pause', 'resume', 'stroop_answer') ORDER BY id)"),
+            "pause resume stroop_answer");
+  EXPECT_EQ(sqlValue(db, "SELECT json_extract(detail, '$.colour') FROM events WHERE kind = 'stroop_answer'"), "red");
+  EXPECT_GT(std::stoi(sqlValue(db, "SELECT count(*) FROM samples WHERE trial_id = " + first)), 0);
+  // the second aborted with its reason, before its target
+  EXPECT_EQ(sqlValue(db, "SELECT state || ': ' || reason FROM trials WHERE ordinal = 1"),
+            "aborted: aborted by the experimenter: the participant felt unwell");
+  EXPECT_EQ(sqlValue(db, "SELECT completion_time IS NULL FROM trials WHERE ordinal = 1"), "1");
+  // a key naming no colour of the task is refused before anything starts
+  std::ofstream(dir + "/bad.yaml") << "actions:\n  - {trial: 1, t: 0.3, action: key, colour: purple}\n";
+  const auto [bad, bad_err] = testing::runGlissade("study " + protocol + " --participant P03 --db " + db +
+                                                   " --operator --experimenter-script " + dir + "/bad.yaml");
+  EXPECT_EQ(bad, 2);
+  EXPECT_NE(bad_err.find("bad.yaml:2"), std::string::npos) << bad_err;
+  EXPECT_NE(bad_err.find("purple"), std::string::npos) << bad_err;
+}
+
 TEST(StudyGui, BadArgumentsExitWithCodeTwo) {
   const std::string dir = testing::testDirectory("study_gui_");
   const std::string protocol = writeProtocol(dir);
