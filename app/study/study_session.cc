@@ -90,7 +90,6 @@ StudySession::StudySession(record::StudyDatabase& db, const StudyProtocol& proto
     }
     session_id_ = resume->session_id;
     resumed_ = true;
-    db_.resumeSession(session_id_);
     for (const record::Trial& t : db_.trials(session_id_)) {
       if (t.state == record::TrialState::kCompleted || t.state == record::TrialState::kAborted) {
         kept[t.start.ordinal] = t;
@@ -147,6 +146,8 @@ StudySession::StudySession(record::StudyDatabase& db, const StudyProtocol& proto
     }
     return true;
   };
+  // the record agrees with the plan: only now is the session running again
+  db_.resumeSession(session_id_);
   std::vector<SessionStep> left;
   for (const SessionStep& s : steps_) {
     const bool skip =

@@ -1,5 +1,7 @@
 #include "study/trial_recorder.h"
 
+#include <cstdio>
+
 #include "glissade/engine/input_error.h"
 
 namespace glissade::study {
@@ -175,7 +177,9 @@ std::int64_t TrialRecorder::finish(const std::string& reason) {
     stroop_->finish();
     metrics.stroop_score = stroop_->tally().mistakes;
   }
-  const std::string why = reason.empty() ? "timeout after " + std::to_string(plan_.timeout) + " s" : reason;
+  char timeout[64];
+  std::snprintf(timeout, sizeof timeout, "timeout after %g s", plan_.timeout);
+  const std::string why = reason.empty() ? timeout : reason;
   db_.finishTrial(id_, m.completed ? record::TrialState::kCompleted : record::TrialState::kAborted,
                   t_, metrics, m.completed ? "" : why);
   return id_;
