@@ -1,5 +1,7 @@
 #include "replay_command.h"
 
+#include <cmath>
+
 #include <filesystem>
 #include <memory>
 
@@ -11,6 +13,9 @@
 namespace glissade {
 
 nlohmann::json replay(const ReplayOptions& o) {
+  if (o.exit_after != -1.0) {
+    throw InputError("--exit-after: " + std::to_string(o.exit_after) + ": expected only with --gui");
+  }
   if (!std::filesystem::is_regular_file(o.db)) {
     throw InputError(o.db, 0, "DB", o.db, "a study database (glissade study --db)");
   }
@@ -41,7 +46,10 @@ int replayInGui(const ReplayOptions& o) {
   gui.replay_db = o.db;
   gui.replay_trial = o.trial;
   gui.out = o.out;
-  if (o.exit_after >= 0.0) {
+  if (o.exit_after != -1.0 && !(o.exit_after > 0.0 && std::isfinite(o.exit_after))) {
+    throw InputError("--exit-after: " + std::to_string(o.exit_after) + ": expected a time > 0 s");
+  }
+  if (o.exit_after > 0.0) {
     gui.exit_after = o.exit_after;
   } else {
     // the recorded trial's length

@@ -61,12 +61,20 @@ ScanRecipe recipeOf(const ScanOptions& o) {
     throw InputError("--scale: " + std::to_string(o.scale) + ": expected a factor > 0");
   }
   if (o.up != "z" && o.up != "y") throw InputError("--up: " + o.up + ": expected z or y");
-  if (o.parts < 1 || o.max_vertices < 4 || o.decimate < 100 || !(o.concavity > 0.0) ||
-      !(o.min_piece >= 0.0 && o.min_piece < 1.0) || o.outlier_neighbours < 0 ||
-      !(o.outlier_sigmas > 0.0)) {
-    throw InputError("--parts/--max-vertices/--decimate/--concavity/--min-piece/--outliers/"
-                     "--outlier-sigmas: expected >= 1, >= 4, >= 100, > 0, in [0, 1), >= 0 and > 0");
-  }
+  auto check = [](bool ok, const char* flag, const std::string& value, const char* expected) {
+    if (!ok) throw InputError(std::string(flag) + ": " + value + ": expected " + expected);
+  };
+  check(o.parts >= 1, "--parts", std::to_string(o.parts), "a number of parts >= 1");
+  check(o.max_vertices >= 4, "--max-vertices", std::to_string(o.max_vertices), "a number >= 4");
+  check(o.decimate >= 100, "--decimate", std::to_string(o.decimate), "a number of faces >= 100");
+  check(o.concavity > 0.0 && std::isfinite(o.concavity), "--concavity", std::to_string(o.concavity),
+        "a fraction of the diagonal > 0");
+  check(o.min_piece >= 0.0 && o.min_piece < 1.0, "--min-piece", std::to_string(o.min_piece),
+        "a fraction in [0, 1)");
+  check(o.outlier_neighbours >= 0, "--outliers", std::to_string(o.outlier_neighbours),
+        "a number of neighbours >= 0 (0: off)");
+  check(o.outlier_sigmas > 0.0 && std::isfinite(o.outlier_sigmas), "--outlier-sigmas",
+        std::to_string(o.outlier_sigmas), "a number of standard deviations > 0");
   ScanRecipe r;
   r.input = o.input;
   r.scale = o.scale;

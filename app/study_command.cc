@@ -21,7 +21,13 @@ std::string resolveProtocolPath(const std::string& name_or_path) {
 
 nlohmann::json runStudy(const StudyOptions& o) {
   const std::string protocol_path = resolveProtocolPath(o.protocol);
-  if (o.synthetic <= 0) {
+  if (o.synthetic < 0) {
+    throw InputError("--synthetic: " + std::to_string(o.synthetic) + ": expected 1 to 1000 participants");
+  }
+  if (o.order_row < -1) {
+    throw InputError("--order-row: " + std::to_string(o.order_row) + ": expected a row >= 0");
+  }
+  if (o.synthetic == 0) {
     if (o.participant.empty()) {
       throw InputError("study: expected --synthetic N (headless synthetic participants) or "
                        "--participant ID");
