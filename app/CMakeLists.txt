@@ -86,6 +86,12 @@ target_include_directories(glissade_gui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(glissade_gui PUBLIC glissade_render glissade_app_input glissade_app_output
                       glissade_imgui_gl3 glissade_study PkgConfig::SDL2 Threads::Threads)
 
+# The adversarial safety sweep (glissade stress).
+add_library(glissade_stress stress/stress_sweep.cc)
+target_include_directories(glissade_stress PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(glissade_stress PUBLIC glissade::engine nlohmann_json::nlohmann_json
+                      PRIVATE Threads::Threads)
+
 add_library(glissade_app_commands
   analyze_command.cc
   bench_command.cc
@@ -96,9 +102,11 @@ add_library(glissade_app_commands
   replay_command.cc
   run_command.cc
   scan_command.cc
+  stress_command.cc
   study_command.cc)
 target_include_directories(glissade_app_commands PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(glissade_app_commands PUBLIC glissade::engine glissade_gui glissade_study
+                      glissade_stress
                       glissade_study_analysis nlohmann_json::nlohmann_json)
 
 # Statistics for analysing user studies (scipy-matched non-parametric tests).

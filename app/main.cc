@@ -13,6 +13,7 @@
 #include "replay_command.h"
 #include "run_command.h"
 #include "scan_command.h"
+#include "stress_command.h"
 #include "study_command.h"
 
 int main(int argc, char** argv) {
@@ -170,6 +171,18 @@ int main(int argc, char** argv) {
   study_cmd->add_option("--screens", study.screens,
                         "--participant: directory for both windows' screens at each step");
 
+  glissade::StressCommandOptions stress;
+  CLI::App* stress_cmd = app.add_subcommand(
+      "stress", "adversarial safety sweep: random scenes, starts and commands pushing into the limitations");
+  stress_cmd->add_option("--episodes", stress.episodes, "episodes (each run under every mode)");
+  stress_cmd->add_option("--seed", stress.seed, "seed of the sweep");
+  stress_cmd->add_option("--modes", stress.modes, "modes, comma separated (default: tr-tr,tt-rr,qp,vsd,stop)")
+      ->delimiter(',');
+  stress_cmd->add_option("--episode-s", stress.episode_s, "simulated time per episode [s]");
+  stress_cmd->add_flag("--kinematic", stress.kinematic, "integrate joint velocities exactly (no dynamics)");
+  stress_cmd->add_option("--threads", stress.threads, "worker threads (0: all cores)");
+  stress_cmd->add_flag("--json", stress.json, "print one JSON object keyed by mode");
+
   glissade::ExportOptions export_options;
   CLI::App* export_cmd = app.add_subcommand("export", "a study database as tidy CSV files");
   export_cmd->add_option("db", export_options.db, "study database")->required();
@@ -216,6 +229,8 @@ int main(int argc, char** argv) {
     } else if (*study_cmd) {
       study.vsync = !study_no_vsync;
       std::cout << glissade::runStudy(study).dump(2) << "\n";
+    } else if (*stress_cmd) {
+      return glissade::stress(stress);
     } else if (*export_cmd) {
       std::cout << glissade::exportStudy(export_options).dump(2) << "\n";
     } else if (*analyze_cmd) {

@@ -81,3 +81,10 @@ add_subdirectory(extra)
 add_test(NAME controllers_package_find_package
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/package/run_package_test.sh ${PROJECT_BINARY_DIR})
 set_tests_properties(controllers_package_find_package PROPERTIES TIMEOUT 300)
+
+# the adversarial safety sweep
+file(GLOB stress_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/stress/*_test.cc)
+foreach(src ${stress_tests})
+  get_filename_component(name ${src} NAME_WE)
+  glissade_test(${name} ${src} LIBS glissade_stress)
+endforeach()

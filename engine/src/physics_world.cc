@@ -2,6 +2,8 @@
 
 #include "bullet_shapes.h"
 
+#include <algorithm>
+
 #include <BulletCollision/BroadphaseCollision/btDbvtBroadphase.h>
 #include <BulletCollision/CollisionDispatch/btCollisionDispatcher.h>
 #include <BulletCollision/CollisionDispatch/btDefaultCollisionConfiguration.h>
@@ -15,6 +17,10 @@
 
 namespace glissade {
 namespace {
+
+// A link within this of an obstacle touches it: the position-holding servo rests a pressing
+// link on the surface rather than in it [m].
+constexpr double kTouchDistance = 1e-5;
 
 // Collision groups: links only collide with obstacles.
 constexpr int kObstacleGroup = 1;
@@ -36,6 +42,7 @@ struct PhysicsWorld::Impl {
   std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders;
   std::vector<std::unique_ptr<btMultiBodyJointMotor>> motors;
   std::vector<std::unique_ptr<btCollisionObject>> obstacles;
+  std::vector<std::pair<int, int>> excused;  // (link, obstacle) overlapping since the start
   btAlignedObjectArray<btQuaternion> scratch_q;
   btAlignedObjectArray<btVector3> scratch_v;
 
@@ -127,6 +134,7 @@ PhysicsWorld::PhysicsWorld(const RobotModel& robot, const std::vector<ObstacleMo
   }
   contacts_.assign(obstacles.size(), false);
   q_ = VectorQ::Zero(n);
+  q_ref_ = VectorQ::Zero(n);
   qd_ = VectorQ::Zero(n);
 }
 
@@ -142,15 +150,72 @@ void PhysicsWorld::setState(const VectorQ& q, const VectorQ& qd) {
   w.body->updateCollisionObjectWorldTransforms(w.scratch_q, w.scratch_v);
   w.world->performDiscreteCollisionDetection();
   readState();
+  q_ref_ = q_;
   updateContacts();
+}
+
+void PhysicsWorld::excuseOverlaps() {
+  Impl& w = *impl_;
+  const int manifolds = w.dispatcher.getNumManifolds();
+  for (int m = 0; m < manifolds; ++m) {
+    btPersistentManifold* manifold = w.dispatcher.getManifoldByIndexInternal(m);
+    bool overlapping = false;
+    for (int p = 0; p < manifold->getNumContacts() && !overlapping; ++p) {
+      overlapping = manifold->getContactPoint(p).getDistance() < 0.0;
+    }
+    if (!overlapping) continue;
+    manifold->clearManifold();  // or the solver would still push on its points once
+    for (std::size_t o = 0; o < w.obstacles.size(); ++o) {
+      for (std::size_t l = 0; l < w.colliders.size(); ++l) {
+        const btCollisionObject* a = manifold->getBody0();
+        const btCollisionObject* b = manifold->getBody1();
+        const bool pair = (a == w.obstacles[o].get() && b == w.colliders[l].get()) ||
+                          (b == w.obstacles[o].get() && a == w.colliders[l].get());
+        if (!pair) continue;
+        // the obstacle's side of the check: the link colliders' own override ignores the list
+        w.obstacles[o]->setIgnoreCollisionCheck(w.colliders[l].get(), true);
+        w.excused.emplace_back(static_cast<int>(l), static_cast<int>(o));
+      }
+    }
+  }
+}
+
+void PhysicsWorld::releaseExcused() {
+  // a pair collides again once no point of it overlaps
+  Impl& w = *impl_;
+  struct Overlap : btCollisionWorld::ContactResultCallback {
+    bool found = false;
+    btScalar addSingleResult(btManifoldPoint& p, const btCollisionObjectWrapper*, int, int,
+                             const btCollisionObjectWrapper*, int, int) override {
+      found = found || p.getDistance() < 0.0;
+      return 0;
+    }
+  };
+  for (std::size_t k = 0; k < w.excused.size();) {
+    const auto [l, o] = w.excused[k];
+    Overlap overlap;
+    w.world->contactPairTest(w.colliders[l].get(), w.obstacles[o].get(), overlap);
+    if (overlap.found) {
+      ++k;
+      continue;
+    }
+    w.obstacles[o]->setIgnoreCollisionCheck(w.colliders[l].get(), false);
+    w.excused.erase(w.excused.begin() + static_cast<std::ptrdiff_t>(k));
+  }
 }
 
 void PhysicsWorld::step(const VectorQ& qd_target) {
   Impl& w = *impl_;
-  for (int i = 0; i < w.robot.dof(); ++i) w.motors[i]->setVelocityTarget(qd_target[i]);
+  for (int i = 0; i < w.robot.dof(); ++i) {
+    // the servo: the command, plus what closes the gap to the position it adds up to
+    q_ref_[i] = q_[i] + std::clamp(q_ref_[i] + qd_target[i] * w.period - q_[i], -kMaxFollowingError,
+                                   kMaxFollowingError);
+    w.motors[i]->setVelocityTarget(qd_target[i] + kPositionGain * (q_ref_[i] - q_[i] - qd_target[i] * w.period));
+  }
   const double h = w.period / w.substeps;
   w.world->stepSimulation(w.period, w.substeps, h);
   readState();
+  if (!w.excused.empty()) releaseExcused();
   updateContacts();
 }
 
@@ -184,7 +249,7 @@ void PhysicsWorld::updateContacts() {
     const btPersistentManifold* manifold = w.dispatcher.getManifoldByIndexInternal(m);
     bool touching = false;
     for (int p = 0; p < manifold->getNumContacts() && !touching; ++p) {
-      touching = manifold->getContactPoint(p).getDistance() < 0.0;
+      touching = manifold->getContactPoint(p).getDistance() < kTouchDistance;
     }
     if (!touching) continue;
     for (std::size_t o = 0; o < w.obstacles.size(); ++o) {

@@ -22,14 +22,27 @@ class PhysicsWorld {
 
   // Puts the arm at q with velocity qd (no dynamics), and updates contacts.
   void setState(const VectorQ& q, const VectorQ& qd);
-  // One control period of dynamics: the motors track qd_target within their torque limits.
+  // Links overlapping an obstacle now (a start inside it) pass through it without contact
+  // forces until they have left it: the solver would otherwise fling the arm out at metres
+  // per second. Leaving it, and not going deeper, is then the controller's work.
+  void excuseOverlaps();
+  // One control period of dynamics: the motors track qd_target within their torque limits,
+  // as a robot's velocity interface does: its servo follows the position the commands add up
+  // to (within kMaxFollowingError), so a zero command holds the arm where it is instead of
+  // letting it sag under gravity at the velocity motor's residual.
   void step(const VectorQ& qd_target);
+
+  // How far the commanded position may run ahead of a blocked joint [rad]: no wind-up.
+  static constexpr double kMaxFollowingError = 0.02;
+  // How fast the servo closes the position error [1/s].
+  static constexpr double kPositionGain = 20.0;
   // Moves a scripted obstacle (kinematic body).
   void setObstaclePose(int i, const Eigen::Isometry3d& X_W_O);
 
   const VectorQ& q() const { return q_; }
   const VectorQ& qd() const { return qd_; }
-  // For every obstacle, whether a link touches or overlaps it now (Bullet's manifolds).
+  // For every obstacle, whether a link touches (within 10 um) or overlaps it now (Bullet's
+  // manifolds).
   const std::vector<bool>& contacts() const { return contacts_; }
   // Pose of link i's frame as the multibody has it (for cross-checks with the kinematics).
   Eigen::Isometry3d linkPose(int i) const;
@@ -37,10 +50,12 @@ class PhysicsWorld {
  private:
   void readState();
   void updateContacts();
+  void releaseExcused();
 
   struct Impl;
   std::unique_ptr<Impl> impl_;
   VectorQ q_, qd_;
+  VectorQ q_ref_;  // the position the commands add up to
   std::vector<bool> contacts_;
 };
 

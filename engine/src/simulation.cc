@@ -34,6 +34,7 @@ Simulation::Simulation(const Scene& scene, const SimulationOptions& options)
   for (std::size_t o = 0; o < scene_.obstacles.size(); ++o) {
     if (physics_->contacts()[o]) last_contact_time_[o] = 0.0;  // touching from the start
   }
+  physics_->excuseOverlaps();
   distances_.reserve(world_->capsules().size() * std::max<std::size_t>(1, scene_.obstacles.size()));
   last_.q = scene_.q_start;
   last_.qd = VectorQ::Zero(n);

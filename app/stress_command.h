@@ -1,0 +1,23 @@
+// `glissade stress`: the adversarial safety sweep (stress/stress_sweep.h) from the command line.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace glissade {
+
+struct StressCommandOptions {
+  int episodes = 100;
+  unsigned seed = 1;
+  std::vector<std::string> modes;  // empty: tr-tr, tt-rr, qp, vsd, stop
+  double episode_s = 1.0;
+  bool kinematic = false;
+  int threads = 0;
+  bool json = false;
+};
+
+// Runs the sweep and prints its table (or JSON). Returns 1 if a sliding or QP mode showed a
+// violation (the target is none), else 0; InputError for bad arguments.
+int stress(const StressCommandOptions& options);
+
+}  // namespace glissade
