@@ -168,6 +168,9 @@ int main(int argc, char** argv) {
                         "--participant: PNG of the participant's last frame");
   study_cmd->add_option("--experimenter-screenshot", study.experimenter_screenshot,
                         "--participant: PNG of the experimenter's last frame");
+  study_cmd->add_option("--db-max-pages", study.db_max_pages,
+                        "--participant: let the database grow to this many 4 KiB pages, then fail "
+                        "every write as on a full disk (to rehearse one)");
   study_cmd->add_option("--screens", study.screens,
                         "--participant: directory for both windows' screens at each step");
 
@@ -228,7 +231,10 @@ int main(int argc, char** argv) {
       glissade::renderFrame(render);
     } else if (*study_cmd) {
       study.vsync = !study_no_vsync;
-      std::cout << glissade::runStudy(study).dump(2) << "\n";
+      const nlohmann::json result = glissade::runStudy(study);
+      std::cout << result.dump(2) << "\n";
+      // a session whose record failed ends with the error shown, and this code
+      if (!result.value("recording_error", std::string()).empty()) return 1;
     } else if (*stress_cmd) {
       return glissade::stress(stress);
     } else if (*export_cmd) {

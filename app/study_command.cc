@@ -52,6 +52,10 @@ nlohmann::json runStudy(const StudyOptions& o) {
     g.screenshot = o.screenshot;
     g.experimenter_screenshot = o.experimenter_screenshot;
     g.screens = o.screens;
+    if (o.db_max_pages < 0) {
+      throw InputError("--db-max-pages: " + std::to_string(o.db_max_pages) + ": expected a number of pages >= 0");
+    }
+    g.db_max_pages = o.db_max_pages;
     return runStudyGui(g);
   }
   if (o.synthetic_operator || o.order_row >= 0 || !o.screenshot.empty() || !o.screens.empty() ||

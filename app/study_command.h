@@ -28,6 +28,7 @@ struct StudyOptions {
   bool vsync = true;
   int msaa = -1;
   std::string screenshot, experimenter_screenshot, screens;
+  long long db_max_pages = 0;  // rehearse a full disk past this many pages
 };
 
 // Runs the study and returns a summary; InputError for bad arguments or files.

@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <deque>
 #include <fstream>
+#include <functional>
 #include <memory>
 #include <sstream>
 #include <thread>
@@ -95,6 +96,12 @@ const char* kindName(SessionStepKind kind) {
   return "?";
 }
 
+record::StudyDatabaseOptions databaseOptions(const StudyGuiOptions& options) {
+  record::StudyDatabaseOptions o;
+  o.max_pages = options.db_max_pages;
+  return o;
+}
+
 std::unique_ptr<study::StudySession> startSession(const StudyGuiOptions& options,
                                                  const study::StudyProtocol& protocol,
                                                  record::StudyDatabase& db) {
@@ -148,6 +155,11 @@ class StudyGui {
   void leave();
   void log(const std::string& line);
   std::string screenPath(const char* view) const;
+  // A button's action, run after the frame is drawn (so that an error never leaves a frame
+  // half built).
+  void later(std::function<void()> action) { actions_.push_back(std::move(action)); }
+  // Runs `work`; a failing record is reported in the experimenter's window and stops the loop.
+  void guarded(const std::function<void()>& work);
   double wallNow() const { return std::chrono::duration<double>(Clock::now() - start_).count(); }
   const study::StroopTask* stroopTask() const;
 
@@ -188,11 +200,13 @@ class StudyGui {
   Clock::time_point start_ = Clock::now();
   Clock::time_point step_started_ = Clock::now();
   Clock::time_point next_frame_ = Clock::now();
+  Clock::time_point failed_at_{};  // when the record failed
   double auto_answer_at_ = -1.0;  // the automatic experimenter's next Stroop answer [s]
   int auto_word_ = -1;
   std::vector<bool> fired_;                         // the script's actions done
   Clock::time_point resume_at_{};                   // a scripted pause ends
   bool script_paused_ = false;
+  std::vector<std::function<void()>> actions_;  // the buttons' actions of this frame
   int screens_step_ = -1;     // the last step whose screens were saved (--screens)
   bool screens_due_ = false;  // this frame's
 };
@@ -200,7 +214,7 @@ class StudyGui {
 StudyGui::StudyGui(const StudyGuiOptions& options)
     : options_(options),
       protocol_(study::loadProtocol(options.protocol)),
-      db_(options.db),
+      db_(options.db, databaseOptions(options)),
       session_(startSession(options, protocol_, db_)),
       script_(options.experimenter_script.empty()
                   ? std::vector<study::ExperimenterAction>{}
@@ -389,23 +403,31 @@ void StudyGui::recordTicks() {
     return;
   }
   if (!recording_error_.empty()) return;
+  ticks_.clear();
+  loop_->takeSteps(&ticks_);
+  const double wall = wallNow();
+  for (const SimulationStep& s : ticks_) {
+    if (trial_->done()) break;
+    trial_->record(s, wall);
+  }
+  trial_->flushIfDue(wall);
+  loop_->read(&view_, nullptr, nullptr, &stats_);
+  if (trial_->done()) finishTrial("");
+}
+
+void StudyGui::guarded(const std::function<void()>& work) {
   try {
-    ticks_.clear();
-    loop_->takeSteps(&ticks_);
-    const double wall = wallNow();
-    for (const SimulationStep& s : ticks_) {
-      if (trial_->done()) break;
-      trial_->record(s, wall);
-    }
-    trial_->flushIfDue(wall);
-    loop_->read(&view_, nullptr, nullptr, &stats_);
-    if (trial_->done()) finishTrial("");
+    work();
   } catch (const record::RecordError& e) {
-    // nothing more can be written: the trial stays incomplete (running, to be found
-    // interrupted) and what was committed stays
-    loop_->stop();
-    recording_error_ = e.what();
-    log("RECORDING FAILED: " + recording_error_);
+    // nothing more can be written: the arm holds, the trial stays incomplete in the record
+    // (running, to be found interrupted and repeated) and what was committed stays
+    if (loop_) loop_->stop();
+    if (recording_error_.empty()) {
+      recording_error_ = e.what();
+      failed_at_ = Clock::now();
+      log("RECORDING FAILED: " + recording_error_);
+      std::fprintf(stderr, "glissade study: recording failed: %s\n", e.what());
+    }
   }
 }
 
@@ -612,8 +634,10 @@ void StudyGui::drawParticipant() {
     ImGui::EndDisabled();
     ImGui::End();
     if (submit) {
-      session_->submitAnswers(answers_);
-      log("questionnaire answered");
+      later([this] {
+        session_->submitAnswers(answers_);
+        log("questionnaire answered");
+      });
     }
   }
   ImGui::Render();
@@ -703,21 +727,28 @@ void StudyGui::drawExperimenter() {
   ImGui::Separator();
 
   // the experimenter's controls
-  if (loop_) {
-    if (ImGui::Button(paused_ ? "Resume (P)" : "Pause (P)")) setPaused(!paused_);
+  if (loop_ && recording_error_.empty()) {
+    if (ImGui::Button(paused_ ? "Resume (P)" : "Pause (P)")) later([this] { setPaused(!paused_); });
   }
-  if (step.kind == SessionStepKind::kInstructions && ImGui::Button("Continue")) session_->next();
+  if (step.kind == SessionStepKind::kInstructions && ImGui::Button("Continue")) {
+    later([this] { session_->next(); });
+  }
   if (step.kind == SessionStepKind::kPractice && ImGui::Button("End practice")) {
-    loop_->stop();
-    session_->next();
+    later([this] {
+      loop_->stop();
+      session_->next();
+    });
   }
   if (trial_ && recording_error_.empty()) {
     ImGui::InputText("reason", reason_, sizeof reason_);
     const bool has_reason = reason_[0] != '\0';
     ImGui::BeginDisabled(!has_reason);
-    if (ImGui::Button("Abort trial")) finishTrial(std::string("aborted by the experimenter: ") + reason_);
+    const std::string reason = reason_;
+    if (ImGui::Button("Abort trial")) {
+      later([this, reason] { finishTrial("aborted by the experimenter: " + reason); });
+    }
     ImGui::SameLine();
-    if (trial_ && ImGui::Button("Repeat trial")) repeatTrial(reason_);
+    if (ImGui::Button("Repeat trial")) later([this, reason] { repeatTrial(reason); });
     ImGui::EndDisabled();
     if (!has_reason) ImGui::TextDisabled("type a reason to abort or repeat the trial");
   }
@@ -725,9 +756,11 @@ void StudyGui::drawExperimenter() {
     const int done = static_cast<int>(std::count_if(answers_.begin(), answers_.end(), [](int v) { return v > 0; }));
     ImGui::Text("questionnaire: %d of %zu items answered", done, answers_.size());
   }
-  if (!session_->finished() && !trial_ && ImGui::Button("Abort the session")) {
-    session_->abort();
-    log("session aborted");
+  if (!session_->finished() && !trial_ && recording_error_.empty() && ImGui::Button("Abort the session")) {
+    later([this] {
+      session_->abort();
+      log("session aborted");
+    });
   }
   ImGui::Separator();
   ImGui::Text("input: %s", options_.synthetic_operator ? "synthetic operator"
@@ -754,7 +787,7 @@ void StudyGui::drawExperimenter() {
 void StudyGui::leave() {
   // a trial cut short by quitting stays running, to be repeated when the session resumes
   if (loop_) loop_->stop();
-  if (trial_ && !trial_->finished()) {
+  if (trial_ && !trial_->finished() && recording_error_.empty()) {
     try {
       ticks_.clear();
       loop_->takeSteps(&ticks_);
@@ -769,18 +802,29 @@ void StudyGui::leave() {
 nlohmann::json StudyGui::run() {
   bool last_frame = false;
   while (true) {
-    prepareStep();
-    handleEvents();
-    updateInput();
-    automaticExperimenter();
-    playScript();
-    recordTicks();
-    prepareStep();
-    // with the synthetic operator the app ends with the session
+    guarded([this] {
+      if (!recording_error_.empty()) return;
+      prepareStep();
+      handleEvents();
+      updateInput();
+      automaticExperimenter();
+      playScript();
+      recordTicks();
+      prepareStep();
+    });
+    if (!recording_error_.empty()) handleEvents();  // the windows still close
+    // with the synthetic operator the app ends with the session, or a record that fails
     if (options_.synthetic_operator && session_->finished()) quit_ = true;
+    if (options_.synthetic_operator && !recording_error_.empty() &&
+        Clock::now() - failed_at_ > std::chrono::seconds(1)) {
+      quit_ = true;
+    }
     if (quit_) last_frame = true;
     drawParticipant();
     drawExperimenter();
+    std::vector<std::function<void()>> actions;
+    actions.swap(actions_);
+    for (const auto& action : actions) guarded(action);
     if (last_frame) break;
     if (options_.vsync) {
       next_frame_ += std::chrono::microseconds(16667);

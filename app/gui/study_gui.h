@@ -40,6 +40,9 @@ struct StudyGuiOptions {
   // -experimenter.png), taken once the step shows what it is for: what participants see, for a
   // protocol's documentation.
   std::string screens;
+  // The most pages (4 KiB) the database may grow to, 0 for no limit: past it every write fails
+  // as on a full disk (to rehearse one).
+  long long db_max_pages = 0;
 };
 
 // Runs the session until it is over and the windows close (or, with the synthetic operator,

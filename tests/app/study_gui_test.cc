@@ -198,6 +198,34 @@ TEST(StudyGui, TheExperimentersActionsAreRecorded) {
   EXPECT_NE(bad_err.find("purple"), std::string::npos) << bad_err;
 }
 
+// A full disk mid-trial (rehearsed with a page limit): the error is reported, the arm holds, the
+// trial stays incomplete in the record, nothing committed is lost, and the session resumes once
+// there is room, repeating the trial cut short.
+TEST(StudyGui, AFullDiskIsReportedAndNothingRecordedIsLost) {
+  const std::string dir = testing::testDirectory("study_gui_");
+  const std::string protocol = writeProtocol(dir), db = dir + "/study.sqlite";
+  const auto [code, out] = underXvfb("study " + protocol + " --participant P04 --db " + db +
+                                     " --operator --kinematic --db-max-pages 36");
+  ASSERT_EQ(code, 1) << out;
+  const nlohmann::json summary = nlohmann::json::parse(out);
+  EXPECT_NE(summary["recording_error"].get<std::string>().find("SQLITE_FULL"), std::string::npos) << out;
+  EXPECT_EQ(summary["state"], "open");
+  EXPECT_EQ(sqlValue(db, "PRAGMA integrity_check"), "ok");
+  EXPECT_EQ(sqlValue(db, "SELECT count(*) FROM trials WHERE state = 'running'"), "1");
+  const std::string cut = sqlValue(db, "SELECT id FROM trials WHERE state = 'running'");
+  const long committed = std::stol(sqlValue(db, "SELECT count(*) FROM samples WHERE trial_id = " + cut));
+  EXPECT_GT(committed, 0);
+
+  // with room again, the same command resumes and keeps what was committed
+  const auto [again, again_out] = underXvfb("study " + protocol + " --participant P04 --db " + db +
+                                            " --operator --kinematic");
+  ASSERT_EQ(again, 0) << again_out;
+  EXPECT_EQ(nlohmann::json::parse(again_out)["state"], "completed");
+  EXPECT_EQ(sqlValue(db, "SELECT state FROM trials WHERE id = " + cut), "repeated");
+  EXPECT_EQ(std::stol(sqlValue(db, "SELECT count(*) FROM samples WHERE trial_id = " + cut)), committed);
+  EXPECT_EQ(sqlValue(db, "PRAGMA integrity_check"), "ok");
+}
+
 TEST(StudyGui, BadArgumentsExitWithCodeTwo) {
   const std::string dir = testing::testDirectory("study_gui_");
   const std::string protocol = writeProtocol(dir);
