@@ -13,6 +13,7 @@ endif()
 
 option(GLISSADE_BUILD_TESTS "Build the test suite" ON)
 option(GLISSADE_BUILD_BENCHMARKS "Build the benchmarks" ON)
+option(GLISSADE_FUZZ "Build the libFuzzer targets (clang, with the fuzz preset's sanitizers)" OFF)
 
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 
@@ -30,4 +31,10 @@ if(GLISSADE_BUILD_TESTS)
 endif()
 if(GLISSADE_BUILD_BENCHMARKS)
   add_subdirectory(tests/benchmarks)
+endif()
+if(GLISSADE_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "GLISSADE_FUZZ: libFuzzer needs clang (the fuzz preset sets it)")
+  endif()
+  add_subdirectory(tests/fuzz)
 endif()

@@ -12,8 +12,11 @@
 namespace glissade {
 
 TriangleSoup readMeshFile(const std::string& path, bool allow_points_only) {
-  // the whole node hierarchy's transforms are applied (URDF meshes from COLLADA files carry them)
-  const aiScene* scene = aiImportFile(path.c_str(), aiProcess_Triangulate |
+  // the whole node hierarchy's transforms are applied (URDF meshes from COLLADA files carry them);
+  // the importer's output is validated first, so that a malformed file (a face naming a vertex
+  // that is not there) is refused there instead of tripping an assertion in a later step
+  const aiScene* scene = aiImportFile(path.c_str(), aiProcess_ValidateDataStructure |
+                                                        aiProcess_Triangulate |
                                                         aiProcess_JoinIdenticalVertices |
                                                         aiProcess_SortByPType |
                                                         aiProcess_PreTransformVertices);

@@ -1,0 +1,50 @@
+// The inputs the fuzz targets (tests/fuzz/) once crashed on, replayed through the same readers in
+// the ordinary suite: each must now be read or refused with an error, never crash.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <string>
+
+#include "glissade/engine/input_error.h"
+#include "glissade/engine/mesh_file.h"
+#include "glissade/engine/point_cloud.h"
+
+namespace glissade {
+namespace {
+
+const std::string kRegressions = std::string(GLISSADE_TEST_ASSET_DIR) + "/../tests/fuzz/regressions";
+
+std::string readBytes(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+TEST(FuzzRegressions, MeshAndPointCloudInputsAreReadOrRefused) {
+  // as fuzz_mesh: the first byte picks the format, the rest is the file
+  static const char* const kNames[] = {"scan.ply", "scan.obj", "scan.stl", "scan.off", "cloud.xyz", "cloud.ply"};
+  int replayed = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(kRegressions + "/mesh")) {
+    const std::string bytes = readBytes(entry.path());
+    ASSERT_FALSE(bytes.empty()) << entry.path();
+    const int kind = static_cast<unsigned char>(bytes[0]) % 6;
+    const std::string path = ::testing::TempDir() + "/fuzz_regression_" + kNames[kind];
+    std::ofstream(path, std::ios::binary) << bytes.substr(1);
+    try {
+      if (kind >= 4) {
+        readPointCloudFile(path);
+      } else {
+        readMeshFile(path, true);
+      }
+    } catch (const InputError& e) {
+      // refused, naming the file
+      EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
+    }
+    ++replayed;
+  }
+  EXPECT_GE(replayed, 1);
+}
+
+}  // namespace
+}  // namespace glissade
