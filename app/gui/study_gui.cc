@@ -240,7 +240,6 @@ StudyGui::StudyGui(const StudyGuiOptions& options)
   devices_.openPresent();
 }
 
-
 void StudyGui::log(const std::string& line) {
   log_.push_back(line);
   while (log_.size() > 12) log_.pop_front();
