@@ -28,10 +28,22 @@ foreach(src ${engine_tests})
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/engine/src)
 endforeach()
 
+# The command tests: those that only run the glissade binary link nothing of it (a link of the
+# whole app per test is most of the suite's build time); the others link what they call.
+find_package(nlohmann_json REQUIRED)
+set(binary_only_tests cli_arguments_test gui_command_test render_command_test study_command_test
+    study_gui_test)
 file(GLOB app_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/*_test.cc)
 foreach(src ${app_tests})
   get_filename_component(name ${src} NAME_WE)
-  glissade_test(${name} ${src} LIBS glissade_app_commands)
+  if(name IN_LIST binary_only_tests)
+    glissade_test(${name} ${src} LIBS nlohmann_json::nlohmann_json)
+  elseif(name STREQUAL "scan_command_test")
+    glissade_test(${name} ${src} LIBS glissade::engine nlohmann_json::nlohmann_json)
+  else()
+    glissade_test(${name} ${src} LIBS glissade_app_commands)
+  endif()
+  add_dependencies(${name} glissade)  # the binary they run
 endforeach()
 
 file(GLOB app_input_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/input/*_test.cc)

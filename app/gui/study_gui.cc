@@ -85,16 +85,6 @@ void savePng(const std::string& path, int width, int height) {
   writePng(path, width, height, rgba);
 }
 
-const char* kindName(SessionStepKind kind) {
-  switch (kind) {
-    case SessionStepKind::kInstructions: return "instructions";
-    case SessionStepKind::kPractice: return "practice";
-    case SessionStepKind::kTrial: return "trial";
-    case SessionStepKind::kQuestionnaire: return "questionnaire";
-    case SessionStepKind::kFinished: return "finished";
-  }
-  return "?";
-}
 
 record::StudyDatabaseOptions databaseOptions(const StudyGuiOptions& options) {
   record::StudyDatabaseOptions o;
@@ -248,7 +238,7 @@ void StudyGui::log(const std::string& line) {
 std::string StudyGui::screenPath(const char* view) const {
   char name[96];
   std::snprintf(name, sizeof name, "/step%02d-%s-%s.png", session_->stepIndex() + 1,
-                kindName(session_->step().kind), view);
+                study::toString(session_->step().kind), view);
   return options_.screens + name;
 }
 
@@ -691,7 +681,7 @@ void StudyGui::drawExperimenter() {
 
   // progress: every step, the current one marked, with what the participant does not see
   const SessionStep& step = session_->step();
-  ImGui::Text("Step %d of %d: %s", session_->stepIndex() + 1, session_->stepCount(), kindName(step.kind));
+  ImGui::Text("Step %d of %d: %s", session_->stepIndex() + 1, session_->stepCount(), study::toString(step.kind));
   if (const study::StudyCondition* c = session_->condition()) {
     ImGui::Text("Part %s, condition %s: mode %s, shown as \"%s\"", session_->part()->name.c_str(),
                 c->name.c_str(), modeLabel(c->mode),

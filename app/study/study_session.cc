@@ -21,6 +21,17 @@ std::string protocolHash(const std::string& text) {
   return hex;
 }
 
+const char* toString(SessionStepKind kind) {
+  switch (kind) {
+    case SessionStepKind::kInstructions: return "instructions";
+    case SessionStepKind::kPractice: return "practice";
+    case SessionStepKind::kTrial: return "trial";
+    case SessionStepKind::kQuestionnaire: return "questionnaire";
+    case SessionStepKind::kFinished: return "finished";
+  }
+  return "?";
+}
+
 namespace {
 
 SessionStep stepOf(SessionStepKind kind) {

@@ -31,6 +31,9 @@ enum class SessionStepKind {
   kFinished,       // the session is over
 };
 
+// "instructions", "practice", "trial", "questionnaire" or "finished".
+const char* toString(SessionStepKind kind);
+
 // One step of the session's plan.
 struct SessionStep {
   SessionStepKind kind = SessionStepKind::kFinished;

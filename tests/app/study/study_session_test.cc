@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "app/test_files.h"
+#include "app/study/quick_trial_scene.h"
 #include "glissade/engine/input_error.h"
 #include "glissade/kinematics/kinematics.h"
 #include "study/condition_order.h"
@@ -26,12 +27,10 @@
 namespace glissade::study {
 namespace {
 
+using testing::writeFile;
+
 const std::string kAssets = GLISSADE_TEST_ASSET_DIR;
 
-void writeFile(const std::string& path, const std::string& text) {
-  std::filesystem::create_directories(std::filesystem::path(path).parent_path());
-  std::ofstream(path) << text;
-}
 
 std::string readFile(const std::string& path) {
   std::ifstream in(path);
@@ -40,33 +39,8 @@ std::string readFile(const std::string& path) {
   return text.str();
 }
 
-// A small scene for quick trials: the 3-DOF Jaco of ch1-waypoints at its start pose, no
-// obstacles, 100 Hz, and two targets 3 cm apart starting 3 cm from the end effector, so that a
-// proportional pursuit does a trial in well under a second of simulated time.
-void writeScene(const std::string& path) {
-  const Scene ch1 = loadScene(kAssets + "/scenes/ch1-waypoints.yaml");
-  KinematicsData data(ch1.robot);
-  forwardKinematics(ch1.robot, ch1.q_start, &data);
-  const Eigen::Vector3d p = data.X_W_E.translation();
-  auto position = [](const Eigen::Vector3d& x) {
-    std::ostringstream out;
-    out << std::setprecision(17) << "[" << x.x() << ", " << x.y() << ", " << x.z() << "]";
-    return out.str();
-  };
-  std::ostringstream start;
-  start << std::setprecision(17) << "[";
-  for (int i = 0; i < ch1.q_start.size(); ++i) start << (i ? ", " : "") << ch1.q_start[i];
-  start << "]";
-  writeFile(path, "name: reach\n"
-                  "robot: " + kAssets + "/robots/jaco3.yaml\n"
-                  "start: " + start.str() + "\n"
-                  "control_rate: 100\n"
-                  "task:\n"
-                  "  - {name: near, position: " + position(p + Eigen::Vector3d(0.03, 0, 0)) +
-                  ", tolerance: 0.01}\n"
-                  "  - {name: far, position: " + position(p + Eigen::Vector3d(0.03, 0.03, 0)) +
-                  ", tolerance: 0.01}\n");
-}
+// The quick-trial scene (quick_trial_scene.h).
+void writeScene(const std::string& path) { testing::writeQuickTrialScene(path, kAssets); }
 
 // Part 0: protocol and part instructions, three conditions in a Latin square, practice of both
 // kinds, two recorded trials each, the questionnaire, the Stroop task. Part 1: two conditions
@@ -213,16 +187,6 @@ std::vector<std::int64_t> walk(StudySession& session, record::StudyDatabase& db)
   return ids;
 }
 
-const char* kindName(SessionStepKind k) {
-  switch (k) {
-    case SessionStepKind::kInstructions: return "instructions";
-    case SessionStepKind::kPractice: return "practice";
-    case SessionStepKind::kTrial: return "trial";
-    case SessionStepKind::kQuestionnaire: return "questionnaire";
-    case SessionStepKind::kFinished: return "finished";
-  }
-  return "?";
-}
 
 // A step as the test expects it, for a readable comparison.
 struct Expected {
@@ -238,7 +202,7 @@ struct Expected {
 std::string describe(const SessionStepKind kind, int part, int condition, bool practice,
                      int repetition, int ordinal, double duration) {
   std::ostringstream out;
-  out << kindName(kind) << " part " << part << " condition " << condition << " practice "
+  out << toString(kind) << " part " << part << " condition " << condition << " practice "
       << practice << " repetition " << repetition << " ordinal " << ordinal << " duration "
       << duration;
   return out.str();

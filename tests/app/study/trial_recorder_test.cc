@@ -15,44 +15,19 @@
 #include <vector>
 
 #include "app/test_files.h"
+#include "app/study/quick_trial_scene.h"
 #include "glissade/kinematics/kinematics.h"
 
 namespace glissade::study {
 namespace {
 
+using testing::writeFile;
+
 const std::string kAssets = GLISSADE_TEST_ASSET_DIR;
 
-void writeFile(const std::string& path, const std::string& text) {
-  std::filesystem::create_directories(std::filesystem::path(path).parent_path());
-  std::ofstream(path) << text;
-}
 
-// A small scene for quick trials: the 3-DOF Jaco of ch1-waypoints at its start pose, no
-// obstacles, 100 Hz, and two targets 3 cm apart starting 3 cm from the end effector.
-void writeScene(const std::string& path) {
-  const Scene ch1 = loadScene(kAssets + "/scenes/ch1-waypoints.yaml");
-  KinematicsData data(ch1.robot);
-  forwardKinematics(ch1.robot, ch1.q_start, &data);
-  const Eigen::Vector3d p = data.X_W_E.translation();
-  auto position = [](const Eigen::Vector3d& x) {
-    std::ostringstream out;
-    out << std::setprecision(17) << "[" << x.x() << ", " << x.y() << ", " << x.z() << "]";
-    return out.str();
-  };
-  std::ostringstream start;
-  start << std::setprecision(17) << "[";
-  for (int i = 0; i < ch1.q_start.size(); ++i) start << (i ? ", " : "") << ch1.q_start[i];
-  start << "]";
-  writeFile(path, "name: reach\n"
-                  "robot: " + kAssets + "/robots/jaco3.yaml\n"
-                  "start: " + start.str() + "\n"
-                  "control_rate: 100\n"
-                  "task:\n"
-                  "  - {name: near, position: " + position(p + Eigen::Vector3d(0.03, 0, 0)) +
-                  ", tolerance: 0.01}\n"
-                  "  - {name: far, position: " + position(p + Eigen::Vector3d(0.03, 0.03, 0)) +
-                  ", tolerance: 0.01}\n");
-}
+// The quick-trial scene (quick_trial_scene.h).
+void writeScene(const std::string& path) { testing::writeQuickTrialScene(path, kAssets); }
 
 // Part 0 without a secondary task, part 1 with the Stroop task (two colours: the ink is always
 // the other one).
