@@ -91,7 +91,8 @@ add_subdirectory(extra)
 
 # the controllers package, installed and used from a project of its own
 add_test(NAME controllers_package_find_package
-  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/package/run_package_test.sh ${PROJECT_BINARY_DIR})
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/package/run_package_test.sh ${PROJECT_BINARY_DIR}
+          "${CMAKE_EXE_LINKER_FLAGS}")
 set_tests_properties(controllers_package_find_package PROPERTIES TIMEOUT 300)
 
 # the adversarial safety sweep
