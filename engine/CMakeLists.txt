@@ -17,6 +17,7 @@ add_library(glissade_engine
   src/limitation_builder.cc
   src/mesh_file.cc
   src/physics_world.cc
+  src/ply_header.cc
   src/point_cloud.cc
   src/protection_zone.cc
   src/robot_file.cc

@@ -13,6 +13,7 @@
 #include <CGAL/Search_traits_3.h>
 
 #include "glissade/engine/input_error.h"
+#include "glissade/engine/ply_header.h"
 
 namespace glissade {
 namespace {
@@ -48,6 +49,7 @@ std::vector<Eigen::Vector3d> readPointCloudFile(const std::string& path) {
                      "a point cloud: .xyz, .pwn or .ply");
   }
   if (!std::ifstream(path)) throw InputError(path, 0, "file", path, "a readable point cloud");
+  if (ext == ".ply") checkPlyFile(path);
   std::vector<Point> read;
   if (!CGAL::IO::read_points(path, std::back_inserter(read))) {
     throw InputError(path, 0, "file", path,

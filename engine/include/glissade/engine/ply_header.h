@@ -1,0 +1,44 @@
+// The header of a PLY file, read and checked before the file goes to a library's reader.
+//
+// assimp 5.2's PLY reader loops forever on some malformed headers (a file with no end_header, for
+// one: tests/fuzz/regressions/mesh/ply-without-end-header), and neither it nor CGAL names the line
+// at fault. So a .ply file is read here first, up to end_header, against the format's grammar
+// (http://paulbourke.net/dataformats/ply/), and its body is checked to be long enough for the
+// elements the header declares. Only then is the file handed to assimp or CGAL, which read the body.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace glissade {
+
+struct PlyProperty {
+  std::string name;
+  int value_bytes = 0;  // the size of one value in a binary file
+  int count_bytes = 0;  // a list's count size; 0 for a scalar property
+};
+
+struct PlyElement {
+  std::string name;
+  std::int64_t count = 0;
+  std::vector<PlyProperty> properties;
+};
+
+struct PlyHeader {
+  enum class Format { kAscii, kBinaryLittleEndian, kBinaryBigEndian };
+  Format format = Format::kAscii;
+  std::vector<PlyElement> elements;
+  std::int64_t body_offset = 0;  // bytes from the file's start to the first byte after end_header
+};
+
+// Reads the header of the PLY file at `path` and checks that its body can hold the declared
+// elements: for ASCII, one whitespace-separated value per scalar property and at least the count
+// of each list; for binary, the bytes of the scalar properties and of each list's count.
+// Throws InputError naming the file, the header line, its text and what was expected.
+PlyHeader checkPlyFile(const std::string& path);
+
+// Whether `path` ends in .ply, in any case.
+bool hasPlyExtension(const std::string& path);
+
+}  // namespace glissade
