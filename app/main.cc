@@ -179,6 +179,8 @@ int main(int argc, char** argv) {
       "stress", "adversarial safety sweep: random scenes, starts and commands pushing into the limitations");
   stress_cmd->add_option("--episodes", stress.episodes, "episodes (each run under every mode)");
   stress_cmd->add_option("--seed", stress.seed, "seed of the sweep");
+  stress_cmd->add_option("--first-episode", stress.first_episode,
+                         "index of the first episode run (to rerun the episodes a sweep names)");
   stress_cmd->add_option("--modes", stress.modes, "modes, comma separated (default: tr-tr,tt-rr,qp,vsd,stop)")
       ->delimiter(',');
   stress_cmd->add_option("--episode-s", stress.episode_s, "simulated time per episode [s]");

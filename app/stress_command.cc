@@ -15,6 +15,9 @@ int stress(const StressCommandOptions& o) {
   if (o.episodes < 1 || o.episodes > 10000000) {
     throw InputError("--episodes: " + std::to_string(o.episodes) + ": expected 1 to 10^7");
   }
+  if (o.first_episode < 0 || o.first_episode > 1000000000) {
+    throw InputError("--first-episode: " + std::to_string(o.first_episode) + ": expected 0 to 10^9");
+  }
   if (!(o.episode_s >= 0.01 && o.episode_s <= 60.0)) {
     throw InputError("--episode-s: " + std::to_string(o.episode_s) + ": expected 0.01 to 60 s");
   }
@@ -24,6 +27,7 @@ int stress(const StressCommandOptions& o) {
   StressOptions s;
   s.episodes = o.episodes;
   s.seed = o.seed;
+  s.first_episode = o.first_episode;
   s.episode_s = o.episode_s;
   s.threads = o.threads;
   s.dynamics = o.kinematic ? Dynamics::kKinematic : Dynamics::kMultiBody;

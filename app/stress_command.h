@@ -8,6 +8,7 @@ namespace glissade {
 
 struct StressCommandOptions {
   int episodes = 100;
+  int first_episode = 0;
   unsigned seed = 1;
   std::vector<std::string> modes;  // empty: tr-tr, tt-rr, qp, vsd, stop
   double episode_s = 1.0;

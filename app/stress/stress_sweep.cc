@@ -417,7 +417,7 @@ StressReport runStress(const StressOptions& options, const std::function<void(in
   std::mutex progress_mutex;
   auto worker = [&] {
     for (int e = next++; e < n; e = next++) {
-      const Episode ep = makeEpisode(robots, rock, options.seed, e);
+      const Episode ep = makeEpisode(robots, rock, options.seed, options.first_episode + e);
       starts[e] = ep.start;
       strategies[e] = ep.strategy;
       for (int m = 0; m < modes; ++m) results[static_cast<std::size_t>(e) * modes + m] = runEpisode(ep, options.modes[m], options);
@@ -464,6 +464,8 @@ StressReport runStress(const StressOptions& options, const std::function<void(in
         ++s.garbage_episodes;
         s.garbage_moved += r.garbage_moved;
       }
+      const bool violated = r.penetration > 1e-3 || r.joint_excess > 1e-3 || r.nan || r.speed_excess_ticks > 0;
+      if (violated && s.violating.size() < 20) s.violating.push_back(options.first_episode + e);
     }
     report.modes.push_back(s);
   }
@@ -475,9 +477,9 @@ std::string stressTable(const StressReport& report) {
   std::string out;
   char line[512];
   std::snprintf(line, sizeof line,
-                "%d episodes of %.1f s, seed %u, %s, in %.0f s\n"
+                "%d episodes from %d, of %.1f s, seed %u, %s, in %.0f s\n"
                 "%-7s %8s %8s %9s %6s %5s %8s %9s %12s %12s %9s\n",
-                report.options.episodes, report.options.episode_s, report.options.seed,
+                report.options.episodes, report.options.first_episode, report.options.episode_s, report.options.seed,
                 report.options.dynamics == Dynamics::kKinematic ? "kinematic" : "dynamics", report.wall_s,
                 "mode", "penetr.", "joint", "NaN", "speed", "", "stuck[s]", "limited", "inside out",
                 "past lim. out", "garbage");
@@ -489,6 +491,12 @@ std::string stressTable(const StressReport& report) {
                   s.inside_starts, s.past_limit_recovered, s.past_limit_starts, s.garbage_moved,
                   s.garbage_episodes);
     out += line;
+  }
+  for (const ModeStress& s : report.modes) {
+    if (s.violating.empty()) continue;
+    out += std::string(toString(s.mode)) + " violated in episode" + (s.violating.size() > 1 ? "s" : "");
+    for (int e : s.violating) out += " " + std::to_string(e);
+    out += s.violating.size() == 20 ? " ... (the first 20)\n" : "\n";
   }
   out += "penetr.: episodes with a penetration > 1 mm beyond the start; joint: past a limit > 1 mrad beyond "
          "the start;\nspeed: ticks where the sent twist |J qd| beat the command; inside/past lim. out: starts "
@@ -516,7 +524,8 @@ nlohmann::json stressJson(const StressReport& report) {
                            {"past_limit_starts", s.past_limit_starts},
                            {"past_limit_recovered", s.past_limit_recovered},
                            {"garbage_episodes", s.garbage_episodes},
-                           {"garbage_moved", s.garbage_moved}};
+                           {"garbage_moved", s.garbage_moved},
+                           {"violating_episodes", s.violating}};
   }
   return j;
 }

@@ -25,6 +25,7 @@ namespace glissade {
 
 struct StressOptions {
   int episodes = 100;
+  int first_episode = 0;  // runs episodes first_episode .. first_episode + episodes - 1 of the seed
   unsigned seed = 1;
   std::vector<FilterMode> modes = {FilterMode::kTrTr, FilterMode::kTtRr, FilterMode::kQp,
                                    FilterMode::kVsd, FilterMode::kStop};
@@ -53,6 +54,7 @@ struct ModeStress {
   int past_limit_recovered = 0; // ... and moved back by at least 1 mrad when told to
   int garbage_episodes = 0;     // episodes fed NaN, infinite and huge commands
   int garbage_moved = 0;        // ... where the arm moved on a garbage command (> 1 mm/s)
+  std::vector<int> violating;   // the first episodes (up to 20) with a violation, to rerun alone
 
   // The violations the sliding and QP modes must never show.
   long violations() const {

@@ -14,6 +14,8 @@
 #include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
 #include <BulletDynamics/Featherstone/btMultiBodyJointMotor.h>
 #include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
+#include <BulletDynamics/Featherstone/btMultiBodyMLCPConstraintSolver.h>
+#include <BulletDynamics/MLCPSolvers/btDantzigSolver.h>
 
 namespace glissade {
 namespace {
@@ -35,7 +37,12 @@ struct PhysicsWorld::Impl {
   btDefaultCollisionConfiguration configuration;
   btCollisionDispatcher dispatcher{&configuration};
   btDbvtBroadphase broadphase;
-  btMultiBodyConstraintSolver solver;
+  // The motors and contacts are solved together as one mixed LCP (Dantzig), exactly: the
+  // default sequential-impulse solver stops after 10 iterations, short of convergence on a
+  // 6-joint chain, and let a held UR5 wrist drift at 0.02 rad/s while the other joints moved
+  // (found by `glissade stress`); it is also slower at the iterations that would converge.
+  btDantzigSolver dantzig;
+  btMultiBodyMLCPConstraintSolver solver{&dantzig};
   std::unique_ptr<btMultiBodyDynamicsWorld> world;
   std::unique_ptr<btMultiBody> body;
   std::vector<std::unique_ptr<btCollisionShape>> shapes;  // capsules, compounds, obstacles

@@ -69,6 +69,15 @@ TEST(CliArguments, EveryBadArgumentExitsWithCodeTwoAndSaysWhy) {
       {"bench --duration abc", "--duration"},
       {"bench --seed abc", "--seed"},
       {"bench --render-width 5", "--render-width"},
+      // stress
+      {"stress --episodes 0", "--episodes: 0"},
+      {"stress --episodes abc", "--episodes"},
+      {"stress --first-episode -1", "--first-episode: -1"},
+      {"stress --episode-s 0", "--episode-s"},
+      {"stress --episode-s nan", "--episode-s"},
+      {"stress --threads -1", "--threads: -1"},
+      {"stress --modes tr-tr,fly", "fly"},
+      {"stress --seed abc", "--seed"},
       // render
       {"render", "--out"},
       {"render --out DIR/x.png --q 1", "--q"},

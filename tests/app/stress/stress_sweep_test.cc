@@ -41,6 +41,19 @@ TEST(StressSweep, TheSlidingAndQpModesNeverViolateAndTheSweepCanFail) {
   // without a filter the same commands run into the obstacles and past the limits
   const ModeStress& off = modeOf(r, FilterMode::kOff);
   EXPECT_GT(off.penetrations + off.joint_limit_violations, 5);
+  ASSERT_FALSE(off.violating.empty());
+  // an episode the sweep names violates again when run alone
+  StressOptions alone = options;
+  alone.episodes = 1;
+  alone.first_episode = off.violating.back();
+  alone.modes = {FilterMode::kOff};
+  const ModeStress again = runStress(alone).modes[0];
+  EXPECT_GT(again.penetrations + again.joint_limit_violations + again.speed_excess_ticks, 0)
+      << "episode " << alone.first_episode;
+  EXPECT_EQ(again.violating, std::vector<int>{alone.first_episode});
+  for (FilterMode mode : {FilterMode::kTrTr, FilterMode::kTtRr, FilterMode::kQp}) {
+    EXPECT_TRUE(modeOf(r, mode).violating.empty()) << toString(mode);
+  }
   // the spring-damper adds its own push: faster than the command on some ticks
   EXPECT_GT(modeOf(r, FilterMode::kVsd).speed_excess_ticks, 0);
   // every mode holds still on NaN, infinite and huge commands
