@@ -156,6 +156,9 @@ int main(int argc, char** argv) {
                       "--participant: the synthetic operator drives and answers (a demo; CI)");
   study_cmd->add_option("--experimenter-script", study.experimenter_script,
                         "--participant: experimenter actions to play (pause, abort, repeat, key)");
+  study_cmd->add_option("--virtual-gamepad", study.virtual_gamepad,
+                        "--participant: CSV driving a virtual game controller in each trial (t, SDL "
+                        "axis and button names, connected); an automatic experimenter answers (CI)");
   study_cmd->add_option("--mapping", study.mapping, "--participant: gamepad mapping file");
   study_cmd->add_option("--controller-db", study.controller_db,
                         "--participant: SDL game controller database (gamecontrollerdb.txt)");

@@ -45,6 +45,7 @@ nlohmann::json runStudy(const StudyOptions& o) {
     g.controller_db = o.controller_db;
     g.synthetic_operator = o.synthetic_operator;
     g.experimenter_script = o.experimenter_script;
+    g.virtual_gamepad = o.virtual_gamepad;
     g.width = o.width;
     g.height = o.height;
     g.vsync = o.vsync;
@@ -59,8 +60,9 @@ nlohmann::json runStudy(const StudyOptions& o) {
     return runStudyGui(g);
   }
   if (o.synthetic_operator || o.order_row >= 0 || !o.screenshot.empty() || !o.screens.empty() ||
-      !o.experimenter_script.empty()) {
-    throw InputError("--operator/--order-row/--screenshot/--screens: expected with --participant, not --synthetic");
+      !o.experimenter_script.empty() || !o.virtual_gamepad.empty()) {
+    throw InputError("--operator/--order-row/--screenshot/--screens/--experimenter-script/--virtual-gamepad: "
+                     "expected with --participant, not --synthetic");
   }
   if (!o.participant.empty()) {
     throw InputError("--participant: " + o.participant + ": expected either it or --synthetic, not both");

@@ -23,6 +23,7 @@ struct StudyOptions {
   int order_row = -1;       // the row of the condition orders; -1: by enrolment
   bool synthetic_operator = false;  // the synthetic operator drives (a demo; CI)
   std::string experimenter_script;  // experimenter actions to play
+  std::string virtual_gamepad;      // a scripted virtual game controller drives the trials
   std::string mapping, controller_db;
   int width = 1280, height = 720;
   bool vsync = true;

@@ -10,6 +10,7 @@
 #include <fstream>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <sstream>
 #include <thread>
 
@@ -25,6 +26,7 @@
 #include "gui/gl_window.h"
 #include "gui/panel.h"
 #include "input/pad_teleop.h"
+#include "input/virtual_gamepad_script.h"
 #include "record/record_error.h"
 #include "record/study_database.h"
 #include "render/offscreen_framebuffer.h"
@@ -138,6 +140,14 @@ class StudyGui {
   void finishTrial(const std::string& reason);
   void repeatTrial(const std::string& reason);
   void setPaused(bool paused);
+  // The ticks the loop kept since the last call, into the trial's record.
+  void recordKeptTicks();
+  // --virtual-gamepad: with the loop at its horizon, the script's row for the next tick.
+  void applyPadScript();
+  // --virtual-gamepad: once the command is set, the loop may run to the script's next row.
+  void advanceHorizon();
+  std::unique_ptr<ControlLoop> makeLoop(double stop_at);
+  bool automatic() const { return options_.synthetic_operator || pad_script_.has_value(); }
   void automaticExperimenter();
   void playScript();
   void drawParticipant();
@@ -158,6 +168,7 @@ class StudyGui {
   record::StudyDatabase db_;
   std::unique_ptr<study::StudySession> session_;  // before any window opens: a bad id fails fast
   std::vector<study::ExperimenterAction> script_;  // --experimenter-script, checked as early
+  std::optional<VirtualGamepadScript> pad_script_;  // --virtual-gamepad, checked as early
   GamepadMapping mapping_;
 
   SdlLibrary sdl_;
@@ -182,6 +193,8 @@ class StudyGui {
   bool quit_ = false;
   bool paused_ = false;
   bool pad_was_connected_ = false;
+  double horizon_ = 0.0;   // --virtual-gamepad: the loop runs up to this simulated time [s]
+  bool pad_due_ = false;   // the script's row was applied this frame
   bool a_was_held_ = true;  // A must be released before it continues
   std::string recording_error_;  // the record failed: shown until the app quits
   char reason_[256] = "";
@@ -209,6 +222,9 @@ StudyGui::StudyGui(const StudyGuiOptions& options)
       script_(options.experimenter_script.empty()
                   ? std::vector<study::ExperimenterAction>{}
                   : loadScript(options.experimenter_script, *session_)),
+      pad_script_(options.virtual_gamepad.empty()
+                      ? std::nullopt
+                      : std::optional<VirtualGamepadScript>(VirtualGamepadScript::load(options.virtual_gamepad))),
       mapping_(options.mapping.empty() ? loadGamepadMapping(assetDirectory() + "/input/default.yaml")
                                        : loadGamepadMapping(options.mapping)),
       participant_window_(openWindow(options.width, options.height, options.vsync, options.msaa)),
@@ -272,7 +288,7 @@ void StudyGui::prepareStep() {
       trial_ = std::make_unique<study::TrialRecorder>(db_, setup_json, setup_, plan);
       stop_at = plan.timeout;
     }
-    loop_ = std::make_unique<ControlLoop>(setup_.scene, setup_.options, "", stop_at);
+    loop_ = makeLoop(stop_at);
     if (trial_) {
       loop_->keepSteps(kKeptSteps);
       loop_->stopWhenCompleted();
@@ -291,6 +307,50 @@ void StudyGui::prepareStep() {
         (trial_ ? std::to_string(trial_->id()) + " " : "") + c.name + " (" + toString(c.mode) + ")");
   } else if (step.kind == SessionStepKind::kQuestionnaire) {
     answers_.assign(protocol_.questionnaire->items.size(), 0);
+  }
+}
+
+std::unique_ptr<ControlLoop> StudyGui::makeLoop(double stop_at) {
+  horizon_ = 0.0;
+  return std::make_unique<ControlLoop>(setup_.scene, setup_.options, "", stop_at, pad_script_.has_value());
+}
+
+void StudyGui::applyPadScript() {
+  pad_due_ = false;
+  if (!pad_script_ || !loop_) return;
+  loop_->waitForHorizon(std::chrono::milliseconds(50));
+  loop_->read(&view_, nullptr, nullptr, &stats_);
+  const double half_tick = 0.5 * loop_->scene().period();
+  if (view_.t + half_tick < horizon_ && !stats_.finished) return;
+  pad_due_ = true;
+  // what ran up to here is recorded first, so that an unplug is stamped at its own tick
+  if (trial_ && !trial_->done()) recordKeptTicks();
+  const GamepadState wanted = pad_script_->at(view_.t + half_tick);
+  if (wanted.connected && !devices_.virtualAttached()) {
+    std::string error;
+    if (!devices_.attachVirtual(&error)) {
+      throw std::runtime_error("SDL refused the virtual game controller: " + error);
+    }
+  } else if (!wanted.connected && devices_.virtualAttached()) {
+    devices_.detachVirtual();
+  }
+  if (devices_.virtualAttached()) devices_.setVirtual(wanted);
+}
+
+void StudyGui::advanceHorizon() {
+  if (!pad_due_ || !loop_) return;
+  const double t = view_.t + 0.5 * loop_->scene().period();
+  horizon_ = std::min(view_.t + 1.0 / 60.0, pad_script_->nextRowAfter(t));
+  loop_->setHorizon(horizon_);
+}
+
+void StudyGui::recordKeptTicks() {
+  ticks_.clear();
+  loop_->takeSteps(&ticks_);
+  const double wall = wallNow();
+  for (const SimulationStep& s : ticks_) {
+    if (trial_->done()) break;
+    trial_->record(s, wall);
   }
 }
 
@@ -392,14 +452,8 @@ void StudyGui::recordTicks() {
     return;
   }
   if (!recording_error_.empty()) return;
-  ticks_.clear();
-  loop_->takeSteps(&ticks_);
-  const double wall = wallNow();
-  for (const SimulationStep& s : ticks_) {
-    if (trial_->done()) break;
-    trial_->record(s, wall);
-  }
-  trial_->flushIfDue(wall);
+  recordKeptTicks();
+  trial_->flushIfDue(wallNow());
   loop_->read(&view_, nullptr, nullptr, &stats_);
   if (trial_->done()) finishTrial("");
 }
@@ -422,13 +476,7 @@ void StudyGui::guarded(const std::function<void()>& work) {
 
 void StudyGui::finishTrial(const std::string& reason) {
   loop_->stop();
-  // the ticks run before the loop stopped
-  ticks_.clear();
-  loop_->takeSteps(&ticks_);
-  for (const SimulationStep& s : ticks_) {
-    if (trial_->done()) break;
-    trial_->record(s, wallNow());
-  }
+  recordKeptTicks();  // the ticks run before the loop stopped
   const std::int64_t id = trial_->finish(reason);
   const study::TrialMeasures& m = trial_->measures();
   char line[160];
@@ -456,7 +504,7 @@ void StudyGui::repeatTrial(const std::string& reason) {
   renderer_.reset();
   loop_.reset();
   trial_ = std::make_unique<study::TrialRecorder>(db_, session_->setupJson(), setup_, plan);
-  loop_ = std::make_unique<ControlLoop>(setup_.scene, setup_.options, "", plan.timeout);
+  loop_ = makeLoop(plan.timeout);
   loop_->keepSteps(kKeptSteps);
   loop_->stopWhenCompleted();
   if (options_.synthetic_operator) loop_->driveWithOperator(options_.seed + 7u);
@@ -469,7 +517,7 @@ void StudyGui::repeatTrial(const std::string& reason) {
 
 void StudyGui::automaticExperimenter() {
   // with the synthetic operator: read, answer and rate as a stated model would
-  if (!options_.synthetic_operator) return;
+  if (!automatic()) return;
   const double in_step = std::chrono::duration<double>(Clock::now() - step_started_).count();
   const SessionStep& step = session_->step();
   if (step.kind == SessionStepKind::kInstructions && in_step > 0.5) session_->next();
@@ -778,9 +826,7 @@ void StudyGui::leave() {
   if (loop_) loop_->stop();
   if (trial_ && !trial_->finished() && recording_error_.empty()) {
     try {
-      ticks_.clear();
-      loop_->takeSteps(&ticks_);
-      for (const SimulationStep& s : ticks_) trial_->record(s, wallNow());
+      recordKeptTicks();
       trial_->stopForRepeat();
     } catch (const record::RecordError&) {
       // already reported; what was committed stays
@@ -794,8 +840,10 @@ nlohmann::json StudyGui::run() {
     guarded([this] {
       if (!recording_error_.empty()) return;
       prepareStep();
+      applyPadScript();
       handleEvents();
       updateInput();
+      advanceHorizon();
       automaticExperimenter();
       playScript();
       recordTicks();
@@ -803,8 +851,8 @@ nlohmann::json StudyGui::run() {
     });
     if (!recording_error_.empty()) handleEvents();  // the windows still close
     // with the synthetic operator the app ends with the session, or a record that fails
-    if (options_.synthetic_operator && session_->finished()) quit_ = true;
-    if (options_.synthetic_operator && !recording_error_.empty() &&
+    if (automatic() && session_->finished()) quit_ = true;
+    if (automatic() && !recording_error_.empty() &&
         Clock::now() - failed_at_ > std::chrono::seconds(1)) {
       quit_ = true;
     }
@@ -858,6 +906,9 @@ nlohmann::json runStudyGui(const StudyGuiOptions& options) {
   if (!options.controller_db.empty() && !isFile(options.controller_db)) {
     throw InputError(options.controller_db, 0, "--controller-db", options.controller_db,
                      "an SDL game controller database file (gamecontrollerdb.txt)");
+  }
+  if (options.synthetic_operator && !options.virtual_gamepad.empty()) {
+    throw InputError("--operator: expected either --operator or --virtual-gamepad, not both");
   }
   if (!options.screens.empty()) makeDirectory(options.screens);
   StudyGui gui(options);

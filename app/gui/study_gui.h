@@ -28,6 +28,12 @@ struct StudyGuiOptions {
   // (instructions, Stroop words, questionnaire): a demo, and the app's test in CI. The app
   // quits when the session is over.
   bool synthetic_operator = false;
+  // A CSV driving SDL's virtual game controller (input/virtual_gamepad_script.h) in each
+  // practice and trial, its time restarting with each; the loop then runs in lock-step with its
+  // rows, each taking effect at its own tick. An automatic experimenter answers as with the
+  // synthetic operator, and the app quits when the session is over. Tests and CI (a pad
+  // unplugged mid-trial).
+  std::string virtual_gamepad;
   // Experimenter actions to play (study/experimenter_script.h); with it, the Stroop answers
   // are the script's only.
   std::string experimenter_script;

@@ -119,6 +119,8 @@ TEST(CliArguments, EveryBadArgumentExitsWithCodeTwoAndSaysWhy) {
       {"study ch1-study --participant ' P01' --db DIR/y.sqlite", "P01"},
       {"study ch1-study --participant P01 --experimenter-script DIR/none.yaml --db DIR/y.sqlite", "none.yaml"},
       {"study ch1-study --participant P01 --msaa 3 --db DIR/y.sqlite", "--msaa"},
+      {"study ch1-study --participant P01 --virtual-gamepad DIR/none.csv --db DIR/y.sqlite", "none.csv"},
+      {"study ch1-study --synthetic 1 --virtual-gamepad DIR/none.csv --db DIR/y.sqlite", "--virtual-gamepad"},
       // export, analyze, replay
       {"export", "db"},
       {"export DB", "--csv"},

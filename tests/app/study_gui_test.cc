@@ -226,6 +226,76 @@ TEST(StudyGui, AFullDiskIsReportedAndNothingRecordedIsLost) {
   EXPECT_EQ(sqlValue(db, "PRAGMA integrity_check"), "ok");
 }
 
+// The gamepad unplugged mid-trial and plugged back in (SDL's virtual game controller, driven by
+// a script in lock-step with the loop): the tick after the unplug sends nothing, the arm holds
+// while the pad is away, both events are recorded at their ticks, and the trial goes on after
+// the replug.
+TEST(StudyGui, AGamepadUnpluggedMidTrialHaltsTheArmAndTheTrialGoesOnAfterTheReplug) {
+  const std::string dir = testing::testDirectory("study_gui_");
+  const std::string protocol = dir + "/pad-study.yaml", db = dir + "/study.sqlite";
+  std::ofstream(protocol) << R"(name: pad-study
+instructions: Drive forward.
+parts:
+  - name: one
+    task:
+      scene: ch1-waypoints
+      targets: [way_point_1]
+    conditions:
+      - {name: sliding, mode: tr-tr}
+    order: {kind: latin_square}
+    trials: 1
+)";
+  // the stick held forward throughout; the pad away from 0.6 s to 1.2 s
+  std::ofstream(dir + "/pad.csv") << "t,lefty,leftx,connected\n"
+                                     "0.0,0,0,1\n"
+                                     "0.1,-0.8,0.3,1\n"
+                                     "0.6,-0.8,0.3,0\n"
+                                     "1.2,-0.8,0.3,1\n";
+  const auto [code, out] = underXvfb("study " + protocol + " --participant P05 --db " + db +
+                                     " --kinematic --timeout 2 --virtual-gamepad " + dir + "/pad.csv");
+  ASSERT_EQ(code, 0) << out;
+  EXPECT_EQ(nlohmann::json::parse(out)["state"], "completed");
+  const std::string trial = sqlValue(db, "SELECT id FROM trials WHERE ordinal = 0");
+  ASSERT_FALSE(trial.empty());
+  // the trial ran on to its end after the replug (the timeout), not cut short by the unplug
+  EXPECT_EQ(sqlValue(db, "SELECT state FROM trials WHERE id = " + trial), "aborted");
+  EXPECT_GT(std::stod(sqlValue(db, "SELECT max(t) FROM samples WHERE trial_id = " + trial)), 1.9);
+  // the pad arriving at the start, then both events, each at its row of the script (within a
+  // tick or two: 2 ms at 500 Hz)
+  EXPECT_EQ(sqlValue(db, "SELECT group_concat(kind, ' ') FROM (SELECT kind FROM events WHERE trial_id = " + trial +
+                         " AND kind LIKE 'gamepad_%' ORDER BY id)"),
+            "gamepad_attached gamepad_detached gamepad_attached");
+  const double detached = std::stod(sqlValue(db, "SELECT t FROM events WHERE kind = 'gamepad_detached'"));
+  const double attached =
+      std::stod(sqlValue(db, "SELECT t FROM events WHERE kind = 'gamepad_attached' ORDER BY id DESC LIMIT 1"));
+  EXPECT_NEAR(detached, 0.6, 0.0041);
+  EXPECT_NEAR(attached, 1.2, 0.0041);
+  const std::string where = " FROM samples WHERE trial_id = " + trial + " AND ";
+  auto count = [&](const std::string& condition) { return std::stol(sqlValue(db, "SELECT count(*)" + where + condition)); };
+  // (the 3-DOF Jaco's twist is linear only: its angular columns are NULL)
+  const std::string moving = "(abs(exec_vx) + abs(exec_vy) + abs(exec_vz)) > 1e-6";
+  const std::string commanded = "(abs(user_vx) + abs(user_vy) + abs(user_vz)) > 1e-6";
+  // before the unplug the stick drives the arm
+  const std::string before = "t > 0.3 AND t <= " + std::to_string(detached - 1e-9);
+  EXPECT_GT(count(before + " AND " + moving), 5);
+  // from the first tick after the unplug to the replug: no command, nothing sent, the arm still
+  const std::string away = "t > " + std::to_string(detached + 1e-9) + " AND t <= " + std::to_string(attached - 1e-9);
+  EXPECT_GT(count(away), 20);
+  EXPECT_EQ(count(away + " AND " + commanded), 0);
+  EXPECT_EQ(count(away + " AND " + moving), 0);
+  const std::string first_away = sqlValue(db, "SELECT min(tick)" + where + away);
+  EXPECT_EQ(sqlValue(db, "SELECT max(abs(ee_x - (SELECT ee_x" + where + "tick = " + first_away + ")) + "
+                         "abs(ee_y - (SELECT ee_y" + where + "tick = " + first_away + ")))" + where + away),
+            "0.0");
+  // after the replug it drives again
+  EXPECT_GT(count("t > " + std::to_string(attached + 0.05) + " AND " + moving), 20);
+  // --virtual-gamepad and --operator both drive: refused
+  const auto [both, both_err] = testing::runGlissade("study " + protocol + " --participant P06 --db " + db +
+                                                     " --operator --virtual-gamepad " + dir + "/pad.csv");
+  EXPECT_EQ(both, 2);
+  EXPECT_NE(both_err.find("--virtual-gamepad"), std::string::npos) << both_err;
+}
+
 TEST(StudyGui, BadArgumentsExitWithCodeTwo) {
   const std::string dir = testing::testDirectory("study_gui_");
   const std::string protocol = writeProtocol(dir);
