@@ -11,6 +11,7 @@
 #include <unistd.h>
 
 #include "frame_recorder.h"
+#include "glissade/engine/convex_decomposition.h"
 #include "glissade/engine/simulation.h"
 #include "glissade/engine/synthetic_operator.h"
 
@@ -50,6 +51,79 @@ void addFarObstacles(Scene* scene, int count) {
                                             (5 + 3.0 * (i % 2)) * std::sin(a), 0.5);
     scene->obstacles.push_back(o);
   }
+}
+
+// ch3-zones with its table replaced by a scanned tabletop: the table's top as a scanner sees it
+// (a noisy height field, with a bowl, a book and a cloth fold on it, closed underneath), split
+// into convex hulls by the scan pipeline's decomposition (HACD, at most 32 parts of 64
+// vertices), each a hull obstacle with the margin that encloses its part of the scan.
+Scene withScannedTabletop(const Scene& ch3_zones, DecompositionReport* report) {
+  Scene scene = ch3_zones;
+  const auto table = std::find_if(scene.obstacles.begin(), scene.obstacles.end(),
+                                  [](const ObstacleModel& o) { return o.name == "table"; });
+  if (table == scene.obstacles.end()) throw std::runtime_error("ch3-zones has no table to replace");
+  const Eigen::Vector3d centre = table->X_W_O.translation();
+  const double half_x = table->half_extents.x(), half_y = table->half_extents.y();
+  const double top = centre.z() + table->half_extents.z(), bottom = centre.z() - table->half_extents.z();
+  scene.obstacles.erase(table);
+  // the top surface's height above the table [m], in the table's frame (x forward, y left)
+  auto height = [&](double x, double y) {
+    const double wx = x + centre.x(), wy = y + centre.y();  // the base frame's
+    double h = 0.0008 * std::sin(97.0 * x) * std::cos(83.0 * y);  // the scanner's ripple
+    const double bowl = std::hypot(wx - 0.62, wy - 0.05);
+    if (bowl < 0.07) h += 0.035 * std::sqrt(1.0 - (bowl / 0.07) * (bowl / 0.07));
+    if (std::abs(wx - 0.45) < 0.08 && std::abs(wy + 0.38) < 0.11) h += 0.025;  // a book
+    h += 0.012 * std::exp(-std::pow((wx - 0.2 - 0.3 * wy) / 0.03, 2));             // a fold
+    // nothing at the arm's base (its shoulder capsule reaches 3 cm below the base plane)
+    if (std::hypot(wx, wy) < 0.2) h = 0.0;
+    return h;
+  };
+  constexpr int kN = 48;  // grid points per side
+  TriangleSoup soup;
+  for (int layer = 0; layer < 2; ++layer) {
+    for (int i = 0; i < kN; ++i) {
+      for (int j = 0; j < kN; ++j) {
+        const double x = -half_x + 2 * half_x * i / (kN - 1), y = -half_y + 2 * half_y * j / (kN - 1);
+        const double z = layer == 0 ? top + height(x, y) : bottom;
+        soup.vertices.emplace_back(centre.x() + x, centre.y() + y, z);
+      }
+    }
+  }
+  auto at = [](int layer, int i, int j) { return layer * kN * kN + i * kN + j; };
+  for (int i = 0; i + 1 < kN; ++i) {
+    for (int j = 0; j + 1 < kN; ++j) {
+      soup.triangles.push_back({at(0, i, j), at(0, i + 1, j), at(0, i + 1, j + 1)});
+      soup.triangles.push_back({at(0, i, j), at(0, i + 1, j + 1), at(0, i, j + 1)});
+      soup.triangles.push_back({at(1, i, j), at(1, i + 1, j + 1), at(1, i + 1, j)});
+      soup.triangles.push_back({at(1, i, j), at(1, i, j + 1), at(1, i + 1, j + 1)});
+    }
+  }
+  // the sides, around the border
+  std::vector<std::pair<int, int>> border;
+  for (int i = 0; i + 1 < kN; ++i) border.emplace_back(i, 0);
+  for (int j = 0; j + 1 < kN; ++j) border.emplace_back(kN - 1, j);
+  for (int i = kN - 1; i > 0; --i) border.emplace_back(i, kN - 1);
+  for (int j = kN - 1; j > 0; --j) border.emplace_back(0, j);
+  for (std::size_t k = 0; k < border.size(); ++k) {
+    const auto [i0, j0] = border[k];
+    const auto [i1, j1] = border[(k + 1) % border.size()];
+    soup.triangles.push_back({at(0, i0, j0), at(1, i0, j0), at(1, i1, j1)});
+    soup.triangles.push_back({at(0, i0, j0), at(1, i1, j1), at(0, i1, j1)});
+  }
+  // the scan pipeline's limits (32 parts of <= 64 vertices), with the concavity a tabletop
+  // needs: 0.2 % of its 1.8 m diagonal is 4 mm, where the default 1 % would flatten the book
+  DecompositionOptions options;
+  options.concavity = 0.002;
+  const std::vector<ConvexPart> parts = decomposeConvex(soup, options, report, {});
+  for (std::size_t k = 0; k < parts.size(); ++k) {
+    ObstacleModel o;
+    o.name = "tabletop_" + std::to_string(k);
+    o.shape = ObstacleShape::kHull;
+    o.points = parts[k].points;
+    o.margin = parts[k].margin;
+    scene.obstacles.push_back(o);
+  }
+  return scene;
 }
 
 // Control-tick latencies [us] along an operator-driven run of `scene`.
@@ -116,15 +190,23 @@ nlohmann::json bench(const BenchOptions& options) {
   nlohmann::json out;
   out["machine"] = machine();
   double ratio = 0.0;
-  for (const char* name : {"ch3-zones", "ch1-waypoints"}) {
-    const Scene scene = loadScene(resolveScenePath(name));
+  for (const std::string name : {"ch3-zones", "ch3-zones+scan", "ch1-waypoints"}) {
+    Scene scene;
+    if (name == "ch3-zones+scan") {
+      DecompositionReport report;
+      scene = withScannedTabletop(loadScene(resolveScenePath("ch3-zones")), &report);
+      out["scanned_tabletop"] = {{"parts", report.parts}, {"input_triangles", report.input_triangles},
+                                 {"obstacles", scene.obstacles.size()}};
+    } else {
+      scene = loadScene(resolveScenePath(name));
+    }
     const std::vector<double> near = tickLatencies(scene, options);
     Scene far = scene;
     addFarObstacles(&far, 100);
     const std::vector<double> with_far = tickLatencies(far, options);
     out["tick_us"][name] = {{"p50", percentile(near, 0.5)}, {"p99", percentile(near, 0.99)},
                             {"ticks", near.size()}};
-    out["tick_us"][std::string(name) + "+100far"] = {{"p50", percentile(with_far, 0.5)},
+    out["tick_us"][name + "+100far"] = {{"p50", percentile(with_far, 0.5)},
                                                      {"p99", percentile(with_far, 0.99)},
                                                      {"ticks", with_far.size()}};
     ratio = std::max(ratio, percentile(with_far, 0.5) / percentile(near, 0.5));

@@ -31,7 +31,7 @@ endforeach()
 # The command tests: those that only run the glissade binary link nothing of it (a link of the
 # whole app per test is most of the suite's build time); the others link what they call.
 find_package(nlohmann_json REQUIRED)
-set(binary_only_tests cli_arguments_test gui_command_test render_command_test study_command_test
+set(binary_only_tests bench_command_test cli_arguments_test gui_command_test render_command_test study_command_test
     study_gui_test)
 file(GLOB app_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/*_test.cc)
 foreach(src ${app_tests})
