@@ -17,11 +17,24 @@ TriangleSoup readMeshFile(const std::string& path, bool allow_points_only) {
   // the whole node hierarchy's transforms are applied (URDF meshes from COLLADA files carry them);
   // the importer's output is validated first, so that a malformed file (a face naming a vertex
   // that is not there) is refused there instead of tripping an assertion in a later step
-  const aiScene* scene = aiImportFile(path.c_str(), aiProcess_ValidateDataStructure |
-                                                        aiProcess_Triangulate |
-                                                        aiProcess_JoinIdenticalVertices |
-                                                        aiProcess_SortByPType |
-                                                        aiProcess_PreTransformVertices);
+  const aiScene* scene = aiImportFile(path.c_str(), aiProcess_ValidateDataStructure);
+  if (scene == nullptr) {
+    throw InputError(path, 0, "file", path,
+                     std::string("a triangle mesh assimp can read (PLY, OBJ, STL, OFF): ") +
+                         aiGetErrorString());
+  }
+  // a face without vertices passes assimp's validation but aborts its triangulation (found by
+  // fuzz_mesh: tests/fuzz/regressions/mesh/ply-face-without-vertices)
+  for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
+    for (unsigned f = 0; f < scene->mMeshes[m]->mNumFaces; ++f) {
+      if (scene->mMeshes[m]->mFaces[f].mNumIndices == 0) {
+        aiReleaseImport(scene);
+        throw InputError(path, 0, "face " + std::to_string(f + 1), "no vertices", "a face of at least one vertex");
+      }
+    }
+  }
+  scene = aiApplyPostProcessing(scene, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
+                                           aiProcess_SortByPType | aiProcess_PreTransformVertices);
   if (scene == nullptr) {
     throw InputError(path, 0, "file", path,
                      std::string("a triangle mesh assimp can read (PLY, OBJ, STL, OFF): ") +
