@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 #include <string>
 
 namespace glissade {
@@ -172,6 +173,16 @@ bool GamepadDevices::attachVirtual(std::string* error) {
   }
   virtual_index_ = index;
   return true;
+}
+
+void GamepadDevices::followVirtual(const GamepadState& wanted) {
+  if (wanted.connected && !virtualAttached()) {
+    std::string error;
+    if (!attachVirtual(&error)) throw std::runtime_error("SDL refused the virtual game controller: " + error);
+  } else if (!wanted.connected && virtualAttached()) {
+    detachVirtual();
+  }
+  if (virtualAttached()) setVirtual(wanted);
 }
 
 void GamepadDevices::detachVirtual() {

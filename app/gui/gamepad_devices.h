@@ -41,6 +41,9 @@ class GamepadDevices {
   bool virtualAttached() const { return virtual_index_ >= 0; }
   // Sets the virtual controller's axes and buttons (a real SDL event follows).
   void setVirtual(const GamepadState& state);
+  // Makes the virtual controller what `wanted` says: attached or not (`connected`), and its
+  // axes and buttons. Throws std::runtime_error if SDL refuses to attach it.
+  void followVirtual(const GamepadState& wanted);
 
  private:
   void openController(int device_index);

@@ -265,16 +265,7 @@ void GuiSession::handleEvents() {
   }
   if (script_due_) {
     const double t = view_.t + 0.5 * loop_->scene().period();
-    const GamepadState wanted = script_->at(t);
-    if (wanted.connected && !devices_.virtualAttached()) {
-      std::string error;
-      if (!devices_.attachVirtual(&error)) {
-        throw std::runtime_error("SDL refused the virtual game controller: " + error);
-      }
-    } else if (!wanted.connected && devices_.virtualAttached()) {
-      devices_.detachVirtual();
-    }
-    if (devices_.virtualAttached()) devices_.setVirtual(wanted);
+    devices_.followVirtual(script_->at(t));
   }
 
   const ImGuiIO& io = ImGui::GetIO();

@@ -325,16 +325,7 @@ void StudyGui::applyPadScript() {
   pad_due_ = true;
   // what ran up to here is recorded first, so that an unplug is stamped at its own tick
   if (trial_ && !trial_->done()) recordKeptTicks();
-  const GamepadState wanted = pad_script_->at(view_.t + half_tick);
-  if (wanted.connected && !devices_.virtualAttached()) {
-    std::string error;
-    if (!devices_.attachVirtual(&error)) {
-      throw std::runtime_error("SDL refused the virtual game controller: " + error);
-    }
-  } else if (!wanted.connected && devices_.virtualAttached()) {
-    devices_.detachVirtual();
-  }
-  if (devices_.virtualAttached()) devices_.setVirtual(wanted);
+  devices_.followVirtual(pad_script_->at(view_.t + half_tick));
 }
 
 void StudyGui::advanceHorizon() {
