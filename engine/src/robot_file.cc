@@ -114,6 +114,11 @@ void placeCollisionPoints(const YamlField& f, RobotModel* robot) {
                           "), so that the spheres cover the links");
       }
       const double length = (cap.p_L_b - cap.p_L_a).norm();
+      constexpr double kMostSegments = 10000;  // per capsule: a link of 10 m at 1 mm
+      if (!(length / spacing <= kMostSegments)) {
+        f["spacing"].fail("a spacing that puts at most 10,000 spheres along each capsule (link " +
+                          robot->links[i].name + "'s is " + std::to_string(length) + " m long)");
+      }
       const int segments = std::max(1, static_cast<int>(std::ceil(length / spacing - 1e-9)));
       for (int k = 0; k <= segments; ++k) {
         const double t = static_cast<double>(k) / segments;

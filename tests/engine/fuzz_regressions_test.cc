@@ -10,6 +10,7 @@
 #include "glissade/engine/input_error.h"
 #include "glissade/engine/mesh_file.h"
 #include "glissade/engine/point_cloud.h"
+#include "glissade/engine/robot_file.h"
 
 namespace glissade {
 namespace {
@@ -40,6 +41,20 @@ TEST(FuzzRegressions, MeshAndPointCloudInputsAreReadOrRefused) {
     } catch (const InputError& e) {
       // refused, naming the file
       EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
+    }
+    ++replayed;
+  }
+  EXPECT_GE(replayed, 1);
+}
+
+TEST(FuzzRegressions, RobotFilesAreReadOrRefusedPromptly) {
+  // as fuzz_robot: the bytes are the file (one ran for minutes: a capsule millions of spacings long)
+  int replayed = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(kRegressions + "/robot")) {
+    try {
+      parseRobot(readBytes(entry.path()), "fuzz.yaml");
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("fuzz.yaml"), std::string::npos) << e.what();
     }
     ++replayed;
   }
