@@ -8,12 +8,14 @@
 #include <memory>
 
 #include "glissade/engine/input_error.h"
+#include "glissade/engine/off_header.h"
 #include "glissade/engine/ply_header.h"
 
 namespace glissade {
 
 TriangleSoup readMeshFile(const std::string& path, bool allow_points_only) {
   if (hasPlyExtension(path)) checkPlyFile(path);  // assimp can hang on a malformed PLY header
+  if (hasOffExtension(path)) checkOffFile(path);  // ... and allocate what an OFF header declares
   // the whole node hierarchy's transforms are applied (URDF meshes from COLLADA files carry them);
   // the importer's output is validated first, so that a malformed file (a face naming a vertex
   // that is not there) is refused there instead of tripping an assertion in a later step

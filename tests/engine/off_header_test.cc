@@ -1,0 +1,62 @@
+// The OFF count check that guards assimp's OFF reader.
+#include "glissade/engine/off_header.h"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <string>
+
+#include "glissade/engine/input_error.h"
+#include "glissade/engine/mesh_file.h"
+
+namespace glissade {
+namespace {
+
+const std::string kTetrahedron = "OFF\n# a comment\n4 4 6\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n"
+                                 "3 0 1 2\n3 0 1 3\n3 0 2 3\n3 1 2 3\n";
+
+std::string writeFile(const std::string& name, const std::string& bytes) {
+  const std::string path = ::testing::TempDir() + "/" + name;
+  std::ofstream(path, std::ios::binary) << bytes;
+  return path;
+}
+
+std::string refusal(const std::string& bytes) {
+  const std::string path = writeFile("off_header_test.off", bytes);
+  try {
+    checkOffFile(path);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(OffHeader, ReadsTheCountsOfAValidFileWhichAssimpThenReads) {
+  const std::string path = writeFile("tetra.off", kTetrahedron);
+  const OffCounts counts = checkOffFile(path);
+  EXPECT_EQ(counts.vertices, 4);
+  EXPECT_EQ(counts.faces, 4);
+  EXPECT_EQ(readMeshFile(path, false).triangles.size(), 4u);
+}
+
+TEST(OffHeader, RefusesCountsTheFileCannotHold) {
+  // 4 vertices and 4 faces need 16 values; the faces are missing
+  std::string message = refusal("OFF\n4 4 6\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n");
+  EXPECT_NE(message.find("off_header_test.off"), std::string::npos) << message;
+  EXPECT_NE(message.find("4 vertices, 4 faces"), std::string::npos) << message;
+  EXPECT_NE(message.find("it has 12 values after them, 16 needed"), std::string::npos) << message;
+  // the fuzzer's input: "OFF4 555...5" declares 4 vertices and more faces than an int64 holds
+  message = refusal("OFF4 " + std::string(80, '5') + "4.0");
+  EXPECT_NE(message.find("4 vertices, 9223372036854775807 faces"), std::string::npos) << message;
+  EXPECT_NE(message.find("at most 1e9"), std::string::npos) << message;
+}
+
+TEST(OffHeader, LeavesWhatItDoesNotRecogniseToAssimp) {
+  EXPECT_EQ(refusal("OFF BINARY\n\x01\x02"), "");
+  EXPECT_EQ(refusal("not an off file"), "");
+  EXPECT_TRUE(hasOffExtension("a/B.OFF"));
+  EXPECT_FALSE(hasOffExtension("a.obj"));
+}
+
+}  // namespace
+}  // namespace glissade
