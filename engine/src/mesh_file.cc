@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <memory>
 
+#include "file_extension.h"
 #include "glissade/engine/input_error.h"
 #include "glissade/engine/off_header.h"
 #include "glissade/engine/ply_header.h"
@@ -14,8 +15,9 @@
 namespace glissade {
 
 TriangleSoup readMeshFile(const std::string& path, bool allow_points_only) {
-  if (hasPlyExtension(path)) checkPlyFile(path);  // assimp can hang on a malformed PLY header
-  if (hasOffExtension(path)) checkOffFile(path);  // ... and allocate what an OFF header declares
+  const std::string ext = lowerExtension(path);
+  if (ext == ".ply") checkPlyFile(path);  // assimp can hang on a malformed PLY header
+  if (ext == ".off") checkOffFile(path);  // ... and allocate what an OFF header declares
   // the whole node hierarchy's transforms are applied (URDF meshes from COLLADA files carry them);
   // the importer's output is validated first, so that a malformed file (a face naming a vertex
   // that is not there) is refused there instead of tripping an assertion in a later step

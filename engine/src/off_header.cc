@@ -67,11 +67,4 @@ OffCounts checkOffFile(const std::string& path) {
   return declared;
 }
 
-bool hasOffExtension(const std::string& path) {
-  if (path.size() < 4) return false;
-  std::string ext = path.substr(path.size() - 4);
-  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return ext == ".off";
-}
-
 }  // namespace glissade

@@ -1,6 +1,5 @@
 #include "glissade/engine/ply_header.h"
 
-#include <cctype>
 #include <charconv>
 #include <fstream>
 #include <iterator>
@@ -143,13 +142,6 @@ PlyHeader checkPlyFile(const std::string& path) {
                          " after end_header for the elements the header declares");
   }
   return header;
-}
-
-bool hasPlyExtension(const std::string& path) {
-  if (path.size() < 4) return false;
-  std::string ext = path.substr(path.size() - 4);
-  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return ext == ".ply";
 }
 
 }  // namespace glissade

@@ -12,6 +12,7 @@
 #include <CGAL/Orthogonal_k_neighbor_search.h>
 #include <CGAL/Search_traits_3.h>
 
+#include "file_extension.h"
 #include "glissade/engine/input_error.h"
 #include "glissade/engine/ply_header.h"
 
@@ -21,12 +22,6 @@ namespace {
 // Delaunay-based reconstruction needs exact predicates; inexact constructions are enough.
 using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
 using Point = Kernel::Point_3;
-
-std::string lowerExtension(const std::string& path) {
-  std::string ext = std::filesystem::path(path).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
-  return ext;
-}
 
 std::vector<Point> toCgal(const std::vector<Eigen::Vector3d>& points) {
   std::vector<Point> out;

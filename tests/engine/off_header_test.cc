@@ -54,8 +54,6 @@ TEST(OffHeader, RefusesCountsTheFileCannotHold) {
 TEST(OffHeader, LeavesWhatItDoesNotRecogniseToAssimp) {
   EXPECT_EQ(refusal("OFF BINARY\n\x01\x02"), "");
   EXPECT_EQ(refusal("not an off file"), "");
-  EXPECT_TRUE(hasOffExtension("a/B.OFF"));
-  EXPECT_FALSE(hasOffExtension("a.obj"));
 }
 
 }  // namespace

@@ -107,12 +107,5 @@ TEST(PlyHeader, RefusesABodyShorterThanTheElementsDeclared) {
   EXPECT_NE(message.find("at least 16 bytes"), std::string::npos) << message;
 }
 
-TEST(PlyHeader, NamesOnlyPlyPaths) {
-  EXPECT_TRUE(hasPlyExtension("scan.PLY"));
-  EXPECT_TRUE(hasPlyExtension("/a/b/scan.ply"));
-  EXPECT_FALSE(hasPlyExtension("scan.obj"));
-  EXPECT_FALSE(hasPlyExtension("ply"));
-}
-
 }  // namespace
 }  // namespace glissade

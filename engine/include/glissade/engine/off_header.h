@@ -23,7 +23,4 @@ struct OffCounts {
 // counts) is left to assimp to accept or refuse: zero counts are returned.
 OffCounts checkOffFile(const std::string& path);
 
-// Whether `path` ends in .off, in any case.
-bool hasOffExtension(const std::string& path);
-
 }  // namespace glissade

@@ -38,7 +38,4 @@ struct PlyHeader {
 // Throws InputError naming the file, the header line, its text and what was expected.
 PlyHeader checkPlyFile(const std::string& path);
 
-// Whether `path` ends in .ply, in any case.
-bool hasPlyExtension(const std::string& path);
-
 }  // namespace glissade
