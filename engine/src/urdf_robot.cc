@@ -406,7 +406,10 @@ RobotModel loadUrdfRobot(const std::string& path, const UrdfOptions& options) {
   // urdfdom prints its own diagnostic to the console and returns null
   urdf::ModelInterfaceSharedPtr model;
   try {
-    model = urdf::parseURDF(src.text);
+    // TinyXML 2.6 (under urdfdom) steps over a UTF-8 lead byte's whole length, so a file ending
+    // in one makes it read past the terminating NUL (found by fuzz_urdf under ASan: a heap
+    // overflow read in TiXmlBase::ReadName); NULs after the text stop it within the buffer
+    model = urdf::parseURDF(src.text + std::string(8, '\0'));
   } catch (const std::exception& e) {
     throw InputError(path, 0, "file", path,
                      std::string("a URDF robot description (") + e.what() + ")");

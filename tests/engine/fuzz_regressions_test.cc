@@ -11,6 +11,7 @@
 #include "glissade/engine/mesh_file.h"
 #include "glissade/engine/point_cloud.h"
 #include "glissade/engine/robot_file.h"
+#include "glissade/engine/urdf_robot.h"
 
 namespace glissade {
 namespace {
@@ -55,6 +56,23 @@ TEST(FuzzRegressions, RobotFilesAreReadOrRefusedPromptly) {
       parseRobot(readBytes(entry.path()), "fuzz.yaml");
     } catch (const InputError& e) {
       EXPECT_NE(std::string(e.what()).find("fuzz.yaml"), std::string::npos) << e.what();
+    }
+    ++replayed;
+  }
+  EXPECT_GE(replayed, 1);
+}
+
+TEST(FuzzRegressions, UrdfFilesAreReadOrRefused) {
+  // as fuzz_urdf: the bytes are the file (one made TinyXML read past its buffer, which only a
+  // sanitized build, as the asan preset's, sees)
+  int replayed = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(kRegressions + "/urdf")) {
+    const std::string path = ::testing::TempDir() + "/fuzz_regression.urdf";
+    std::ofstream(path, std::ios::binary) << readBytes(entry.path());
+    try {
+      loadUrdfRobot(path);
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
     }
     ++replayed;
   }
