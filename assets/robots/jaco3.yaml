@@ -8,6 +8,8 @@
 # Speeds, torques, masses: Kinova's Jaco 2 specification (36 deg/s on the large actuators, peak
 #   torques of the KA-75+ actuators, link masses of Kinova's description with the wrist's mass
 #   lumped at the wrist centre). Capsule radii: Kinova's drawings, to the nearest 5 mm (a guess).
+# No acceleration limits: the drive follows a change of command at once. Kinova publishes none,
+#   and at 36 deg/s the stress sweep found no reaction that pushed a held joint past its limit.
 name: jaco3
 description: Kinova Jaco 2, joints 1-3, wrist centre as end effector
 task_space: translation

@@ -9,6 +9,10 @@
 #   link frame i). Inertias: the cylinder approximations of ROS's universal_robot package, which
 #   the thesis's Gazebo model used; UR publishes none for the CB-series UR5.
 # Torque limits: universal_robot (150, 150, 150, 28, 28, 28 N m). Speed limits: pi rad/s.
+# Acceleration limits: the drive's, not the arm's (UR's MoveIt configuration notes that the robot
+#   limits torques only; speedj takes an acceleration). 50 rad/s^2 on every joint: the largest of
+#   50, 100 and 200 with which the big joints' reactions did not push a held 28 N m wrist past
+#   its limit in the stress sweep's worst episodes (at 100, 1.4 mrad in one).
 # Capsules: the physical links around the DH lines, with the shoulder (0.13585 m) and elbow
 #   (-0.1197 m) lateral offsets that the DH table folds into d4; radii are measured from UR's
 #   drawings to the nearest 5 mm (a guess within about 5 mm).
@@ -22,32 +26,38 @@ joints:
     limits: {lower: -6.283185307179586, upper: 6.283185307179586}
     speed_limit: 3.141592653589793
     torque_limit: 150
+    acceleration_limit: 50
   - name: shoulder_lift
     dh: {d: 0.0, a: -0.425, alpha: 0.0}
     limits: {lower: -6.283185307179586, upper: 6.283185307179586}
     speed_limit: 3.141592653589793
     torque_limit: 150
+    acceleration_limit: 50
   - name: elbow
     # UR allows +-2 pi, but past +-pi the forearm runs into the upper arm.
     dh: {d: 0.0, a: -0.39225, alpha: 0.0}
     limits: {lower: -3.141592653589793, upper: 3.141592653589793}
     speed_limit: 3.141592653589793
     torque_limit: 150
+    acceleration_limit: 50
   - name: wrist_1
     dh: {d: 0.10915, a: 0.0, alpha: 1.5707963267948966}
     limits: {lower: -6.283185307179586, upper: 6.283185307179586}
     speed_limit: 3.141592653589793
     torque_limit: 28
+    acceleration_limit: 50
   - name: wrist_2
     dh: {d: 0.09465, a: 0.0, alpha: -1.5707963267948966}
     limits: {lower: -6.283185307179586, upper: 6.283185307179586}
     speed_limit: 3.141592653589793
     torque_limit: 28
+    acceleration_limit: 50
   - name: wrist_3
     dh: {d: 0.0823, a: 0.0, alpha: 0.0}
     limits: {lower: -6.283185307179586, upper: 6.283185307179586}
     speed_limit: 3.141592653589793
     torque_limit: 28
+    acceleration_limit: 50
 links:
   - name: shoulder
     mass: 3.7

@@ -50,15 +50,30 @@ double LimitationBuilder::automaticAngle(int joint) const {
          options_.automatic_factor * options_.period * robot_.joints[joint].qd_max;
 }
 
-double LimitationBuilder::cullDistance() const {
-  // obstacles are measured out to the clearance plus the largest activation distance
+double LimitationBuilder::stoppingTime(const VectorQ& qd) const {
+  double time = 0.0;
+  for (int j = 0; j < robot_.dof(); ++j) {
+    const JointModel& joint = robot_.joints[j];
+    if (std::isfinite(joint.qdd_max)) {
+      time = std::max(time, (std::abs(qd[j]) + joint.qd_max) / joint.qdd_max);
+    }
+  }
+  return time;
+}
+
+double LimitationBuilder::cullDistance(const VectorQ& qd) const {
+  // obstacles are measured out to the clearance plus the largest activation distance: no arm
+  // point approaches faster than reach x sum |qd_j|
+  double speed_now = 0.0;
+  for (int j = 0; j < robot_.dof(); ++j) speed_now += reach_ * std::abs(qd[j]);
+  const double travel = speed_now * stoppingTime(qd);
   if (options_.activation == ActivationMode::kFixed) {
-    return options_.clearance + options_.activation_distance;
+    return options_.clearance + options_.activation_distance + travel;
   }
   double speed = 0.0;
   for (const JointModel& j : robot_.joints) speed += reach_ * j.qd_max;
   return options_.clearance + options_.automatic_floor +
-         options_.automatic_factor * options_.period * speed;
+         options_.automatic_factor * options_.period * speed + travel;
 }
 
 void LimitationBuilder::addJointRow(int joint, double sign, double distance, double activation,
@@ -91,13 +106,14 @@ void LimitationBuilder::addObstacles(const KinematicsData& kinematics, const Dam
   Matrix6Q J_WP;
   for (const GeometryDistance& d : distances) {
     pointJacobian(robot_, kinematics, d.link, d.p_W_arm, &J_WP);
-    const double activation = options_.activation == ActivationMode::kFixed
-                                  ? options_.activation_distance
-                                  : automaticDistance(J_WP);
-    const double distance = d.distance - options_.clearance;
-    if (distance >= activation) continue;
     // g = n^T J_p: the rate at which the distance grows; eq. 1.8 / 3.11 moves it to the EE
     const RowQ g = d.n_W.transpose() * J_WP.topRows<3>();
+    const double activation = (options_.activation == ActivationMode::kFixed
+                                   ? options_.activation_distance
+                                   : automaticDistance(J_WP)) +
+                              braking(-g.dot(*qd_));
+    const double distance = d.distance - options_.clearance;
+    if (distance >= activation) continue;
     Limitation l;
     l.distance = distance;
     l.activation_distance = activation;
@@ -122,13 +138,18 @@ void LimitationBuilder::addJointLimits(const KinematicsData& kinematics, const M
                                   ? options_.activation_angle
                                   : automaticAngle(i);
     const double q = kinematics.q[i];
+    const double qd = (*qd_)[i];
     const double to_upper = joint.q_max - q;
     const double to_lower = q - joint.q_min;
-    if (to_upper < activation) {
-      addJointRow(i, -1.0, to_upper, activation, LimitationSource::kJointLimit, i, J, inverse, out);
+    const double upper_activation = activation + braking(qd);
+    const double lower_activation = activation + braking(-qd);
+    if (to_upper < upper_activation) {
+      addJointRow(i, -1.0, to_upper, upper_activation, LimitationSource::kJointLimit, i, J,
+                  inverse, out);
     }
-    if (to_lower < activation) {
-      addJointRow(i, +1.0, to_lower, activation, LimitationSource::kJointLimit, i, J, inverse, out);
+    if (to_lower < lower_activation) {
+      addJointRow(i, +1.0, to_lower, lower_activation, LimitationSource::kJointLimit, i, J,
+                  inverse, out);
     }
   }
 }
@@ -167,15 +188,16 @@ void LimitationBuilder::addSingularities(const KinematicsData& kinematics, const
   for (int k = 0; k < static_cast<int>(robot_.singularities.size()); ++k) {
     const SingularityModel& s = robot_.singularities[k];
     if (s.kind == SingularityModel::Kind::kJointValue) {
-      const double activation = options_.activation == ActivationMode::kFixed
-                                    ? options_.activation_angle
-                                    : automaticAngle(s.joint);
+      const double band = options_.activation == ActivationMode::kFixed
+                              ? options_.activation_angle
+                              : automaticAngle(s.joint);
       for (double value : s.values) {
         // eq. 3.2-3.4: keep the joint out of the band around the singular value
         const double offset = wrappedDifference(kinematics.q[s.joint], value);
         const double distance = std::abs(offset) - s.tolerance;
-        if (distance >= activation) continue;
         const double away = offset >= 0.0 ? 1.0 : -1.0;
+        const double activation = band + braking(-away * (*qd_)[s.joint]);
+        if (distance >= activation) continue;
         addJointRow(s.joint, away, distance, activation, LimitationSource::kSingularity, k, J,
                     inverse, out);
       }
@@ -188,14 +210,15 @@ void LimitationBuilder::addSingularities(const KinematicsData& kinematics, const
     if (!singularityPlaneOffset(kinematics, s, &offset, &n_W)) continue;
     const Eigen::Vector3d p_W = kinematics.X_W_L[s.link] * s.p_L;
     pointJacobian(robot_, kinematics, s.link, p_W, &J_WP);
-    const double activation = options_.activation == ActivationMode::kFixed
-                                  ? options_.activation_distance
-                                  : automaticDistance(J_WP);
-    const double distance = std::abs(offset) - s.tolerance;
-    if (distance >= activation) continue;
     // the plane moves rigidly with link a: joints up to a do not change the offset
     RowQ g = (offset >= 0.0 ? 1.0 : -1.0) * n_W.transpose() * J_WP.topRows<3>();
     g.head(a + 1).setZero();
+    const double activation = (options_.activation == ActivationMode::kFixed
+                                   ? options_.activation_distance
+                                   : automaticDistance(J_WP)) +
+                              braking(-g.dot(*qd_));
+    const double distance = std::abs(offset) - s.tolerance;
+    if (distance >= activation) continue;
     Limitation l;
     l.distance = distance;
     l.activation_distance = activation;
@@ -254,11 +277,13 @@ void LimitationBuilder::addZones(const KinematicsData& kinematics,
   }
 }
 
-void LimitationBuilder::build(const KinematicsData& kinematics, const MatrixTQ& J,
-                              const DampedInverse& inverse,
+void LimitationBuilder::build(const KinematicsData& kinematics, const VectorQ& qd,
+                              const MatrixTQ& J, const DampedInverse& inverse,
                               const std::vector<GeometryDistance>& distances,
                               const std::vector<ProtectionZone>& zones, LimitationSet* out) {
   out->clear();
+  qd_ = &qd;
+  stopping_time_ = stoppingTime(qd);
   if (options_.obstacles) addObstacles(kinematics, inverse, distances, out);
   if (options_.joint_limits) addJointLimits(kinematics, J, inverse, out);
   if (options_.singularities) addSingularities(kinematics, J, inverse, out);

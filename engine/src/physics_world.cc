@@ -143,6 +143,7 @@ PhysicsWorld::PhysicsWorld(const RobotModel& robot, const std::vector<ObstacleMo
   q_ = VectorQ::Zero(n);
   q_ref_ = VectorQ::Zero(n);
   qd_ = VectorQ::Zero(n);
+  qd_ref_ = VectorQ::Zero(n);
 }
 
 PhysicsWorld::~PhysicsWorld() = default;
@@ -158,6 +159,7 @@ void PhysicsWorld::setState(const VectorQ& q, const VectorQ& qd) {
   w.world->performDiscreteCollisionDetection();
   readState();
   q_ref_ = q_;
+  qd_ref_ = qd_;
   updateContacts();
 }
 
@@ -213,11 +215,20 @@ void PhysicsWorld::releaseExcused() {
 
 void PhysicsWorld::step(const VectorQ& qd_target) {
   Impl& w = *impl_;
-  for (int i = 0; i < w.robot.dof(); ++i) {
-    // the servo: the command, plus what closes the gap to the position it adds up to
-    q_ref_[i] = q_[i] + std::clamp(q_ref_[i] + qd_target[i] * w.period - q_[i], -kMaxFollowingError,
+  const int n = w.robot.dof();
+  // the reference velocity moves toward the command along a straight line in joint space, as
+  // fast as the joints' acceleration limits let the leading joint go
+  double fraction = 1.0;
+  for (int i = 0; i < n; ++i) {
+    const double change = std::abs(qd_target[i] - qd_ref_[i]);
+    if (change > 0.0) fraction = std::min(fraction, w.robot.joints[i].qdd_max * w.period / change);
+  }
+  qd_ref_ += fraction * (qd_target - qd_ref_);
+  for (int i = 0; i < n; ++i) {
+    // the servo: the reference, plus what closes the gap to the position it adds up to
+    q_ref_[i] = q_[i] + std::clamp(q_ref_[i] + qd_ref_[i] * w.period - q_[i], -kMaxFollowingError,
                                    kMaxFollowingError);
-    w.motors[i]->setVelocityTarget(qd_target[i] + kPositionGain * (q_ref_[i] - q_[i] - qd_target[i] * w.period));
+    w.motors[i]->setVelocityTarget(qd_ref_[i] + kPositionGain * (q_ref_[i] - q_[i] - qd_ref_[i] * w.period));
   }
   const double h = w.period / w.substeps;
   w.world->stepSimulation(w.period, w.substeps, h);

@@ -27,9 +27,11 @@ class PhysicsWorld {
   // per second. Leaving it, and not going deeper, is then the controller's work.
   void excuseOverlaps();
   // One control period of dynamics: the motors track qd_target within their torque limits,
-  // as a robot's velocity interface does: its servo follows the position the commands add up
-  // to (within kMaxFollowingError), so a zero command holds the arm where it is instead of
-  // letting it sag under gravity at the velocity motor's residual.
+  // as a robot's velocity interface does. Its reference velocity ramps to qd_target within
+  // the joints' acceleration limits (JointModel::qdd_max, all joints together), and its servo
+  // follows the position the reference adds up to (within kMaxFollowingError), so a zero
+  // command holds the arm where it is instead of letting it sag under gravity at the velocity
+  // motor's residual.
   void step(const VectorQ& qd_target);
 
   // How far the commanded position may run ahead of a blocked joint [rad]: no wind-up.
@@ -55,7 +57,8 @@ class PhysicsWorld {
   struct Impl;
   std::unique_ptr<Impl> impl_;
   VectorQ q_, qd_;
-  VectorQ q_ref_;  // the position the commands add up to
+  VectorQ q_ref_;   // the position the reference velocities add up to
+  VectorQ qd_ref_;  // the reference velocity, ramping toward the command
   std::vector<bool> contacts_;
 };
 

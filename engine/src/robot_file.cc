@@ -49,7 +49,7 @@ Eigen::Matrix3d readInertia(const YamlField& f) {
 
 JointModel readJoint(const YamlField& f, bool dh, Eigen::Isometry3d* X_after) {
   f.expectKeys({"name", "dh", "origin", "sign", "offset", "limits", "continuous", "speed_limit",
-                "torque_limit"});
+                "torque_limit", "acceleration_limit"});
   JointModel j;
   j.name = f["name"].asString();
   if (dh) {
@@ -77,6 +77,10 @@ JointModel readJoint(const YamlField& f, bool dh, Eigen::Isometry3d* X_after) {
   }
   j.qd_max = f["speed_limit"].asDoubleIn(1e-6, 100.0, "a speed limit in (0, 100] rad/s");
   j.torque_max = f["torque_limit"].asDoubleIn(0.0, 1e5, "a torque limit in [0, 1e5] N m");
+  if (f.has("acceleration_limit")) {
+    j.qdd_max = f["acceleration_limit"].asDoubleIn(1e-3, 1e5,
+                                                    "an acceleration limit in [1e-3, 1e5] rad/s^2");
+  }
   return j;
 }
 

@@ -79,7 +79,7 @@ const SimulationStep& Simulation::step(const VectorT& v_user) {
     physics_->setObstaclePose(path.obstacle, X);
   }
   // the control tick on the measured state
-  const TickResult& tick = controller_->tick(last_.q, v_user);
+  const TickResult& tick = controller_->tick(last_.q, last_.qd, v_user);
   last_.v_user = v_user;
   last_.status = tick.filter.status;
   last_.active_limitations = tick.filter.active_count;

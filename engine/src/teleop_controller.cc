@@ -51,11 +51,12 @@ TeleopController::TeleopController(const RobotModel& robot, CollisionWorld* worl
   result_.v_executed = VectorT::Zero(robot.task_dim());
 }
 
-const TickResult& TeleopController::tick(const VectorQ& q, const VectorT& v_user) {
+const TickResult& TeleopController::tick(const VectorQ& q, const VectorQ& qd,
+                                         const VectorT& v_user) {
   // kinematics and the damped inverse
   forwardKinematics(robot_, q, &kinematics_);
   endEffectorJacobian(robot_, kinematics_, &J_);
-  if (!q.allFinite() || !J_.allFinite()) {
+  if (!q.allFinite() || !qd.allFinite() || !J_.allFinite()) {
     // a broken measurement is answered by holding still, and counted
     ++result_.invalid_states;
     limitations_.clear();
@@ -74,14 +75,14 @@ const TickResult& TeleopController::tick(const VectorQ& q, const VectorT& v_user
 
   // distances to the obstacles near the arm
   world_->setArmPose(kinematics_);
-  world_->queryDistances(builder_.options().geometry, builder_.cullDistance(), true, &distances_);
+  world_->queryDistances(builder_.options().geometry, builder_.cullDistance(qd), true, &distances_);
   result_.min_clearance = 1e9;
   for (const GeometryDistance& d : distances_) {
     result_.min_clearance = std::min(result_.min_clearance, d.distance);
   }
 
   // limitations and filter
-  builder_.build(kinematics_, J_, inverse_, distances_, zones_, &limitations_);
+  builder_.build(kinematics_, qd, J_, inverse_, distances_, zones_, &limitations_);
   FilterInput input{v_user, &limitations_};
   filter_.update(input, &result_.filter);
 

@@ -6,6 +6,8 @@
 
 #include <Eigen/LU>
 #include <Eigen/SVD>
+#include <cmath>
+#include <limits>
 #include <random>
 
 #include "engine/test_robots.h"
@@ -21,7 +23,7 @@ using testing::randomConfiguration;
 // Everything one tick needs, for tests that call the builder directly.
 struct Tick {
   explicit Tick(const RobotModel& r, LimitationOptions options = {})
-      : robot(r), data(r), builder(r, options) {}
+      : robot(r), data(r), builder(r, options), qd(VectorQ::Zero(r.dof())) {}
 
   void at(const VectorQ& q) {
     forwardKinematics(robot, q, &data);
@@ -30,7 +32,7 @@ struct Tick {
   }
   void build(const std::vector<GeometryDistance>& distances = {},
              const std::vector<ProtectionZone>& zones = {}) {
-    builder.build(data, J, inverse, distances, zones, &set);
+    builder.build(data, qd, J, inverse, distances, zones, &set);
   }
 
   const RobotModel& robot;
@@ -38,6 +40,7 @@ struct Tick {
   MatrixTQ J;
   DampedInverse inverse;
   LimitationBuilder builder;
+  VectorQ qd;  // the arm at rest unless a test sets it
   LimitationSet set;
 };
 
@@ -329,8 +332,98 @@ TEST(LimitationBuilder, AutomaticActivationCoversOnePeriodAtFullSpeed) {
     const double travel = (J.topRows<3>() * qd).norm() * options.period;
     EXPECT_GT(fast.automaticDistance(J), travel);
     EXPECT_GT(fast.automaticDistance(J), slow.automaticDistance(J) - 1e-15);
-    EXPECT_LE(fast.automaticDistance(J), fast.cullDistance());
+    EXPECT_LE(fast.automaticDistance(J), fast.cullDistance(VectorQ::Zero(6)));
   }
+}
+
+// The stopping time of a drive that ramps all joints together, computed again from its
+// definition: the slowest joint's time to go from its velocity to the far end of its range.
+double rampTime(const RobotModel& robot, const VectorQ& qd) {
+  double time = 0.0;
+  for (int j = 0; j < robot.dof(); ++j) {
+    time = std::max(time, (std::abs(qd[j]) + robot.joints[j].qd_max) / robot.joints[j].qdd_max);
+  }
+  return time;
+}
+
+TEST(LimitationBuilder, AJointMovingTowardItsLimitIsLimitedEarlierByItsBrakingTravel) {
+  const RobotModel robot = loadAssetRobot("ur5");  // 50 rad/s^2 on every joint
+  ASSERT_TRUE(std::isfinite(robot.joints[3].qdd_max));
+  LimitationOptions options;
+  options.singularities = false;
+  Tick t(robot, options);
+  VectorQ q(6);
+  q << 0.3, -1.2, 1.4, 0.0, -1.5, 0.2;
+  q[3] = robot.joints[3].q_max - 0.08;  // outside the 0.05 rad band
+  t.at(q);
+  auto jointLimit = [&]() -> const Limitation* {
+    for (int i = 0; i < t.set.count; ++i) {
+      if (t.set[i].source == LimitationSource::kJointLimit && t.set[i].index == 3) return &t.set[i];
+    }
+    return nullptr;
+  };
+  t.build();  // at rest: outside the band, nothing
+  EXPECT_EQ(jointLimit(), nullptr);
+  t.qd.setZero();
+  t.qd[3] = -1.0;  // moving away: nothing either
+  t.build();
+  EXPECT_EQ(jointLimit(), nullptr);
+  t.qd[3] = 1.0;  // toward the limit at 1 rad/s: 0.05 + 1 x (1 + pi) / 50 = 0.133 rad > 0.08
+  t.build();
+  const Limitation* l = jointLimit();
+  ASSERT_NE(l, nullptr);
+  EXPECT_NEAR(l->activation_distance, 0.05 + 1.0 * rampTime(robot, t.qd), 1e-12);
+  EXPECT_NEAR(l->activation_distance, 0.05 + (1.0 + M_PI) / 50.0, 1e-12);
+  EXPECT_NEAR(l->distance, 0.08, 1e-12);
+  // without acceleration limits the drive stops at once and the band is the plain 0.05 rad
+  RobotModel instant = robot;
+  for (JointModel& j : instant.joints) j.qdd_max = std::numeric_limits<double>::infinity();
+  Tick u(instant, options);
+  u.at(q);
+  u.qd = t.qd;
+  u.build();
+  for (int i = 0; i < u.set.count; ++i) EXPECT_NE(u.set[i].source, LimitationSource::kJointLimit);
+}
+
+TEST(LimitationBuilder, AnApproachingObstacleIsLimitedEarlierByItsBrakingTravel) {
+  const RobotModel robot = loadAssetRobot("ur5");
+  LimitationOptions options;
+  options.joint_limits = false;
+  options.singularities = false;
+  Tick t(robot, options);
+  std::mt19937 rng(23);
+  std::normal_distribution<double> g;
+  int checked = 0;
+  for (int k = 0; k < 100; ++k) {
+    t.at(randomConfiguration(robot, &rng));
+    const int link = 1 + k % (robot.dof() - 1);
+    GeometryDistance d;
+    d.link = link;
+    d.geometry = 0;
+    d.obstacle = 0;
+    d.p_W_arm = t.data.X_W_L[link] * Eigen::Vector3d(0.05, 0.02, 0.01);
+    d.n_W = Eigen::Vector3d(g(rng), g(rng), g(rng)).normalized();
+    for (int j = 0; j < 6; ++j) t.qd[j] = 0.5 * g(rng);
+    // the approach rate by finite differences: how fast the point moves against the normal
+    KinematicsData moved(robot);
+    const double h = 1e-7;
+    forwardKinematics(robot, t.data.q + h * t.qd, &moved);
+    const Eigen::Vector3d p_L = t.data.X_W_L[link].inverse() * d.p_W_arm;
+    const double rate = -d.n_W.dot(moved.X_W_L[link] * p_L - d.p_W_arm) / h;
+    const double expected = 0.05 + std::max(0.0, rate) * rampTime(robot, t.qd);
+    // just inside and just outside the widened activation distance
+    d.distance = expected - 1e-4;
+    t.build({d});
+    ASSERT_EQ(t.set.count, 1) << k;
+    EXPECT_NEAR(t.set[0].activation_distance, expected, 1e-6) << k;
+    d.distance = expected + 1e-4;
+    t.build({d});
+    EXPECT_EQ(t.set.count, 0) << k;
+    // the obstacle is queried out to the widened distance
+    EXPECT_GE(t.builder.cullDistance(t.qd), expected) << k;
+    ++checked;
+  }
+  EXPECT_EQ(checked, 100);
 }
 
 TEST(LimitationBuilder, ClearanceLargerThanTheActivationDistanceStillActs) {

@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "glissade/engine/input_error.h"
 #include "engine/test_robots.h"
 
@@ -47,12 +49,14 @@ TEST(RobotFile, ShippedRobotsLoad) {
   EXPECT_NEAR(ur5.joints[0].qd_max, M_PI, 1e-12);
   EXPECT_DOUBLE_EQ(ur5.links[1].mass, 8.393);
   EXPECT_DOUBLE_EQ(ur5.joints[3].torque_max, 28.0);
+  EXPECT_DOUBLE_EQ(ur5.joints[3].qdd_max, 50.0);
   const RobotModel jaco = testing::loadAssetRobot("jaco3");
   EXPECT_EQ(jaco.dof(), 3);
   EXPECT_EQ(jaco.task_space, TaskSpace::kTranslation);
   EXPECT_NEAR(jaco.joints[1].q_min, 47 * M_PI / 180, 1e-12);
   EXPECT_NEAR(jaco.joints[2].q_max, 341 * M_PI / 180, 1e-12);
   EXPECT_TRUE(jaco.joints[0].continuous);
+  EXPECT_TRUE(std::isinf(jaco.joints[0].qdd_max));  // no acceleration limit: a step at once
 }
 
 TEST(RobotFile, CollisionPointsCoverEveryCapsule) {
@@ -90,6 +94,11 @@ TEST(RobotFile, MistakesNameFileLineFieldValueAndExpectation) {
                              "speed_limt: 1, torque_limit: 10}\n  - {name: b"))
                 .find("robot.yaml:5: joints[0].speed_limt: speed_limt: expected one of the known fields"),
             std::string::npos);
+  // an acceleration limit must be positive
+  EXPECT_EQ(errorOf(replaced(kMinimal, "torque_limit: 10}\n  - {name: b",
+                             "torque_limit: 10, acceleration_limit: 0}\n  - {name: b")),
+            "robot.yaml:5: joints[0].acceleration_limit: 0: expected an acceleration limit in "
+            "[1e-3, 1e5] rad/s^2");
   // missing field
   EXPECT_EQ(errorOf(replaced(kMinimal, "task_space: translation\n", "")),
             "robot.yaml:1: task_space: (missing): expected a value");

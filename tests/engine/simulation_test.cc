@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <limits>
 #include <random>
 
 #include "engine/test_robots.h"
@@ -75,6 +76,59 @@ TEST(PhysicsWorld, WeakMotorsLagBehindTheirTarget) {
   physics.setState(q0, VectorQ::Zero(6));
   for (int k = 0; k < 250; ++k) physics.step(VectorQ::Zero(6));
   EXPECT_GT(std::abs(physics.q()[1] - q0[1]), 0.05);
+}
+
+TEST(PhysicsWorld, TheDriveRampsACommandStepAlongAStraightLineAtTheLeadingJointsLimit) {
+  const RobotModel robot = loadAssetRobot("ur5");  // 50 rad/s^2 on every joint
+  PhysicsWorld physics(robot, {}, 0.002, 4);
+  VectorQ q0(6);
+  q0 << 0.3, -1.2, 1.4, -1.5, -1.5, 0.2;
+  physics.setState(q0, VectorQ::Zero(6));
+  VectorQ command(6);
+  command << 1.0, -0.5, 0.5, 0.0, 0.0, 2.0;  // wrist 3 leads: 2 rad/s in 2 / 50 = 40 ms
+  for (int k = 1; k <= 30; ++k) {
+    physics.step(command);
+    const double share = std::min(1.0, k * 0.002 * 50.0 / 2.0);
+    EXPECT_LT((physics.qd() - share * command).cwiseAbs().maxCoeff(), 0.01) << "tick " << k;
+  }
+  // without an acceleration limit the motors jump as far as their torques allow: the 28 N m
+  // wrist 3 gets most of the way in one tick, not 5 %
+  RobotModel instant = robot;
+  for (JointModel& j : instant.joints) j.qdd_max = std::numeric_limits<double>::infinity();
+  PhysicsWorld direct(instant, {}, 0.002, 4);
+  direct.setState(q0, VectorQ::Zero(6));
+  direct.step(command);
+  EXPECT_GT(direct.qd()[5], 0.5 * command[5]);
+  // and the held wrist 1, which the ramp kept still, is thrown by the others' reactions
+  EXPECT_GT(std::abs(direct.qd()[3]), 0.05);
+}
+
+// How far a held wrist 1 strays while the shoulder and elbow reverse at 3 rad/s every 20 ms.
+double heldWristExcursion(const RobotModel& robot) {
+  PhysicsWorld physics(robot, {}, 0.002, 4);
+  VectorQ q0(6);
+  q0 << 0.3, -1.2, 1.4, -1.5, -1.5, 0.2;
+  physics.setState(q0, VectorQ::Zero(6));
+  VectorQ command = VectorQ::Zero(6);
+  double excursion = 0.0;
+  for (int k = 0; k < 250; ++k) {
+    const double sign = (k / 10) % 2 == 0 ? 1.0 : -1.0;
+    command[1] = 3.0 * sign;
+    command[2] = -3.0 * sign;
+    physics.step(command);
+    excursion = std::max(excursion, std::abs(physics.q()[3] - q0[3]));
+  }
+  return excursion;
+}
+
+TEST(PhysicsWorld, AHeldWristStaysPutWhileTheBigJointsReverseWithinTheAccelerationLimits) {
+  // the 28 N m wrist holds against the reactions of the 150 N m joints' ramps (the stress
+  // sweep found it slipping past a limit when they stepped their velocities in one tick)
+  const RobotModel robot = loadAssetRobot("ur5");
+  EXPECT_LT(heldWristExcursion(robot), 1e-3);
+  RobotModel instant = robot;
+  for (JointModel& j : instant.joints) j.qdd_max = std::numeric_limits<double>::infinity();
+  EXPECT_GT(heldWristExcursion(instant), 1e-3);
 }
 
 TEST(Simulation, SameInputsGiveTheSameRun) {

@@ -50,15 +50,29 @@ class LimitationBuilder {
  public:
   LimitationBuilder(const RobotModel& robot, const LimitationOptions& options);
 
-  // The distance within which obstacles must be queried (the largest activation distance).
-  double cullDistance() const;
+  // The distance within which obstacles must be queried at joint velocities qd (the largest
+  // activation distance, braking included).
+  double cullDistance(const VectorQ& qd) const;
 
-  // Fills `out` with every limitation within its activation distance. `J` and `inverse` are the
-  // end-effector Jacobian and its damped inverse at `kinematics.q`; `distances` come from
-  // CollisionWorld::queryDistances for the same configuration.
-  void build(const KinematicsData& kinematics, const MatrixTQ& J, const DampedInverse& inverse,
-             const std::vector<GeometryDistance>& distances,
+  // Fills `out` with every limitation within its activation distance. `qd` is the arm's joint
+  // velocity now (measured); `J` and `inverse` are the end-effector Jacobian and its damped
+  // inverse at `kinematics.q`; `distances` come from CollisionWorld::queryDistances for the
+  // same configuration.
+  //
+  // A drive with acceleration limits does not stop at once: every activation distance grows by
+  // the distance the arm may still travel into the limitation once the filter has stopped the
+  // motion into it, its approach rate times stoppingTime(qd).
+  void build(const KinematicsData& kinematics, const VectorQ& qd, const MatrixTQ& J,
+             const DampedInverse& inverse, const std::vector<GeometryDistance>& distances,
              const std::vector<ProtectionZone>& zones, LimitationSet* out);
+
+  // A bound on how long the distance to a limitation can keep shrinking once the filter has
+  // turned the command away from it, from joint velocities qd [s]: the drive ramps all joints
+  // together at the leading joint's acceleration limit (PhysicsWorld::step), so the approach
+  // rate falls at least as fast as from 1 to 0 in max_j (|qd_j| + qd_max_j) / qdd_max_j, and
+  // even a command that changes every tick keeps the travel below rate x this time. 0 when
+  // the joints have no acceleration limits.
+  double stoppingTime(const VectorQ& qd) const;
 
   // Activation distance of a point with Jacobian J_WP in automatic mode [m].
   double automaticDistance(const Matrix6Q& J_WP) const;
@@ -69,6 +83,8 @@ class LimitationBuilder {
   void setOptions(const LimitationOptions& options) { options_ = options; }
 
  private:
+  // The activation distance grows by the travel while braking from approach rate `rate`.
+  double braking(double rate) const { return rate > 0.0 ? rate * stopping_time_ : 0.0; }
   void addJointRow(int joint, double sign, double distance, double activation,
                    LimitationSource source, int index, const MatrixTQ& J,
                    const DampedInverse& inverse, LimitationSet* out) const;
@@ -86,6 +102,8 @@ class LimitationBuilder {
   const RobotModel& robot_;
   LimitationOptions options_;
   double reach_ = 0.0;             // bound on any arm point's distance from the base [m]
+  const VectorQ* qd_ = nullptr;    // the joint velocities of the tick being built
+  double stopping_time_ = 0.0;     // stoppingTime(*qd_) [s]
   KinematicsData scratch_;         // for the conditioning gradient
 };
 

@@ -40,8 +40,11 @@ class TeleopController {
   TeleopController(const RobotModel& robot, CollisionWorld* world,
                    std::vector<ProtectionZone> zones, const TeleopConfig& config);
 
-  // Runs one tick at configuration q with command v_user.
-  const TickResult& tick(const VectorQ& q, const VectorT& v_user);
+  // Runs one tick at configuration q and joint velocities qd (measured) with command v_user.
+  const TickResult& tick(const VectorQ& q, const VectorQ& qd, const VectorT& v_user);
+  // The same, with the arm taken to move at the joint velocities the last tick sent (exact
+  // for a drive that follows its commands at once).
+  const TickResult& tick(const VectorQ& q, const VectorT& v_user) { return tick(q, result_.qd, v_user); }
 
   void setMode(FilterMode mode) { filter_.setMode(mode); }
   FilterMode mode() const { return filter_.mode(); }

@@ -1,6 +1,7 @@
 // The immutable description of a serial arm: its chain, limits, geometry and singularities.
 #pragma once
 
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -27,6 +28,10 @@ struct JointModel {
   double q_max = 0.0;       // upper position limit [rad]
   double qd_max = 0.0;      // speed limit [rad/s]
   double torque_max = 0.0;  // actuator torque limit [N m]
+  // acceleration limit of the drive [rad/s^2]: its velocity interface ramps every change of
+  // the command at this rate (the leading joint's, as UR's speedj does); infinite: a change
+  // is followed at once
+  double qdd_max = std::numeric_limits<double>::infinity();
 };
 
 // A segment swept by a sphere, fixed in a link frame: a piece of the link's collision geometry.
