@@ -356,7 +356,7 @@ std::vector<urdf::JointConstSharedPtr> chainJoints(const UrdfSource& src,
 }
 
 // Spheres along every capsule axis, at most min(spacing, radius) apart, ends included.
-void placeCollisionPoints(double spacing, RobotModel* robot) {
+void placeCollisionPoints(const UrdfSource& src, double spacing, RobotModel* robot) {
   for (int i = 0; i < robot->dof(); ++i) {
     for (const CapsuleModel& cap : robot->links[i].capsules) {
       const double step = std::min(spacing, cap.radius);
@@ -364,6 +364,11 @@ void placeCollisionPoints(double spacing, RobotModel* robot) {
       if (length < 1e-12) {
         robot->points.push_back({i, cap.p_L_a, cap.radius});
         continue;
+      }
+      constexpr double kMostSegments = 10000;  // per capsule: a link of 10 m at 1 mm
+      if (!(length / step <= kMostSegments)) {
+        src.fail("link", robot->links[i].name, "collision length", number(length),
+                 "a capsule that at most 10,000 spheres " + number(step) + " m apart cover");
       }
       const int segments = std::max(1, static_cast<int>(std::ceil(length / step - 1e-9)));
       for (int k = 0; k <= segments; ++k) {
@@ -482,7 +487,7 @@ RobotModel loadUrdfRobot(const std::string& path, const UrdfOptions& options) {
   if (robot.task_space == TaskSpace::kTranslation && n < 3) {
     throw InputError(path, 0, "chain", chain_name, "at least 3 joints for a translation task");
   }
-  placeCollisionPoints(options.point_spacing, &robot);
+  placeCollisionPoints(src, options.point_spacing, &robot);
   return robot;
 }
 

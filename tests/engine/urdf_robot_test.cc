@@ -10,6 +10,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <random>
 #include <sstream>
 
@@ -475,6 +476,20 @@ TEST_F(UrdfRobotTest, MistakesNameTheFileAndTheElement) {
   // too few joints for a twist task
   left.task_space = TaskSpace::kTwist;
   EXPECT_NE(errorOf(branching, left).find("task_space: twist: expected translation"), std::string::npos);
+}
+
+TEST_F(UrdfRobotTest, ACapsuleTooLongForItsSpheresIsRefused) {
+  // found by fuzz_urdf: a cylinder 1e98 m long would need more spheres than an int counts
+  std::ifstream in(assetPath("ur5.urdf"));
+  std::string text((std::istreambuf_iterator<char>(in)), {});
+  const auto at = text.find("length=\"0.425\"");
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at, 14, "length=\"1e98\"");
+  const std::string path = write("long.urdf", text);
+  const std::string error = errorOf(path);
+  EXPECT_NE(error.find(": collision length: 1e+98: expected a capsule that at most 10,000 spheres"),
+            std::string::npos) << error;
+  EXPECT_EQ(error.rfind(path + ":", 0), 0u) << error;
 }
 
 // Mesh collision elements go through the scans' convex decomposition: every vertex of the real
