@@ -3,9 +3,9 @@
 
 #include <gtest/gtest.h>
 
-#include <fstream>
 #include <string>
 
+#include "engine/file_check.h"
 #include "glissade/engine/input_error.h"
 #include "glissade/engine/mesh_file.h"
 
@@ -15,24 +15,15 @@ namespace {
 const std::string kTetrahedron = "OFF\n# a comment\n4 4 6\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n"
                                  "3 0 1 2\n3 0 1 3\n3 0 2 3\n3 1 2 3\n";
 
-std::string writeFile(const std::string& name, const std::string& bytes) {
-  const std::string path = ::testing::TempDir() + "/" + name;
-  std::ofstream(path, std::ios::binary) << bytes;
-  return path;
-}
+using testing::writeTempFile;
 
+// The message of the InputError that checkOffFile throws, or "" when it throws none
 std::string refusal(const std::string& bytes) {
-  const std::string path = writeFile("off_header_test.off", bytes);
-  try {
-    checkOffFile(path);
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
+  return testing::refusalOf([](const std::string& path) { checkOffFile(path); }, "off_header_test.off", bytes);
 }
 
 TEST(OffHeader, ReadsTheCountsOfAValidFileWhichAssimpThenReads) {
-  const std::string path = writeFile("tetra.off", kTetrahedron);
+  const std::string path = writeTempFile("tetra.off", kTetrahedron);
   const OffCounts counts = checkOffFile(path);
   EXPECT_EQ(counts.vertices, 4);
   EXPECT_EQ(counts.faces, 4);

@@ -3,9 +3,9 @@
 
 #include <gtest/gtest.h>
 
-#include <fstream>
 #include <string>
 
+#include "engine/file_check.h"
 #include "glissade/engine/input_error.h"
 #include "glissade/engine/mesh_file.h"
 
@@ -17,25 +17,15 @@ const std::string kTriangleHeader =
     "property float y\nproperty float z\nelement face 1\nproperty list uchar int vertex_indices\n"
     "end_header\n";
 
-std::string writeFile(const std::string& name, const std::string& bytes) {
-  const std::string path = ::testing::TempDir() + "/" + name;
-  std::ofstream(path, std::ios::binary) << bytes;
-  return path;
-}
+using testing::writeTempFile;
 
 // The message of the InputError that checkPlyFile throws, or "" when it throws none
 std::string refusal(const std::string& bytes) {
-  const std::string path = writeFile("ply_header_test.ply", bytes);
-  try {
-    checkPlyFile(path);
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
+  return testing::refusalOf([](const std::string& path) { checkPlyFile(path); }, "ply_header_test.ply", bytes);
 }
 
 TEST(PlyHeader, ReadsTheElementsOfAValidAsciiFile) {
-  const std::string path = writeFile("triangle.ply", kTriangleHeader + "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
+  const std::string path = writeTempFile("triangle.ply", kTriangleHeader + "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
   const PlyHeader header = checkPlyFile(path);
   EXPECT_EQ(header.format, PlyHeader::Format::kAscii);
   ASSERT_EQ(header.elements.size(), 2u);
@@ -53,7 +43,7 @@ TEST(PlyHeader, AcceptsABinaryFileWhoseBodyHoldsItsElements) {
   std::string bytes = "ply\r\nformat binary_little_endian 1.0\r\nelement vertex 2\r\nproperty double x\r\n"
                       "property uint8 flag\r\nend_header\r\n";
   bytes += std::string(2 * (8 + 1), '\0');
-  const PlyHeader header = checkPlyFile(writeFile("binary.ply", bytes));
+  const PlyHeader header = checkPlyFile(writeTempFile("binary.ply", bytes));
   EXPECT_EQ(header.format, PlyHeader::Format::kBinaryLittleEndian);
   EXPECT_EQ(header.elements[0].properties[0].value_bytes, 8);
 }
