@@ -144,7 +144,7 @@ std::vector<double> tickLatencies(const Scene& scene, const BenchOptions& option
     const SimulationStep& s = sim.last();
     const VectorT v = person.command(s.t, s.X_W_E, s.target);
     const auto t0 = Clock::now();
-    controller.tick(s.q, v);
+    controller.tick(s.q, s.qd, v);
     us.push_back(std::chrono::duration<double, std::micro>(Clock::now() - t0).count());
     sim.step(v);
     if (sim.completed()) break;

@@ -148,13 +148,25 @@ GeometryDistance CollisionWorld::distance(ArmGeometry geometry, int index, int o
 
 void CollisionWorld::queryDistances(ArmGeometry geometry, double cull_distance,
                                     bool protected_only, std::vector<GeometryDistance>* out) {
+  query(geometry, [cull_distance](int) { return cull_distance; }, protected_only, out);
+}
+
+void CollisionWorld::queryDistances(ArmGeometry geometry, const std::vector<double>& cull_distances,
+                                    bool protected_only, std::vector<GeometryDistance>* out) {
+  query(geometry, [&cull_distances](int g) { return cull_distances[g]; }, protected_only, out);
+}
+
+template <typename Cull>
+void CollisionWorld::query(ArmGeometry geometry, Cull cull, bool protected_only,
+                           std::vector<GeometryDistance>* out) {
   out->clear();
   const int count = geometry == ArmGeometry::kCapsules ? static_cast<int>(capsules_.size())
                                                        : static_cast<int>(impl_->robot.points.size());
   LeafCollector collector;
   collector.hits = &impl_->hits;
-  const btVector3 grow(cull_distance, cull_distance, cull_distance);
   for (int g = 0; g < count; ++g) {
+    const double reach = cull(g);
+    const btVector3 grow(reach, reach, reach);
     btVector3 lo, hi;
     impl_->armShape(geometry, g).getAabb(impl_->armPose(geometry, g), lo, hi);
     const btDbvtVolume volume = btDbvtVolume::FromMM(lo - grow, hi + grow);

@@ -61,19 +61,48 @@ double LimitationBuilder::stoppingTime(const VectorQ& qd) const {
   return time;
 }
 
-double LimitationBuilder::cullDistance(const VectorQ& qd) const {
-  // obstacles are measured out to the clearance plus the largest activation distance: no arm
-  // point approaches faster than reach x sum |qd_j|
-  double speed_now = 0.0;
-  for (int j = 0; j < robot_.dof(); ++j) speed_now += reach_ * std::abs(qd[j]);
-  const double travel = speed_now * stoppingTime(qd);
+double LimitationBuilder::cullDistance() const {
+  // obstacles are measured out to the clearance plus the largest activation distance
   if (options_.activation == ActivationMode::kFixed) {
-    return options_.clearance + options_.activation_distance + travel;
+    return options_.clearance + options_.activation_distance;
   }
   double speed = 0.0;
   for (const JointModel& j : robot_.joints) speed += reach_ * j.qd_max;
   return options_.clearance + options_.automatic_floor +
-         options_.automatic_factor * options_.period * speed + travel;
+         options_.automatic_factor * options_.period * speed;
+}
+
+void LimitationBuilder::cullDistances(const KinematicsData& kinematics, const VectorQ& qd,
+                                      ArmGeometry geometry, std::vector<double>* out) const {
+  const double at_rest = cullDistance();
+  const double stopping = stoppingTime(qd);
+  // the fastest point of a ball (centre p_W, radius r) or of a capsule (the hull of two balls)
+  // on link `link`: joint j turns it about an axis through X_W_L[j]'s origin
+  auto speed = [&](int link, const Eigen::Vector3d& p_W_a, const Eigen::Vector3d& p_W_b, double r) {
+    double v = 0.0;
+    for (int j = 0; j <= link; ++j) {
+      const Eigen::Vector3d& o = kinematics.X_W_L[j].translation();
+      v += std::abs(qd[j]) * (std::max((p_W_a - o).norm(), (p_W_b - o).norm()) + r);
+    }
+    return v;
+  };
+  std::size_t g = 0;
+  if (geometry == ArmGeometry::kCapsules) {
+    for (int i = 0; i < robot_.dof(); ++i) {
+      for (const CapsuleModel& c : robot_.links[i].capsules) {
+        const double v = stopping > 0.0 ? speed(i, kinematics.X_W_L[i] * c.p_L_a,
+                                                kinematics.X_W_L[i] * c.p_L_b, c.radius)
+                                        : 0.0;
+        (*out)[g++] = at_rest + v * stopping;
+      }
+    }
+  } else {
+    for (const CollisionPointModel& s : robot_.points) {
+      const Eigen::Vector3d p_W = kinematics.X_W_L[s.link] * s.p_L;
+      const double v = stopping > 0.0 ? speed(s.link, p_W, p_W, s.radius) : 0.0;
+      (*out)[g++] = at_rest + v * stopping;
+    }
+  }
 }
 
 void LimitationBuilder::addJointRow(int joint, double sign, double distance, double activation,

@@ -46,6 +46,7 @@ TeleopController::TeleopController(const RobotModel& robot, CollisionWorld* worl
       joint_solver_(jointLimits(robot), config.period) {
   filter_.setMode(config.mode);
   const std::size_t pieces = std::max(world_->capsules().size(), robot.points.size());
+  cull_distances_.assign(pieces, 0.0);
   distances_.reserve(pieces * std::max<std::size_t>(1, world_->obstacles().size()));
   result_.qd = VectorQ::Zero(robot.dof());
   result_.v_executed = VectorT::Zero(robot.task_dim());
@@ -75,7 +76,8 @@ const TickResult& TeleopController::tick(const VectorQ& q, const VectorQ& qd,
 
   // distances to the obstacles near the arm
   world_->setArmPose(kinematics_);
-  world_->queryDistances(builder_.options().geometry, builder_.cullDistance(qd), true, &distances_);
+  builder_.cullDistances(kinematics_, qd, builder_.options().geometry, &cull_distances_);
+  world_->queryDistances(builder_.options().geometry, cull_distances_, true, &distances_);
   result_.min_clearance = 1e9;
   for (const GeometryDistance& d : distances_) {
     result_.min_clearance = std::min(result_.min_clearance, d.distance);

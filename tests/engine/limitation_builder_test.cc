@@ -332,7 +332,7 @@ TEST(LimitationBuilder, AutomaticActivationCoversOnePeriodAtFullSpeed) {
     const double travel = (J.topRows<3>() * qd).norm() * options.period;
     EXPECT_GT(fast.automaticDistance(J), travel);
     EXPECT_GT(fast.automaticDistance(J), slow.automaticDistance(J) - 1e-15);
-    EXPECT_LE(fast.automaticDistance(J), fast.cullDistance(VectorQ::Zero(6)));
+    EXPECT_LE(fast.automaticDistance(J), fast.cullDistance());
   }
 }
 
@@ -397,11 +397,17 @@ TEST(LimitationBuilder, AnApproachingObstacleIsLimitedEarlierByItsBrakingTravel)
   for (int k = 0; k < 100; ++k) {
     t.at(randomConfiguration(robot, &rng));
     const int link = 1 + k % (robot.dof() - 1);
+    ASSERT_FALSE(robot.links[link].capsules.empty());
+    // a point on the surface of the link's first capsule, somewhere along it
+    const CapsuleModel& c = robot.links[link].capsules[0];
+    const double along = std::uniform_real_distribution<double>(0.0, 1.0)(rng);
+    const Eigen::Vector3d out = Eigen::Vector3d(g(rng), g(rng), g(rng)).normalized();
     GeometryDistance d;
     d.link = link;
-    d.geometry = 0;
+    d.geometry = 0;  // the capsule's index among all the arm's capsules
+    for (int i = 0; i < link; ++i) d.geometry += static_cast<int>(robot.links[i].capsules.size());
     d.obstacle = 0;
-    d.p_W_arm = t.data.X_W_L[link] * Eigen::Vector3d(0.05, 0.02, 0.01);
+    d.p_W_arm = t.data.X_W_L[link] * (c.p_L_a + along * (c.p_L_b - c.p_L_a) + c.radius * out);
     d.n_W = Eigen::Vector3d(g(rng), g(rng), g(rng)).normalized();
     for (int j = 0; j < 6; ++j) t.qd[j] = 0.5 * g(rng);
     // the approach rate by finite differences: how fast the point moves against the normal
@@ -419,8 +425,11 @@ TEST(LimitationBuilder, AnApproachingObstacleIsLimitedEarlierByItsBrakingTravel)
     d.distance = expected + 1e-4;
     t.build({d});
     EXPECT_EQ(t.set.count, 0) << k;
-    // the obstacle is queried out to the widened distance
-    EXPECT_GE(t.builder.cullDistance(t.qd), expected) << k;
+    // the capsule's obstacles are queried out to the widened distance
+    std::vector<double> cull(armCapsules(robot).size());
+    t.builder.cullDistances(t.data, t.qd, ArmGeometry::kCapsules, &cull);
+    EXPECT_GE(cull[d.geometry], expected) << k;
+    EXPECT_GE(cull[d.geometry], t.builder.cullDistance()) << k;
     ++checked;
   }
   EXPECT_EQ(checked, 100);

@@ -60,6 +60,10 @@ class CollisionWorld {
   // clearing it; reserve its capacity once to keep the tick allocation-free.
   void queryDistances(ArmGeometry geometry, double cull_distance, bool protected_only,
                       std::vector<GeometryDistance>* out);
+  // The same with a cull distance per piece of arm geometry (`cull_distances[g]` for capsule
+  // or point g, in the order of capsules() or the robot's points).
+  void queryDistances(ArmGeometry geometry, const std::vector<double>& cull_distances,
+                      bool protected_only, std::vector<GeometryDistance>* out);
 
   // The exact signed distance between one arm geometry and one obstacle, no culling.
   GeometryDistance distance(ArmGeometry geometry, int index, int obstacle) const;
@@ -68,6 +72,9 @@ class CollisionWorld {
   const std::vector<ArmCapsule>& capsules() const { return capsules_; }
 
  private:
+  template <typename Cull>
+  void query(ArmGeometry geometry, Cull cull, bool protected_only, std::vector<GeometryDistance>* out);
+
   struct Impl;
   std::vector<ObstacleModel> obstacles_;
   std::vector<Eigen::Vector3d> v_W_obstacles_, w_W_obstacles_;

@@ -50,9 +50,15 @@ class LimitationBuilder {
  public:
   LimitationBuilder(const RobotModel& robot, const LimitationOptions& options);
 
-  // The distance within which obstacles must be queried at joint velocities qd (the largest
-  // activation distance, braking included).
-  double cullDistance(const VectorQ& qd) const;
+  // The distance within which obstacles must be queried (the largest activation distance),
+  // the arm at rest.
+  double cullDistance() const;
+  // The same per piece of arm geometry (`geometry`'s capsules or points, in CollisionWorld's
+  // order) at joint velocities qd, braking included: the braking travel of a piece is bounded
+  // by its fastest point's speed, sum over the joints before it of |qd_j| times the point's
+  // distance from joint j's origin. `out` must hold one entry per piece.
+  void cullDistances(const KinematicsData& kinematics, const VectorQ& qd, ArmGeometry geometry,
+                     std::vector<double>* out) const;
 
   // Fills `out` with every limitation within its activation distance. `qd` is the arm's joint
   // velocity now (measured); `J` and `inverse` are the end-effector Jacobian and its damped

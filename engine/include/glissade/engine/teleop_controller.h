@@ -71,6 +71,7 @@ class TeleopController {
   LimitationBuilder builder_;
   VelocityFilter filter_;
   JointVelocitySolver joint_solver_;
+  std::vector<double> cull_distances_;  // per piece of arm geometry
   std::vector<GeometryDistance> distances_;
   LimitationSet limitations_;
   TickResult result_;
