@@ -221,5 +221,53 @@ TEST(TeleopController, Fig36TtRrKeepsTheOrientationAndSlides) {
   EXPECT_GE(run.min_clearance, -1e-3);
 }
 
+// The per-piece cull (each capsule or point queried out to its own braking travel) loses no
+// limitation: over seeded cases with obstacles up to 0.4 m away and joints moving up to their
+// speed limits, the controller builds the same obstacle limitations as a builder given every
+// distance, unculled.
+TEST(TeleopController, CullingEachPieceByItsBrakingTravelLosesNoLimitation) {
+  for (const char* name : {"ur5", "jaco3"}) {
+    for (ArmGeometry geometry : {ArmGeometry::kCapsules, ArmGeometry::kPoints}) {
+      RobotModel robot = loadAssetRobot(name);
+      // the Jaco's drive has no acceleration limit: give it one, so that its braking counts too
+      for (JointModel& j : robot.joints) j.qdd_max = std::min(j.qdd_max, 20.0);
+      std::mt19937 rng(71);
+      std::uniform_real_distribution<double> u(-1.0, 1.0);
+      int widened = 0;
+      for (int k = 0; k < 300; ++k) {
+        Case c = randomCase(robot, &rng);
+        for (ObstacleModel& o : c.obstacles) {
+          o.X_W_O.translation() += 0.4 * std::abs(u(rng)) * Eigen::Vector3d(u(rng), u(rng), u(rng)).normalized();
+        }
+        VectorQ qd(robot.dof());
+        for (int j = 0; j < robot.dof(); ++j) qd[j] = u(rng) * robot.joints[j].qd_max;
+        CollisionWorld world(robot, c.obstacles);
+        TeleopConfig config;
+        config.limitations.geometry = geometry;
+        config.limitations.joint_limits = false;
+        config.limitations.singularities = false;
+        TeleopController controller(robot, &world, {}, config);
+        controller.tick(c.q, qd, VectorT::Zero(robot.task_dim()));
+        // every distance, and the same builder
+        std::vector<GeometryDistance> all;
+        world.queryDistances(geometry, 10.0, true, &all);
+        LimitationBuilder builder(robot, controller.builder().options());
+        LimitationSet unculled;
+        builder.build(controller.kinematics(), qd, controller.jacobian(), controller.inverse(), all,
+                      {}, &unculled);
+        const LimitationSet& culled = controller.limitations();
+        ASSERT_EQ(culled.count, unculled.count) << name << " case " << k;
+        for (int i = 0; i < culled.count; ++i) {
+          EXPECT_EQ(culled[i].index, unculled[i].index) << name << " case " << k;
+          EXPECT_EQ(culled[i].distance, unculled[i].distance) << name << " case " << k;
+          if (culled[i].distance >= config.limitations.activation_distance) ++widened;
+        }
+      }
+      // some limitations were there only because of their braking travel
+      EXPECT_GT(widened, 10) << name;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace glissade
