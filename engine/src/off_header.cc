@@ -37,11 +37,12 @@ OffCounts checkOffFile(const std::string& path) {
   if (!file) throw InputError(path, 0, "file", path, "a readable OFF file");
   std::string keyword, value;
   if (!nextValue(file, &keyword)) return {};
-  const std::size_t off = keyword.find("OFF");
-  if (off == std::string::npos) return {};
   // what follows "OFF" in the same word is read as the first count, as assimp does ("OFF4 5"
-  // declares 4 vertices and 5 faces); a binary file ("OFF BINARY") is left to assimp
-  std::string pending = keyword.substr(off + 3);
+  // declares 4 vertices and 5 faces), and so is the first word of a file without the keyword,
+  // which assimp reads as the counts too (found by fuzz_mesh: a 6 GB allocation); a binary
+  // file ("OFF BINARY") is left to assimp
+  const std::size_t off = keyword.find("OFF");
+  std::string pending = off == std::string::npos ? keyword : keyword.substr(off + 3);
   std::int64_t counts[2] = {0, 0};
   for (std::int64_t& c : counts) {
     if (pending.empty() && !nextValue(file, &pending)) return {};

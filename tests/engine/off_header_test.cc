@@ -40,6 +40,14 @@ TEST(OffHeader, RefusesCountsTheFileCannotHold) {
   message = refusal("OFF4 " + std::string(80, '5') + "4.0");
   EXPECT_NE(message.find("4 vertices, 9223372036854775807 faces"), std::string::npos) << message;
   EXPECT_NE(message.find("at most 1e9"), std::string::npos) << message;
+  // without the keyword assimp reads the first words as the counts: the same check applies
+  message = refusal("5555555002153233344269\r0707\r0707\n");
+  EXPECT_NE(message.find("9223372036854775807 vertices, 707 faces"), std::string::npos) << message;
+  message = refusal("4 4 6\n0 0 0\n1 0 0\n");
+  EXPECT_NE(message.find("it has 6 values after them, 16 needed"), std::string::npos) << message;
+  // and a file without the keyword whose counts it can hold passes the check
+  const std::string bare = writeTempFile("bare.off", kTetrahedron.substr(4));
+  EXPECT_EQ(checkOffFile(bare).faces, 4);
 }
 
 TEST(OffHeader, LeavesWhatItDoesNotRecogniseToAssimp) {
