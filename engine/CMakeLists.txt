@@ -10,6 +10,7 @@ add_library(glissade_engine
   src/bullet_hull.cc
   src/bullet_shapes.cc
   src/collision_world.cc
+  src/collision_points.cc
   src/command_script.cc
   src/convex_decomposition.cc
   src/enclosing_capsule.cc

@@ -8,6 +8,7 @@
 
 #include <Eigen/Eigenvalues>
 
+#include "collision_points.h"
 #include "glissade/engine/urdf_robot.h"
 #include "glissade/engine/yaml_reader.h"
 
@@ -117,16 +118,10 @@ void placeCollisionPoints(const YamlField& f, RobotModel* robot) {
                           std::to_string(cap.radius) + " m on link " + robot->links[i].name +
                           "), so that the spheres cover the links");
       }
-      const double length = (cap.p_L_b - cap.p_L_a).norm();
-      constexpr double kMostSegments = 10000;  // per capsule: a link of 10 m at 1 mm
-      if (!(length / spacing <= kMostSegments)) {
+      if (!placeSpheresAlongCapsule(i, cap, spacing, &robot->points)) {
         f["spacing"].fail("a spacing that puts at most 10,000 spheres along each capsule (link " +
-                          robot->links[i].name + "'s is " + std::to_string(length) + " m long)");
-      }
-      const int segments = std::max(1, static_cast<int>(std::ceil(length / spacing - 1e-9)));
-      for (int k = 0; k <= segments; ++k) {
-        const double t = static_cast<double>(k) / segments;
-        robot->points.push_back({i, cap.p_L_a + t * (cap.p_L_b - cap.p_L_a), cap.radius});
+                          robot->links[i].name + "'s is " +
+                          std::to_string((cap.p_L_b - cap.p_L_a).norm()) + " m long)");
       }
     }
   }

@@ -15,6 +15,7 @@
 #include <urdf_model/model.h>
 #include <urdf_parser/urdf_parser.h>
 
+#include "collision_points.h"
 #include "enclosing_capsule.h"
 #include "glissade/engine/convex_decomposition.h"
 #include "glissade/engine/input_error.h"
@@ -360,20 +361,9 @@ void placeCollisionPoints(const UrdfSource& src, double spacing, RobotModel* rob
   for (int i = 0; i < robot->dof(); ++i) {
     for (const CapsuleModel& cap : robot->links[i].capsules) {
       const double step = std::min(spacing, cap.radius);
-      const double length = (cap.p_L_b - cap.p_L_a).norm();
-      if (length < 1e-12) {
-        robot->points.push_back({i, cap.p_L_a, cap.radius});
-        continue;
-      }
-      constexpr double kMostSegments = 10000;  // per capsule: a link of 10 m at 1 mm
-      if (!(length / step <= kMostSegments)) {
-        src.fail("link", robot->links[i].name, "collision length", number(length),
+      if (!placeSpheresAlongCapsule(i, cap, step, &robot->points)) {
+        src.fail("link", robot->links[i].name, "collision length", number((cap.p_L_b - cap.p_L_a).norm()),
                  "a capsule that at most 10,000 spheres " + number(step) + " m apart cover");
-      }
-      const int segments = std::max(1, static_cast<int>(std::ceil(length / step - 1e-9)));
-      for (int k = 0; k <= segments; ++k) {
-        const double t = static_cast<double>(k) / segments;
-        robot->points.push_back({i, cap.p_L_a + t * (cap.p_L_b - cap.p_L_a), cap.radius});
       }
     }
   }

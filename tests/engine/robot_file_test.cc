@@ -110,6 +110,11 @@ TEST(RobotFile, MistakesNameFileLineFieldValueAndExpectation) {
                 .find("robot.yaml:12: collision_points.spacing: 0.05: expected a spacing no larger "
                       "than every link radius"),
             std::string::npos);
+  // a capsule longer than 10,000 spacings would take spheres without bound
+  EXPECT_NE(errorOf(replaced(kMinimal, "to: [0.2, 0, 0], radius: 0.03", "to: [1e6, 0, 0], radius: 0.03"))
+                .find("robot.yaml:12: collision_points.spacing: 0.03: expected a spacing that puts at "
+                      "most 10,000 spheres along each capsule (link l3's is 1000000.000000 m long)"),
+            std::string::npos);
   // one link per joint
   EXPECT_NE(errorOf(replaced(kMinimal, "  - {name: l3, mass: 1, capsules: [{from: [0, 0, 0], to: [0.2, 0, 0], radius: 0.03}]}\n", ""))
                 .find("expected one link per joint (3)"),
