@@ -13,6 +13,7 @@ add_library(glissade_engine
   src/collision_points.cc
   src/command_script.cc
   src/convex_decomposition.cc
+  src/csv_row.cc
   src/enclosing_capsule.cc
   src/input_error.cc
   src/limitation_builder.cc

@@ -2,9 +2,9 @@
 
 #include <algorithm>
 #include <limits>
-#include <cmath>
 #include <fstream>
 
+#include "glissade/engine/csv_row.h"
 #include "glissade/engine/input_error.h"
 
 namespace glissade {
@@ -17,33 +17,6 @@ struct Column {
   int index = 0;  // PadAxis or PadButton, as an int
   std::string name;
 };
-
-// the cells of a row, trimmed; "a,b," has three, the last empty
-std::vector<std::string> splitCsv(const std::string& line) {
-  std::vector<std::string> cells;
-  std::size_t start = 0;
-  while (true) {
-    const std::size_t comma = line.find(',', start);
-    std::string cell = line.substr(start, comma == std::string::npos ? comma : comma - start);
-    cell.erase(0, cell.find_first_not_of(" \t\r"));
-    cell.erase(cell.find_last_not_of(" \t\r") + 1);
-    cells.push_back(cell);
-    if (comma == std::string::npos) break;
-    start = comma + 1;
-  }
-  return cells;
-}
-
-bool parseNumber(const std::string& s, double* v) {
-  if (s.empty()) return false;
-  std::size_t used = 0;
-  try {
-    *v = std::stod(s, &used);
-  } catch (const std::exception&) {
-    return false;
-  }
-  return used == s.size() && std::isfinite(*v);
-}
 
 std::string columnList() {
   return "t first, then any of " + padAxisNameList() + ", " + padButtonNameList() +
@@ -104,7 +77,7 @@ VirtualGamepadScript VirtualGamepadScript::load(const std::string& path) {
     // comments and blank lines
     const std::size_t first = line.find_first_not_of(" \t\r");
     if (first == std::string::npos || line[first] == '#') continue;
-    const std::vector<std::string> cells = splitCsv(line);
+    const std::vector<std::string> cells = splitCsvRow(line);
     // the header
     if (columns.empty()) {
       columns = readHeader(cells, path, line_no);
@@ -133,7 +106,7 @@ VirtualGamepadScript VirtualGamepadScript::load(const std::string& path) {
       double v = 0.0;
       switch (column.kind) {
         case Column::Kind::kTime:
-          if (!parseNumber(cell, &v) || v < 0.0) {
+          if (!parseFiniteNumber(cell, &v) || v < 0.0) {
             throw InputError(path, line_no, column.name, cell, "a time >= 0 s");
           }
           if (!script.times_.empty() && v <= script.times_.back()) {
@@ -144,7 +117,7 @@ VirtualGamepadScript VirtualGamepadScript::load(const std::string& path) {
         case Column::Kind::kAxis: {
           const bool trigger = isTrigger(static_cast<PadAxis>(column.index));
           const double lo = trigger ? 0.0 : -1.0;
-          if (!parseNumber(cell, &v) || v < lo || v > 1.0) {
+          if (!parseFiniteNumber(cell, &v) || v < lo || v > 1.0) {
             throw InputError(path, line_no, column.name, cell,
                              trigger ? "a trigger value in [0, 1]" : "a stick value in [-1, 1]");
           }

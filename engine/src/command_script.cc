@@ -1,39 +1,12 @@
 #include "glissade/engine/command_script.h"
 
 #include <algorithm>
-#include <cmath>
 #include <fstream>
-#include <sstream>
 
+#include "glissade/engine/csv_row.h"
 #include "glissade/engine/input_error.h"
 
 namespace glissade {
-namespace {
-
-std::vector<std::string> splitCsv(const std::string& line) {
-  std::vector<std::string> cells;
-  std::stringstream ss(line);
-  std::string cell;
-  while (std::getline(ss, cell, ',')) {
-    cell.erase(0, cell.find_first_not_of(" \t\r"));
-    cell.erase(cell.find_last_not_of(" \t\r") + 1);
-    cells.push_back(cell);
-  }
-  return cells;
-}
-
-bool parseNumber(const std::string& s, double* v) {
-  if (s.empty()) return false;
-  std::size_t used = 0;
-  try {
-    *v = std::stod(s, &used);
-  } catch (const std::exception&) {
-    return false;
-  }
-  return used == s.size() && std::isfinite(*v);
-}
-
-}  // namespace
 
 CommandScript CommandScript::load(const std::string& path, int task_dim, double max_linear,
                                   double max_angular) {
@@ -48,7 +21,7 @@ CommandScript CommandScript::load(const std::string& path, int task_dim, double 
   while (std::getline(in, line)) {
     ++line_no;
     if (line.find_first_not_of(" \t\r") == std::string::npos || line[0] == '#') continue;
-    const std::vector<std::string> cells = splitCsv(line);
+    const std::vector<std::string> cells = splitCsvRow(line);
     if (first && cells[0] == "t") {
       first = false;  // a header row
       continue;
@@ -62,7 +35,7 @@ CommandScript CommandScript::load(const std::string& path, int task_dim, double 
     }
     double values[7] = {0, 0, 0, 0, 0, 0, 0};
     for (std::size_t c = 0; c < cells.size(); ++c) {
-      if (!parseNumber(cells[c], &values[c])) {
+      if (!parseFiniteNumber(cells[c], &values[c])) {
         throw InputError(path, line_no, names[c], cells[c], "a finite number");
       }
     }

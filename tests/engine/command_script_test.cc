@@ -57,6 +57,8 @@ TEST(CommandScript, MistakesNameLineColumnAndValue) {
   EXPECT_EQ(errorOf("0,9,0,0\n", 3), "commands.csv:1: vx,vy,vz: 9.000000 m/s: expected a speed of at most 2.000000 m/s");
   // a first row is a header only if it names the columns: a typo is an error, not a header
   EXPECT_EQ(errorOf("0x,0.1,0,0\n", 3), "commands.csv:1: t: 0x: expected a finite number");
+  // a trailing comma is an empty fifth cell, not nothing
+  EXPECT_EQ(errorOf("0,0.1,0,0,\n", 3), "commands.csv:1: row: 5 columns: expected 4 columns (t,vx,vy,vz)");
 }
 
 }  // namespace
