@@ -1,5 +1,6 @@
 #include "glissade/engine/ply_header.h"
 
+#include <cctype>
 #include <charconv>
 #include <fstream>
 #include <iterator>
@@ -11,6 +12,7 @@ namespace glissade {
 namespace {
 
 constexpr std::int64_t kMaxElementCount = 1'000'000'000;
+constexpr std::size_t kMostIntegerDigits = 18;  // below 2^63, so that no reader overflows
 
 // The bytes of one value of a PLY type, or 0 when `type` is not one
 int typeBytes(const std::string& type) {
@@ -30,6 +32,100 @@ std::vector<std::string> words(const std::string& line) {
   std::istringstream in(line);
   return {std::istream_iterator<std::string>(in), std::istream_iterator<std::string>()};
 }
+
+// Reads a PLY body value by value: ASCII tokens (with their line numbers) or binary bytes.
+class BodyReader {
+ public:
+  BodyReader(std::istream& in, bool ascii, bool big_endian, int header_lines)
+      : in_(in), ascii_(ascii), big_endian_(big_endian), line_(header_lines) {
+    if (!ascii_) {
+      position_ = start_ = in_.tellg();
+      in_.seekg(0, std::ios::end);
+      size_ = in_.tellg();
+    }
+  }
+
+  int line() const { return line_; }
+  // The ASCII value, if any, that stopped the reader for having too many digits.
+  const std::string& longNumber() const { return long_number_; }
+  // The values (ASCII) or bytes (binary) of the body read so far; all of them once a skip failed.
+  std::int64_t consumed() const { return ascii_ ? tokens_ : position_ - start_; }
+
+  // Skips `n` values of `bytes` each; false where the file ends first.
+  bool skipValues(std::int64_t n, int bytes) {
+    if (!ascii_) {
+      if (n > (size_ - position_) / bytes) {
+        position_ = size_;
+        return false;
+      }
+      position_ += n * bytes;
+      return true;
+    }
+    std::string token;
+    for (std::int64_t i = 0; i < n; ++i) {
+      if (!nextToken(&token)) return false;
+    }
+    return true;
+  }
+
+  // Reads a list count as assimp does: an ASCII token's leading digits (saturating), or a binary
+  // integer of `bytes` (unsigned). `text` is the count as written, for an error message.
+  bool readCount(int bytes, std::int64_t* count, std::string* text) {
+    if (ascii_) {
+      if (!nextToken(text)) return false;
+      const std::size_t digits = (*text)[0] == '-' || (*text)[0] == '+' ? 1 : 0;
+      std::int64_t v = 0;
+      for (std::size_t i = digits; i < text->size() && std::isdigit(static_cast<unsigned char>((*text)[i])); ++i) {
+        v = v > (std::int64_t{1} << 50) ? v : v * 10 + ((*text)[i] - '0');
+      }
+      *count = (*text)[0] == '-' && v != 0 ? -v : v;
+      return true;
+    }
+    unsigned char b[4] = {0, 0, 0, 0};
+    if (size_ - position_ < bytes) return false;
+    in_.seekg(position_);
+    if (!in_.read(reinterpret_cast<char*>(b), bytes)) return false;
+    position_ += bytes;
+    std::uint64_t v = 0;
+    for (int i = 0; i < bytes; ++i) v |= std::uint64_t{b[big_endian_ ? bytes - 1 - i : i]} << (8 * i);
+    *count = static_cast<std::int64_t>(v);
+    *text = std::to_string(v);
+    return true;
+  }
+
+ private:
+  bool nextToken(std::string* token) {
+    while (!(words_ >> *token)) {
+      std::string text;
+      if (!std::getline(in_, text)) return false;
+      ++line_;
+      words_.clear();
+      words_.str(text);
+    }
+    // assimp's number reader stops inside an integer part that overflows 64 bits and reads the
+    // rest as the next value (a fuzzed "099999999999999999999" became a list count of billions)
+    const std::size_t sign = (*token)[0] == '-' || (*token)[0] == '+' ? 1 : 0;
+    std::size_t digits = 0;
+    while (sign + digits < token->size() && std::isdigit(static_cast<unsigned char>((*token)[sign + digits]))) ++digits;
+    if (digits > kMostIntegerDigits) {
+      long_number_ = *token;
+      return false;
+    }
+    ++tokens_;
+    return true;
+  }
+
+  std::istream& in_;
+  bool ascii_;
+  bool big_endian_;
+  int line_;
+  std::istringstream words_;         // the rest of the current ASCII line
+  std::int64_t tokens_ = 0;          // ASCII: the values read
+  std::string long_number_;
+  std::int64_t start_ = 0;           // binary: the body's first byte's offset
+  std::int64_t position_ = 0;        // binary: the next byte's offset
+  std::int64_t size_ = 0;            // binary: the file's size
+};
 
 }  // namespace
 
@@ -117,29 +213,69 @@ PlyHeader checkPlyFile(const std::string& path) {
   }
   header.body_offset = static_cast<std::int64_t>(file.tellg());
 
-  // the least the body must hold: values for ASCII, bytes for binary
-  std::int64_t needed = 0;
+  // the body, walked element by element: every value the header declares must be there, and
+  // every list's count must be covered by the values after it. assimp allocates a list's count
+  // before it reads the values (found by fuzz_mesh: a count of billions, an 11 GB allocation:
+  // tests/fuzz/regressions/mesh/ply-list-count-past-the-file), so the count is checked here;
+  // and so is every ASCII number's length (ply-vertex-with-a-21-digit-number).
+  const bool ascii = header.format == PlyHeader::Format::kAscii;
+  const std::string unit = ascii ? " values" : " bytes";
+  BodyReader body(file, ascii, header.format == PlyHeader::Format::kBinaryBigEndian, line_number);
+  // the file ends before `needed` values or bytes of the body
+  auto longNumber = [&] {
+    if (body.longNumber().empty()) return;
+    line = body.longNumber();
+    line_number = body.line();
+    fail("value", "a number of at most " + std::to_string(kMostIntegerDigits) +
+                      " digits before its decimal point (assimp misreads longer ones)");
+  };
+  auto bodyEnded = [&](std::int64_t needed, const std::string& what) {
+    longNumber();
+    line = std::to_string(body.consumed()) + unit;
+    line_number = body.line();
+    fail("body", "at least " + std::to_string(needed) + unit + " after end_header for " + what);
+  };
   for (const PlyElement& e : header.elements) {
-    std::int64_t per_element = 0;
+    // an element without lists is skipped whole
+    bool has_list = false;
+    int bytes = 0;
     for (const PlyProperty& p : e.properties) {
-      per_element += header.format == PlyHeader::Format::kAscii ? 1 : (p.count_bytes != 0 ? p.count_bytes : p.value_bytes);
+      has_list = has_list || p.count_bytes != 0;
+      bytes += p.value_bytes;
     }
-    needed += per_element * e.count;
-  }
-  std::int64_t available = 0;
-  if (header.format == PlyHeader::Format::kAscii) {
-    std::string token;
-    while (available < needed && file >> token) ++available;
-  } else {
-    file.seekg(0, std::ios::end);
-    available = static_cast<std::int64_t>(file.tellg()) - header.body_offset;
-  }
-  if (available < needed) {
-    line = std::to_string(available) + (header.format == PlyHeader::Format::kAscii ? " values" : " bytes");
-    throw InputError(path, line_number, "body", line,
-                     "at least " + std::to_string(needed) +
-                         (header.format == PlyHeader::Format::kAscii ? " values" : " bytes") +
-                         " after end_header for the elements the header declares");
+    const std::string declared = "the elements the header declares (" + std::to_string(e.count) + " " + e.name + ")";
+    if (!has_list) {
+      if (e.properties.empty()) continue;
+      const std::int64_t n = ascii ? e.count * static_cast<std::int64_t>(e.properties.size()) : e.count;
+      const std::int64_t needed = body.consumed() + (ascii ? n : n * bytes);
+      if (!body.skipValues(n, ascii ? 1 : bytes)) bodyEnded(needed, declared);
+      continue;
+    }
+    for (std::int64_t k = 0; k < e.count; ++k) {
+      for (const PlyProperty& p : e.properties) {
+        const std::int64_t before = body.consumed();
+        if (p.count_bytes == 0) {
+          if (!body.skipValues(1, p.value_bytes)) bodyEnded(before + (ascii ? 1 : p.value_bytes), declared);
+          continue;
+        }
+        std::int64_t count = 0;
+        std::string text;
+        if (!body.readCount(p.count_bytes, &count, &text)) bodyEnded(before + (ascii ? 1 : p.count_bytes), declared);
+        const std::string where = e.name + " " + std::to_string(k + 1) + " " + p.name + " count";
+        if (count < 0) {
+          line = text;
+          line_number = body.line();
+          fail(where, "a list count >= 0");
+        }
+        if (!body.skipValues(count, p.value_bytes)) {
+          longNumber();
+          line = text;
+          line_number = body.line();
+          fail(where, "a list count that the values after it cover (the file has " +
+                          std::to_string(body.consumed() - before) + unit + " from the count on)");
+        }
+      }
+    }
   }
   return header;
 }

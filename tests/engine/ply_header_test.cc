@@ -86,15 +86,48 @@ TEST(PlyHeader, RefusesEachMalformedHeaderLineNamingItsLine) {
 }
 
 TEST(PlyHeader, RefusesABodyShorterThanTheElementsDeclared) {
-  // ASCII: 3 vertices of 3 values and one face need 9 + 1 values; 3 are there
+  // ASCII: 3 vertices of 3 values need 9 values; 3 are there
   std::string message = refusal(kTriangleHeader + "0 0 0\n");
-  EXPECT_NE(message.find(":10: body: 3 values"), std::string::npos) << message;
-  EXPECT_NE(message.find("at least 10 values"), std::string::npos) << message;
+  EXPECT_NE(message.find(":11: body: 3 values"), std::string::npos) << message;
+  EXPECT_NE(message.find("at least 9 values after end_header for the elements the header declares (3 vertex)"), std::string::npos) << message;
   // binary: two doubles need 16 bytes; 15 are there
   message = refusal("ply\nformat binary_big_endian 1.0\nelement vertex 2\nproperty double x\nend_header\n" +
                     std::string(15, '\0'));
   EXPECT_NE(message.find("body: 15 bytes"), std::string::npos) << message;
   EXPECT_NE(message.find("at least 16 bytes"), std::string::npos) << message;
+}
+
+TEST(PlyHeader, RefusesAListCountTheFileCannotCover) {
+  // assimp allocates a list's count before reading its values: a count of billions in a file of
+  // a few bytes was an 11 GB allocation (tests/fuzz/regressions/mesh/ply-list-count-past-the-file)
+  const std::string vertices = "0 0 0\n1 0 0\n0 1 0\n";
+  std::string message = refusal(kTriangleHeader + vertices + "30211 0 1 2\n");
+  EXPECT_NE(message.find(":14: face 1 vertex_indices count: 30211: expected a list count that the values "
+                         "after it cover (the file has 4 values from the count on)"),
+            std::string::npos)
+      << message;
+  message = refusal(kTriangleHeader + vertices + "-1 0 1 2\n");
+  EXPECT_NE(message.find("face 1 vertex_indices count: -1: expected a list count >= 0"), std::string::npos) << message;
+  // assimp stops reading a number inside an integer part past 64 bits and takes the rest of its
+  // digits as the next value (tests/fuzz/regressions/mesh/ply-vertex-with-a-21-digit-number)
+  message = refusal(kTriangleHeader + "099999999999999999999 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
+  EXPECT_NE(message.find(":11: value: 099999999999999999999: expected a number of at most 18 digits before "
+                         "its decimal point"),
+            std::string::npos)
+      << message;
+  EXPECT_EQ(refusal(kTriangleHeader + "-123456789012345678.25 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"), "");
+  // binary: a 4-byte count of 2^32 - 1 after 3 floats
+  std::string binary = "ply\nformat binary_little_endian 1.0\nelement vertex 1\nproperty float x\n"
+                       "element face 1\nproperty list int int vertex_indices\nend_header\n";
+  binary += std::string(4, '\0') + std::string(4, '\xff') + std::string(12, '\0');
+  message = refusal(binary);
+  EXPECT_NE(message.find("face 1 vertex_indices count: 4294967295: expected a list count that the values "
+                         "after it cover (the file has 16 bytes from the count on)"),
+            std::string::npos)
+      << message;
+  // the same file with a count of 3 is read
+  binary.replace(binary.size() - 16, 4, std::string("\x03\0\0\0", 4));
+  EXPECT_EQ(refusal(binary), "");
 }
 
 }  // namespace
