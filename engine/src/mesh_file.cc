@@ -16,7 +16,7 @@ namespace glissade {
 
 TriangleSoup readMeshFile(const std::string& path, bool allow_points_only) {
   const std::string ext = lowerExtension(path);
-  if (ext == ".ply") checkPlyFile(path);  // assimp can hang on a malformed PLY header
+  if (ext == ".ply") checkPlyFile(path, PlyReader::kAssimp);  // assimp can hang on a malformed PLY header
   if (ext == ".off") checkOffFile(path);  // ... and allocate what an OFF header declares
   // the whole node hierarchy's transforms are applied (URDF meshes from COLLADA files carry them);
   // the importer's output is validated first, so that a malformed file (a face naming a vertex

@@ -1,10 +1,10 @@
 #include "glissade/engine/ply_header.h"
 
-#include <cctype>
 #include <charconv>
 #include <fstream>
 #include <iterator>
 #include <sstream>
+#include <string_view>
 
 #include "glissade/engine/input_error.h"
 
@@ -12,20 +12,43 @@ namespace glissade {
 namespace {
 
 constexpr std::int64_t kMaxElementCount = 1'000'000'000;
-constexpr std::size_t kMostIntegerDigits = 18;  // below 2^63, so that no reader overflows
+constexpr std::size_t kMostDigits = 18;  // below 2^63, so that no reader overflows
 
-// The bytes of one value of a PLY type, or 0 when `type` is not one
-int typeBytes(const std::string& type) {
-  if (type == "char" || type == "uchar" || type == "int8" || type == "uint8") return 1;
-  if (type == "short" || type == "ushort" || type == "int16" || type == "uint16") return 2;
-  if (type == "int" || type == "uint" || type == "int32" || type == "uint32") return 4;
-  if (type == "float" || type == "float32") return 4;
-  if (type == "double" || type == "float64") return 8;
-  return 0;
+// The elements assimp 5.2 reads by name; it reads any other element as having no items
+bool assimpReadsElement(const std::string& name) {
+  return name == "vertex" || name == "face" || name == "tristrip" || name == "edge" || name == "material";
 }
 
-bool isIntegerType(const std::string& type) {
-  return typeBytes(type) != 0 && type.rfind("float", 0) != 0 && type != "double";
+bool parseType(const std::string& word, PlyType* type) {
+  static const struct {
+    const char* a;
+    const char* b;
+    PlyType type;
+  } kTypes[] = {{"char", "int8", PlyType::kInt8},       {"uchar", "uint8", PlyType::kUInt8},
+                {"short", "int16", PlyType::kInt16},    {"ushort", "uint16", PlyType::kUInt16},
+                {"int", "int32", PlyType::kInt32},      {"uint", "uint32", PlyType::kUInt32},
+                {"float", "float32", PlyType::kFloat32}, {"double", "float64", PlyType::kFloat64}};
+  for (const auto& t : kTypes) {
+    if (word == t.a || word == t.b) {
+      *type = t.type;
+      return true;
+    }
+  }
+  return false;
+}
+
+bool isFloatType(PlyType type) { return type == PlyType::kFloat32 || type == PlyType::kFloat64; }
+bool isUnsignedType(PlyType type) {
+  return type == PlyType::kUInt8 || type == PlyType::kUInt16 || type == PlyType::kUInt32;
+}
+
+std::int64_t typeMin(PlyType type) {
+  if (isUnsignedType(type)) return 0;
+  return -(std::int64_t{1} << (8 * plyTypeBytes(type) - 1));
+}
+std::int64_t typeMax(PlyType type) {
+  const int bits = 8 * plyTypeBytes(type) - (isUnsignedType(type) ? 0 : 1);
+  return (std::int64_t{1} << bits) - 1;
 }
 
 std::vector<std::string> words(const std::string& line) {
@@ -33,116 +56,231 @@ std::vector<std::string> words(const std::string& line) {
   return {std::istream_iterator<std::string>(in), std::istream_iterator<std::string>()};
 }
 
-// Reads a PLY body value by value: ASCII tokens (with their line numbers) or binary bytes.
-class BodyReader {
- public:
-  BodyReader(std::istream& in, bool ascii, bool big_endian, int header_lines)
-      : in_(in), ascii_(ascii), big_endian_(big_endian), line_(header_lines) {
-    if (!ascii_) {
-      position_ = start_ = in_.tellg();
-      in_.seekg(0, std::ios::end);
-      size_ = in_.tellg();
-    }
+bool isDigit(char c) { return c >= '0' && c <= '9'; }
+
+// The number of digits in `s` from `i` on
+std::size_t digitsFrom(std::string_view s, std::size_t i) {
+  std::size_t n = 0;
+  while (i + n < s.size() && isDigit(s[i + n])) ++n;
+  return n;
+}
+
+std::size_t signLength(std::string_view s) { return !s.empty() && (s[0] == '-' || s[0] == '+') ? 1 : 0; }
+
+// An integer as written: [+-]digits (no sign where `sign` is false), at most 18 digits
+bool parseInteger(std::string_view s, bool sign, std::int64_t* value) {
+  const std::size_t skip = signLength(s);
+  if (skip != 0 && !sign) return false;
+  const std::size_t digits = digitsFrom(s, skip);
+  if (digits == 0 || digits > kMostDigits || skip + digits != s.size()) return false;
+  std::from_chars(s.data() + skip, s.data() + s.size(), *value);
+  if (s[0] == '-') *value = -*value;
+  return true;
+}
+
+// A decimal number as written: [+-](digits[.digits] | .digits)[(e|E)[+-]digits], with at most
+// 18 digits before the point and in the exponent (assimp's reader also eats a point without
+// digits after it, "1." and "1.e3", and so does an istream)
+bool isDecimal(std::string_view s) {
+  std::size_t i = signLength(s);
+  const std::size_t integer = digitsFrom(s, i);
+  if (integer > kMostDigits) return false;
+  i += integer;
+  if (i < s.size() && s[i] == '.') {
+    const std::size_t fraction = digitsFrom(s, i + 1);
+    if (integer == 0 && fraction == 0) return false;
+    i += 1 + fraction;
+  } else if (integer == 0) {
+    return false;
   }
+  if (i < s.size() && (s[i] == 'e' || s[i] == 'E')) {
+    ++i;
+    i += signLength(s.substr(i));
+    const std::size_t exponent = digitsFrom(s, i);
+    if (exponent == 0 || exponent > kMostDigits) return false;
+    i += exponent;
+  }
+  return i == s.size();
+}
 
-  int line() const { return line_; }
-  // The ASCII value, if any, that stopped the reader for having too many digits.
-  const std::string& longNumber() const { return long_number_; }
-  // The values (ASCII) or bytes (binary) of the body read so far; all of them once a skip failed.
-  std::int64_t consumed() const { return ascii_ ? tokens_ : position_ - start_; }
+// What a value of `type` must look like, for an error message
+std::string expectedValue(PlyType type) {
+  if (isFloatType(type)) {
+    return "a decimal number (digits, a point, an exponent; at most " + std::to_string(kMostDigits) +
+           " digits before the point and in the exponent), as the header's float or double declares";
+  }
+  return std::string(isUnsignedType(type) ? "an unsigned integer (digits only)" : "an integer") + " in [" +
+         std::to_string(typeMin(type)) + ", " + std::to_string(typeMax(type)) + "], as the header's type declares";
+}
 
-  // Skips `n` values of `bytes` each; false where the file ends first.
-  bool skipValues(std::int64_t n, int bytes) {
-    if (!ascii_) {
-      if (n > (size_ - position_) / bytes) {
-        position_ = size_;
-        return false;
+bool isValue(std::string_view s, PlyType type) {
+  if (isFloatType(type)) return isDecimal(s);
+  std::int64_t v = 0;
+  return parseInteger(s, !isUnsignedType(type), &v) && v >= typeMin(type) && v <= typeMax(type);
+}
+
+// Splits an ASCII body line at spaces and tabs, the only separators assimp's reader knows; any
+// other control character stays inside a value, which it then does not read as a number
+void splitValues(const std::string& line, std::vector<std::string_view>* values) {
+  values->clear();
+  std::size_t i = 0;
+  while (i < line.size()) {
+    while (i < line.size() && (line[i] == ' ' || line[i] == '\t')) ++i;
+    const std::size_t start = i;
+    while (i < line.size() && line[i] != ' ' && line[i] != '\t') ++i;
+    if (i > start) values->emplace_back(line.data() + start, i - start);
+  }
+}
+
+void walkAsciiBody(std::istream& file, const PlyHeader& header, const std::string& path, int line_number) {
+  std::string line;
+  std::vector<std::string_view> values;
+  for (const PlyElement& e : header.elements) {
+    for (std::int64_t k = 0; k < e.count; ++k) {
+      const std::string where = e.name + " " + std::to_string(k + 1);
+      if (!std::getline(file, line)) {
+        throw InputError(path, line_number, "body", "(end of file)",
+                         "a line for each of the elements the header declares (" + std::to_string(e.count) + " " +
+                             e.name + "); " + where + " is missing");
       }
-      position_ += n * bytes;
-      return true;
-    }
-    std::string token;
-    for (std::int64_t i = 0; i < n; ++i) {
-      if (!nextToken(&token)) return false;
-    }
-    return true;
-  }
-
-  // Reads a list count as assimp does: an ASCII token's leading digits (saturating), or a binary
-  // integer of `bytes` (unsigned). `text` is the count as written, for an error message.
-  bool readCount(int bytes, std::int64_t* count, std::string* text) {
-    if (ascii_) {
-      if (!nextToken(text)) return false;
-      const std::size_t digits = (*text)[0] == '-' || (*text)[0] == '+' ? 1 : 0;
-      std::int64_t v = 0;
-      for (std::size_t i = digits; i < text->size() && std::isdigit(static_cast<unsigned char>((*text)[i])); ++i) {
-        v = v > (std::int64_t{1} << 50) ? v : v * 10 + ((*text)[i] - '0');
+      ++line_number;
+      if (!line.empty() && line.back() == '\r') line.pop_back();
+      splitValues(line, &values);
+      std::size_t next = 0;
+      auto value = [&](const std::string& field, PlyType type) {
+        if (next == values.size()) {
+          throw InputError(path, line_number, field, line.empty() ? "(empty line)" : line,
+                           "a value for each of the element's properties, the element alone on its line");
+        }
+        const std::string_view v = values[next++];
+        if (!isValue(v, type)) throw InputError(path, line_number, field, std::string(v), expectedValue(type));
+        return v;
+      };
+      for (const PlyProperty& p : e.properties) {
+        if (!p.is_list) {
+          value(where + " " + p.name, p.type);
+          continue;
+        }
+        const std::string field = where + " " + p.name + " count";
+        std::int64_t count = 0;
+        parseInteger(value(field, p.count_type), true, &count);
+        const std::size_t after = values.size() - next;
+        if (count < 0 || static_cast<std::size_t>(count) > after) {
+          throw InputError(path, line_number, field, std::to_string(count),
+                           "a list count >= 0 that the values after it on its line cover (" + std::to_string(after) +
+                               " values follow it)");
+        }
+        for (std::int64_t i = 0; i < count; ++i) value(where + " " + p.name + " " + std::to_string(i + 1), p.type);
       }
-      *count = (*text)[0] == '-' && v != 0 ? -v : v;
-      return true;
+      if (next != values.size()) {
+        throw InputError(path, line_number, where, std::string(values[next]),
+                         "the element alone on its line: nothing after its last property (assimp reads one "
+                         "element per line)");
+      }
     }
-    unsigned char b[4] = {0, 0, 0, 0};
-    if (size_ - position_ < bytes) return false;
-    in_.seekg(position_);
-    if (!in_.read(reinterpret_cast<char*>(b), bytes)) return false;
-    position_ += bytes;
-    std::uint64_t v = 0;
-    for (int i = 0; i < bytes; ++i) v |= std::uint64_t{b[big_endian_ ? bytes - 1 - i : i]} << (8 * i);
-    *count = static_cast<std::int64_t>(v);
-    *text = std::to_string(v);
-    return true;
   }
+}
 
- private:
-  bool nextToken(std::string* token) {
-    while (!(words_ >> *token)) {
-      std::string text;
-      if (!std::getline(in_, text)) return false;
-      ++line_;
-      words_.clear();
-      words_.str(text);
+// Walks a binary body: every byte declared must be there and every list count covered.
+void walkBinaryBody(std::istream& file, const PlyHeader& header, const std::string& path, int line_number) {
+  const bool big_endian = header.format == PlyHeader::Format::kBinaryBigEndian;
+  file.clear();
+  file.seekg(0, std::ios::end);
+  const std::int64_t size = static_cast<std::int64_t>(file.tellg()) - header.body_offset;
+  std::int64_t position = 0;  // from the body's first byte
+  auto ended = [&](std::int64_t needed, const PlyElement& e) {
+    throw InputError(path, line_number, "body", std::to_string(size) + " bytes",
+                     "at least " + std::to_string(needed) + " bytes after end_header for the elements the header "
+                     "declares (" + std::to_string(e.count) + " " + e.name + ")");
+  };
+  for (const PlyElement& e : header.elements) {
+    if (e.properties.empty()) continue;  // and so without items
+    bool has_list = false;
+    std::int64_t bytes = 0;
+    for (const PlyProperty& p : e.properties) {
+      has_list = has_list || p.is_list;
+      bytes += plyTypeBytes(p.type);
     }
-    // assimp's number reader stops inside an integer part that overflows 64 bits and reads the
-    // rest as the next value (a fuzzed "099999999999999999999" became a list count of billions)
-    const std::size_t sign = (*token)[0] == '-' || (*token)[0] == '+' ? 1 : 0;
-    std::size_t digits = 0;
-    while (sign + digits < token->size() && std::isdigit(static_cast<unsigned char>((*token)[sign + digits]))) ++digits;
-    if (digits > kMostIntegerDigits) {
-      long_number_ = *token;
-      return false;
+    if (!has_list) {  // skipped whole
+      if (e.count > (size - position) / bytes) ended(position + e.count * bytes, e);
+      position += e.count * bytes;
+      continue;
     }
-    ++tokens_;
-    return true;
+    for (std::int64_t k = 0; k < e.count; ++k) {
+      for (const PlyProperty& p : e.properties) {
+        if (!p.is_list) {
+          position += plyTypeBytes(p.type);
+          if (position > size) ended(position, e);
+          continue;
+        }
+        const int count_bytes = plyTypeBytes(p.count_type);
+        if (size - position < count_bytes) ended(position + count_bytes, e);
+        unsigned char b[4] = {0, 0, 0, 0};
+        file.clear();
+        file.seekg(header.body_offset + position);
+        file.read(reinterpret_cast<char*>(b), count_bytes);
+        position += count_bytes;
+        // assimp converts the count to unsigned 32 bits, so a negative one is a count of billions
+        std::uint64_t count = 0;
+        for (int i = 0; i < count_bytes; ++i) count |= std::uint64_t{b[big_endian ? count_bytes - 1 - i : i]} << (8 * i);
+        const std::int64_t values = (size - position) / plyTypeBytes(p.type);
+        if (count > static_cast<std::uint64_t>(values)) {
+          throw InputError(path, line_number, e.name + " " + std::to_string(k + 1) + " " + p.name + " count",
+                           std::to_string(count),
+                           "a list count that the values after it cover (the file has " +
+                               std::to_string(size - position + count_bytes) + " bytes from the count on)");
+        }
+        position += static_cast<std::int64_t>(count) * plyTypeBytes(p.type);
+      }
+    }
   }
-
-  std::istream& in_;
-  bool ascii_;
-  bool big_endian_;
-  int line_;
-  std::istringstream words_;         // the rest of the current ASCII line
-  std::int64_t tokens_ = 0;          // ASCII: the values read
-  std::string long_number_;
-  std::int64_t start_ = 0;           // binary: the body's first byte's offset
-  std::int64_t position_ = 0;        // binary: the next byte's offset
-  std::int64_t size_ = 0;            // binary: the file's size
-};
+}
 
 }  // namespace
 
-PlyHeader checkPlyFile(const std::string& path) {
+int plyTypeBytes(PlyType type) {
+  switch (type) {
+    case PlyType::kInt8:
+    case PlyType::kUInt8:
+      return 1;
+    case PlyType::kInt16:
+    case PlyType::kUInt16:
+      return 2;
+    case PlyType::kInt32:
+    case PlyType::kUInt32:
+    case PlyType::kFloat32:
+      return 4;
+    case PlyType::kFloat64:
+      return 8;
+  }
+  return 0;
+}
+
+PlyHeader checkPlyFile(const std::string& path, PlyReader reader) {
+  const bool assimp = reader == PlyReader::kAssimp;
   std::ifstream file(path, std::ios::binary);
   if (!file) throw InputError(path, 0, "file", path, "a readable PLY file");
   PlyHeader header;
+  std::vector<int> element_lines;  // the header line of each element
   std::string line;
   int line_number = 0;
   bool ended = false;
   bool has_format = false;
+  bool in_properties = false;  // whether the lines since the last element line are its properties
   auto fail = [&](const std::string& field, const std::string& expected) {
     throw InputError(path, line_number, field, line, expected);
   };
   while (!ended && std::getline(file, line)) {
     ++line_number;
-    if (!line.empty() && line.back() == '\r') line.pop_back();
+    const bool crlf = !line.empty() && line.back() == '\r';
+    if (crlf) line.pop_back();
+    // assimp ends a line at \r, \f and \0 too, and an istream splits words at \v and \f
+    for (const char c : line) {
+      if ((static_cast<unsigned char>(c) < 0x20 && c != '\t') || c == 0x7f) {
+        fail("header line", "printable characters and tabs only (a control character splits the line for one "
+                            "reader and not for another)");
+      }
+    }
     const std::vector<std::string> w = words(line);
     if (line_number == 1) {
       if (w.size() != 1 || w[0] != "ply") fail("magic", "\"ply\" on the first line");
@@ -150,7 +288,10 @@ PlyHeader checkPlyFile(const std::string& path) {
     }
     if (w.empty()) fail("header line", "a PLY header line (format, element, property, comment, end_header)");
     const std::string& keyword = w[0];
-    if (keyword == "comment" || keyword == "obj_info") continue;
+    if (keyword == "comment" || keyword == "obj_info") {
+      in_properties = false;
+      continue;
+    }
     if (keyword == "format") {
       if (has_format || line_number != 2) fail("format", "one format line, right after \"ply\"");
       if (w.size() != 3 || w[2] != "1.0") fail("format", "format ascii|binary_little_endian|binary_big_endian 1.0");
@@ -178,19 +319,29 @@ PlyHeader checkPlyFile(const std::string& path) {
         if (e.name == w[1]) fail("element", "element names that differ (\"" + w[1] + "\" is declared twice)");
       }
       header.elements.push_back({w[1], count, {}});
+      in_properties = true;
+      element_lines.push_back(line_number);
     } else if (keyword == "property") {
       if (header.elements.empty()) fail("property", "an element line before its properties");
+      // assimp 5.2 ends an element's property list at a comment or obj_info line, and drops the
+      // properties after it
+      if (assimp && !in_properties) {
+        fail("property", "an element's properties together, right after its element line (assimp 5.2 ends the "
+                         "property list at a comment or obj_info line)");
+      }
       PlyProperty property;
-      if (w.size() == 5 && w[1] == "list") {
-        if (!isIntegerType(w[2]) || typeBytes(w[3]) == 0) {
-          fail("property", "property list COUNT_TYPE VALUE_TYPE NAME, with an integer COUNT_TYPE");
-        }
-        property = {w[4], typeBytes(w[3]), typeBytes(w[2])};
-      } else if (w.size() == 3 && w[1] != "list" && typeBytes(w[1]) != 0) {
-        property = {w[2], typeBytes(w[1]), 0};
+      PlyType count_type = PlyType::kUInt8;
+      if (w.size() == 5 && w[1] == "list" && parseType(w[2], &count_type) && !isFloatType(count_type) &&
+          parseType(w[3], &property.type)) {
+        property.name = w[4];
+        property.is_list = true;
+        property.count_type = count_type;
+      } else if (w.size() == 3 && parseType(w[1], &property.type)) {
+        property.name = w[2];
       } else {
-        fail("property", "property TYPE NAME or property list COUNT_TYPE VALUE_TYPE NAME, with TYPE one "
-                         "of char, uchar, short, ushort, int, uint, float, double (or int8 ... float64)");
+        fail("property", "property TYPE NAME or property list COUNT_TYPE VALUE_TYPE NAME, with TYPE one of char, "
+                         "uchar, short, ushort, int, uint, float, double (or int8 ... float64) and an integer "
+                         "COUNT_TYPE");
       }
       for (const PlyProperty& p : header.elements.back().properties) {
         if (p.name == property.name) {
@@ -202,6 +353,13 @@ PlyHeader checkPlyFile(const std::string& path) {
     } else if (keyword == "end_header") {
       if (w.size() != 1) fail("end_header", "end_header alone on its line");
       if (!has_format) fail("end_header", "a format line before end_header");
+      // assimp 5.2 skips a "\n" right after "end_header\n", and so would read a binary body that
+      // starts with the byte 10 one byte late (it does not after "end_header\r\n")
+      if (assimp && !crlf && header.format != PlyHeader::Format::kAscii && file.peek() == '\n') {
+        fail("end_header", "a binary body whose first byte is not 10 (\"\\n\"), or end_header ended by "
+                           "\"\\r\\n\" (assimp 5.2 skips a \"\\n\" right after \"end_header\\n\" and would read the "
+                           "body one byte late)");
+      }
       ended = true;
     } else {
       fail("header line", "a PLY header line (format, element, property, comment, obj_info, end_header)");
@@ -211,71 +369,36 @@ PlyHeader checkPlyFile(const std::string& path) {
     line = line_number == 0 ? "(empty file)" : "(end of file)";
     throw InputError(path, line_number, "end_header", line, "a PLY header ended by end_header");
   }
+  file.clear();  // a last line without "\n" ended the file
   header.body_offset = static_cast<std::int64_t>(file.tellg());
 
-  // the body, walked element by element: every value the header declares must be there, and
-  // every list's count must be covered by the values after it. assimp allocates a list's count
-  // before it reads the values (found by fuzz_mesh: a count of billions, an 11 GB allocation:
-  // tests/fuzz/regressions/mesh/ply-list-count-past-the-file), so the count is checked here;
-  // and so is every ASCII number's length (ply-vertex-with-a-21-digit-number).
-  const bool ascii = header.format == PlyHeader::Format::kAscii;
-  const std::string unit = ascii ? " values" : " bytes";
-  BodyReader body(file, ascii, header.format == PlyHeader::Format::kBinaryBigEndian, line_number);
-  // the file ends before `needed` values or bytes of the body
-  auto longNumber = [&] {
-    if (body.longNumber().empty()) return;
-    line = body.longNumber();
-    line_number = body.line();
-    fail("value", "a number of at most " + std::to_string(kMostIntegerDigits) +
-                      " digits before its decimal point (assimp misreads longer ones)");
-  };
-  auto bodyEnded = [&](std::int64_t needed, const std::string& what) {
-    longNumber();
-    line = std::to_string(body.consumed()) + unit;
-    line_number = body.line();
-    fail("body", "at least " + std::to_string(needed) + unit + " after end_header for " + what);
-  };
-  for (const PlyElement& e : header.elements) {
-    // an element without lists is skipped whole
-    bool has_list = false;
-    int bytes = 0;
-    for (const PlyProperty& p : e.properties) {
-      has_list = has_list || p.count_bytes != 0;
-      bytes += p.value_bytes;
+  // no element with items but no properties (assimp allocates for them, and CGAL loops over them),
+  // and for assimp, any element it does not know by name after those it does
+  const int header_lines = line_number;
+  std::string other;
+  for (std::size_t i = 0; i < header.elements.size(); ++i) {
+    const PlyElement& e = header.elements[i];
+    line_number = element_lines[i];
+    line = "element " + e.name + " " + std::to_string(e.count);
+    if (e.count > 0 && e.properties.empty()) fail("element", "properties for an element with items");
+    if (!assimp) continue;
+    if (!assimpReadsElement(e.name) && e.count > 0) {
+      other = e.name;
+    } else if (assimpReadsElement(e.name) && !other.empty()) {
+      fail("element", "vertex, face, tristrip, edge and material elements before any other element with items (" +
+                          other + " comes first; assimp 5.2 reads it as empty, and its data as this element's)");
     }
-    const std::string declared = "the elements the header declares (" + std::to_string(e.count) + " " + e.name + ")";
-    if (!has_list) {
-      if (e.properties.empty()) continue;
-      const std::int64_t n = ascii ? e.count * static_cast<std::int64_t>(e.properties.size()) : e.count;
-      const std::int64_t needed = body.consumed() + (ascii ? n : n * bytes);
-      if (!body.skipValues(n, ascii ? 1 : bytes)) bodyEnded(needed, declared);
-      continue;
-    }
-    for (std::int64_t k = 0; k < e.count; ++k) {
-      for (const PlyProperty& p : e.properties) {
-        const std::int64_t before = body.consumed();
-        if (p.count_bytes == 0) {
-          if (!body.skipValues(1, p.value_bytes)) bodyEnded(before + (ascii ? 1 : p.value_bytes), declared);
-          continue;
-        }
-        std::int64_t count = 0;
-        std::string text;
-        if (!body.readCount(p.count_bytes, &count, &text)) bodyEnded(before + (ascii ? 1 : p.count_bytes), declared);
-        const std::string where = e.name + " " + std::to_string(k + 1) + " " + p.name + " count";
-        if (count < 0) {
-          line = text;
-          line_number = body.line();
-          fail(where, "a list count >= 0");
-        }
-        if (!body.skipValues(count, p.value_bytes)) {
-          longNumber();
-          line = text;
-          line_number = body.line();
-          fail(where, "a list count that the values after it cover (the file has " +
-                          std::to_string(body.consumed() - before) + unit + " from the count on)");
-        }
-      }
-    }
+  }
+
+  // the body, walked element by element: assimp allocates a list's count before it reads the
+  // values (found by fuzz_mesh: a count of billions, an 11 GB allocation:
+  // tests/fuzz/regressions/mesh/ply-list-count-past-the-file), and ASCII values must be read
+  // alike by assimp, CGAL and this walk (ply-vertex-with-a-21-digit-number,
+  // ply-word-among-a-face-list)
+  if (header.format == PlyHeader::Format::kAscii) {
+    walkAsciiBody(file, header, path, header_lines);
+  } else {
+    walkBinaryBody(file, header, path, header_lines);
   }
   return header;
 }

@@ -44,7 +44,7 @@ std::vector<Eigen::Vector3d> readPointCloudFile(const std::string& path) {
                      "a point cloud: .xyz, .pwn or .ply");
   }
   if (!std::ifstream(path)) throw InputError(path, 0, "file", path, "a readable point cloud");
-  if (ext == ".ply") checkPlyFile(path);
+  if (ext == ".ply") checkPlyFile(path, PlyReader::kCgal);
   std::vector<Point> read;
   if (!CGAL::IO::read_points(path, std::back_inserter(read))) {
     throw InputError(path, 0, "file", path,

@@ -11,9 +11,12 @@
 
 namespace glissade::testing {
 
-// Writes `bytes` to TempDir()/name and returns the path.
+// Writes `bytes` to TempDir()/TEST.name, TEST being the running test's full name (ctest runs
+// the tests as processes side by side, in one temporary directory), and returns the path.
 inline std::string writeTempFile(const std::string& name, const std::string& bytes) {
-  const std::string path = ::testing::TempDir() + "/" + name;
+  const ::testing::TestInfo* test = ::testing::UnitTest::GetInstance()->current_test_info();
+  const std::string prefix = test == nullptr ? "" : std::string(test->test_suite_name()) + "." + test->name() + ".";
+  const std::string path = ::testing::TempDir() + "/" + prefix + name;
   std::ofstream(path, std::ios::binary) << bytes;
   return path;
 }

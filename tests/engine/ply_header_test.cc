@@ -20,32 +20,49 @@ const std::string kTriangleHeader =
 using testing::writeTempFile;
 
 // The message of the InputError that checkPlyFile throws, or "" when it throws none
-std::string refusal(const std::string& bytes) {
-  return testing::refusalOf([](const std::string& path) { checkPlyFile(path); }, "ply_header_test.ply", bytes);
+std::string refusal(const std::string& bytes, PlyReader reader = PlyReader::kAssimp) {
+  return testing::refusalOf([reader](const std::string& path) { checkPlyFile(path, reader); }, "ply_header_test.ply",
+                            bytes);
 }
 
 TEST(PlyHeader, ReadsTheElementsOfAValidAsciiFile) {
   const std::string path = writeTempFile("triangle.ply", kTriangleHeader + "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
-  const PlyHeader header = checkPlyFile(path);
+  const PlyHeader header = checkPlyFile(path, PlyReader::kAssimp);
   EXPECT_EQ(header.format, PlyHeader::Format::kAscii);
   ASSERT_EQ(header.elements.size(), 2u);
   EXPECT_EQ(header.elements[0].name, "vertex");
   EXPECT_EQ(header.elements[0].count, 3);
   ASSERT_EQ(header.elements[0].properties.size(), 3u);
-  EXPECT_EQ(header.elements[1].properties[0].count_bytes, 1);
-  EXPECT_EQ(header.elements[1].properties[0].value_bytes, 4);
+  EXPECT_TRUE(header.elements[1].properties[0].is_list);
+  EXPECT_EQ(header.elements[1].properties[0].count_type, PlyType::kUInt8);
+  EXPECT_EQ(header.elements[1].properties[0].type, PlyType::kInt32);
   EXPECT_EQ(header.body_offset, static_cast<std::int64_t>(kTriangleHeader.size()));
   // and the reader behind the check still reads it
   EXPECT_EQ(readMeshFile(path, false).triangles.size(), 1u);
 }
 
 TEST(PlyHeader, AcceptsABinaryFileWhoseBodyHoldsItsElements) {
-  std::string bytes = "ply\r\nformat binary_little_endian 1.0\r\nelement vertex 2\r\nproperty double x\r\n"
-                      "property uint8 flag\r\nend_header\r\n";
-  bytes += std::string(2 * (8 + 1), '\0');
-  const PlyHeader header = checkPlyFile(writeTempFile("binary.ply", bytes));
+  const std::string header_crlf = "ply\r\nformat binary_little_endian 1.0\r\nelement vertex 2\r\n"
+                                  "property double x\r\nproperty uint8 flag\r\nend_header\r\n";
+  const std::string body(2 * (8 + 1), '\0');
+  const PlyHeader header = checkPlyFile(writeTempFile("binary.ply", header_crlf + body), PlyReader::kAssimp);
   EXPECT_EQ(header.format, PlyHeader::Format::kBinaryLittleEndian);
-  EXPECT_EQ(header.elements[0].properties[0].value_bytes, 8);
+  EXPECT_EQ(header.elements[0].properties[0].type, PlyType::kFloat64);
+  EXPECT_EQ(plyTypeBytes(header.elements[0].properties[0].type), 8);
+  EXPECT_EQ(plyTypeBytes(header.elements[0].properties[1].type), 1);
+  EXPECT_EQ(header.body_offset, static_cast<std::int64_t>(header_crlf.size()));
+  // assimp 5.2 skips a "\n" right after "end_header\n", so it would read a body that starts with
+  // the byte 10 one byte late; not after "end_header\r\n", and CGAL reads it as written
+  const std::string body_from_10 = "\n" + body.substr(1);
+  EXPECT_EQ(refusal(header_crlf + body_from_10), "");
+  const std::string header_lf = "ply\nformat binary_little_endian 1.0\nelement vertex 2\nproperty double x\n"
+                                "property uint8 flag\nend_header\n";
+  EXPECT_EQ(refusal(header_lf + body), "");
+  const std::string message = refusal(header_lf + body_from_10);
+  EXPECT_NE(message.find(":6: end_header: end_header: expected a binary body whose first byte is not 10"),
+            std::string::npos)
+      << message;
+  EXPECT_EQ(refusal(header_lf + body_from_10, PlyReader::kCgal), "");
 }
 
 TEST(PlyHeader, RefusesAFileWithoutEndHeaderWhichAssimpLoopsOn) {
@@ -88,8 +105,10 @@ TEST(PlyHeader, RefusesEachMalformedHeaderLineNamingItsLine) {
 TEST(PlyHeader, RefusesABodyShorterThanTheElementsDeclared) {
   // ASCII: 3 vertices of 3 values need 9 values; 3 are there
   std::string message = refusal(kTriangleHeader + "0 0 0\n");
-  EXPECT_NE(message.find(":11: body: 3 values"), std::string::npos) << message;
-  EXPECT_NE(message.find("at least 9 values after end_header for the elements the header declares (3 vertex)"), std::string::npos) << message;
+  EXPECT_NE(message.find(":11: body: (end of file): expected a line for each of the elements the header "
+                         "declares (3 vertex); vertex 2 is missing"),
+            std::string::npos)
+      << message;
   // binary: two doubles need 16 bytes; 15 are there
   message = refusal("ply\nformat binary_big_endian 1.0\nelement vertex 2\nproperty double x\nend_header\n" +
                     std::string(15, '\0'));
@@ -101,19 +120,28 @@ TEST(PlyHeader, RefusesAListCountTheFileCannotCover) {
   // assimp allocates a list's count before reading its values: a count of billions in a file of
   // a few bytes was an 11 GB allocation (tests/fuzz/regressions/mesh/ply-list-count-past-the-file)
   const std::string vertices = "0 0 0\n1 0 0\n0 1 0\n";
-  std::string message = refusal(kTriangleHeader + vertices + "30211 0 1 2\n");
-  EXPECT_NE(message.find(":14: face 1 vertex_indices count: 30211: expected a list count that the values "
-                         "after it cover (the file has 4 values from the count on)"),
+  std::string message = refusal(kTriangleHeader + vertices + "200 0 1 2\n");
+  EXPECT_NE(message.find(":14: face 1 vertex_indices count: 200: expected a list count >= 0 that the values "
+                         "after it on its line cover (3 values follow it)"),
             std::string::npos)
       << message;
+  // a count is read on its line only, as assimp reads it
+  message = refusal(kTriangleHeader + vertices + "3 0 1\n2\n");
+  EXPECT_NE(message.find(":14: face 1 vertex_indices count: 3: expected a list count"), std::string::npos) << message;
   message = refusal(kTriangleHeader + vertices + "-1 0 1 2\n");
+  EXPECT_NE(message.find("face 1 vertex_indices count: -1: expected an unsigned integer (digits only) in [0, 255]"),
+            std::string::npos)
+      << message;
+  // a signed count type: in range, but negative
+  std::string signed_count = kTriangleHeader;
+  signed_count.replace(signed_count.find("list uchar"), 10, "list int");
+  message = refusal(signed_count + vertices + "-1 0 1 2\n");
   EXPECT_NE(message.find("face 1 vertex_indices count: -1: expected a list count >= 0"), std::string::npos) << message;
+  EXPECT_EQ(refusal(signed_count + vertices + "+3 0 1 2\n"), "");
   // assimp stops reading a number inside an integer part past 64 bits and takes the rest of its
   // digits as the next value (tests/fuzz/regressions/mesh/ply-vertex-with-a-21-digit-number)
   message = refusal(kTriangleHeader + "099999999999999999999 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
-  EXPECT_NE(message.find(":11: value: 099999999999999999999: expected a number of at most 18 digits before "
-                         "its decimal point"),
-            std::string::npos)
+  EXPECT_NE(message.find(":11: vertex 1 x: 099999999999999999999: expected a decimal number"), std::string::npos)
       << message;
   EXPECT_EQ(refusal(kTriangleHeader + "-123456789012345678.25 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"), "");
   // binary: a 4-byte count of 2^32 - 1 after 3 floats
@@ -128,6 +156,114 @@ TEST(PlyHeader, RefusesAListCountTheFileCannotCover) {
   // the same file with a count of 3 is read
   binary.replace(binary.size() - 16, 4, std::string("\x03\0\0\0", 4));
   EXPECT_EQ(refusal(binary), "");
+}
+
+TEST(PlyHeader, ReadsEachAsciiValueAsANumberOfItsType) {
+  // a word among a face list's numbers: assimp's reader does not move past it, and read later
+  // values as list counts of billions (fuzz_mesh: tests/fuzz/regressions/mesh/ply-word-among-a-face-list)
+  const std::string vertices = "0 0 0\n1 0 0\n0 1 0\n";
+  std::string message = refusal(kTriangleHeader + vertices + "3 rty0 1 0\n");
+  EXPECT_NE(message.find(":14: face 1 vertex_indices 1: rty0: expected an integer in [-2147483648, 2147483647]"),
+            std::string::npos)
+      << message;
+  // a float property: decimal numbers as written, as assimp's fast_atof and an istream read alike
+  auto vertex_x = [&](const std::string& x) { return refusal(kTriangleHeader + x + " 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"); };
+  for (const char* x : {"1", "-1.5", "+.5", "1.", "1.e3", "2E-7", "007", "-0", "1e+018"}) {
+    EXPECT_EQ(vertex_x(x), "") << x;
+  }
+  for (const char* x : {"nan", "inf", "1e", "1,5", "0x10", "1..2", "--1", ".", "-", "e5", "1e1234567890123456789",
+                        "1.5f", "1\f2", "1\r2"}) {
+    message = vertex_x(x);
+    EXPECT_NE(message.find(":11: vertex 1 x: "), std::string::npos) << x << ": " << message;
+    EXPECT_NE(message.find("expected a decimal number"), std::string::npos) << x << ": " << message;
+  }
+  // integer properties: integers in their type's range, without a sign where unsigned
+  auto face = [&](const std::string& count_type, const std::string& count, const std::string& index) {
+    std::string header = kTriangleHeader;
+    header.replace(header.find("list uchar int"), 14, "list " + count_type + " int");
+    return refusal(header + vertices + count + " 0 1 " + index + "\n");
+  };
+  EXPECT_EQ(face("uchar", "3", "2"), "");
+  EXPECT_EQ(face("uint", "003", "+2"), "");
+  EXPECT_NE(face("uchar", "3", "2.0").find("face 1 vertex_indices 3: 2.0: expected an integer"), std::string::npos);
+  EXPECT_NE(face("int", "3", "2147483648").find("vertex_indices 3: 2147483648: expected an integer in"),
+            std::string::npos);
+  EXPECT_NE(face("uchar", "256", "2").find("count: 256: expected an unsigned integer (digits only) in [0, 255]"),
+            std::string::npos);
+  EXPECT_NE(face("ushort", "+3", "2").find("count: +3: expected an unsigned integer"), std::string::npos);
+  EXPECT_NE(face("uchar", "3", "-2147483649").find("3: -2147483649: expected an integer in [-2147483648, 2147483647]"),
+            std::string::npos);
+  EXPECT_NE(face("short", "-1", "2").find("count: -1: expected a list count >= 0"), std::string::npos);
+  EXPECT_NE(face("short", "32768", "2").find("count: 32768: expected an integer in [-32768, 32767]"),
+            std::string::npos);
+}
+
+TEST(PlyHeader, ReadsEachAsciiElementAloneOnItsLine) {
+  // assimp reads one element per line and drops what follows its last property, while CGAL and
+  // an istream read across lines: so each element must fill its line exactly
+  std::string message = refusal(kTriangleHeader + "0 0 0 7\n1 0 0\n0 1 0\n3 0 1 2\n");
+  EXPECT_NE(message.find(":11: vertex 1: 7: expected the element alone on its line"), std::string::npos) << message;
+  message = refusal(kTriangleHeader + "0 0\n0 1 0 0\n0 1 0\n3 0 1 2\n");
+  EXPECT_NE(message.find(":11: vertex 1 z: 0 0: expected a value for each of the element's properties"),
+            std::string::npos)
+      << message;
+  message = refusal(kTriangleHeader + "0 0 0\n\n1 0 0\n0 1 0\n3 0 1 2\n");
+  EXPECT_NE(message.find(":12: vertex 2 x: (empty line): expected a value"), std::string::npos) << message;
+  // spaces and tabs around values, \r\n endings and lines past the last element are fine
+  EXPECT_EQ(refusal(kTriangleHeader + "  0\t0 0 \r\n1 0 0\r\n0 1 0\r\n3 0 1 2\r\n\nanything\n"), "");
+}
+
+TEST(PlyHeader, RefusesHeadersThatAssimpReadsOtherwise) {
+  struct Case {
+    std::string lines;  // between the format line and the vertex element
+    std::string line_and_text;
+  };
+  const std::string start = "ply\nformat ascii 1.0\n";
+  const std::string elements = "element vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+                               "element face 1\nproperty list uchar int vertex_indices\n";
+  const std::string body = "end_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n";
+  // each of these, but the empty element, assimp 5.2.5 was seen to misread: a form feed ends its
+  // line there, and an element it does not know by name it reads as empty (the camera's line
+  // became the first vertex)
+  const Case refused[] = {
+      {"comment \felement vertex 9\n", ":3: header line: comment \felement vertex 9: expected printable"},
+      {"element camera 1\nproperty float f\n", ":5: element: element vertex 3: expected vertex, face, tristrip, "
+                                               "edge and material elements before any other element with items "
+                                               "(camera comes first"},
+      {"element empty 2\n", ":3: element: element empty 2: expected properties for an element with items"},
+  };
+  for (const Case& c : refused) {
+    const std::string message = refusal(start + c.lines + elements + body);
+    EXPECT_NE(message.find("ply_header_test.ply" + c.line_and_text), std::string::npos)
+        << "expected \"" << c.line_and_text << "\" in: " << message;
+  }
+  // CGAL reads elements in any order
+  EXPECT_EQ(refusal(start + "element camera 1\nproperty float f\n" + elements + "end_header\n0.5\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n",
+                    PlyReader::kCgal),
+            "");
+  // assimp ends an element's property list at a comment or an obj_info line, and drops the
+  // properties after it (seen with 5.2.5: y and z were read as 0)
+  for (const std::string line : {"comment hi", "obj_info scanner"}) {
+    const std::string split = start + "element vertex 3\nproperty float x\n" + line + "\nproperty float y\n"
+                              "property float z\nelement face 1\nproperty list uchar int vertex_indices\n" + body;
+    const std::string message = refusal(split);
+    EXPECT_NE(message.find(":6: property: property float y: expected an element's properties together"),
+              std::string::npos)
+        << message;
+    EXPECT_EQ(refusal(split, PlyReader::kCgal), "") << line;
+  }
+  // what assimp reads as the format has it: comments and obj_info between elements (also ones that
+  // start with a number or an element's name), other elements after the faces
+  const std::string accepted = start + "obj_info scanner 2\ncomment 3 scans merged\ncomment vertex 12\n" +
+                               "element vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+                               "comment 7 of them\nobj_info x\nelement face 1\nproperty list uchar int vertex_indices\n"
+                               "element camera 1\nproperty float f\n" +
+                               "end_header\n0 0 1\n1 0 1\n0 1 1\n3 0 1 2\n0.5\n";
+  EXPECT_EQ(refusal(accepted), "");
+  const TriangleSoup mesh = readMeshFile(writeTempFile("accepted.ply", accepted), false);
+  ASSERT_EQ(mesh.triangles.size(), 1u);
+  ASSERT_EQ(mesh.vertices.size(), 3u);
+  EXPECT_EQ(mesh.vertices[0].z(), 1.0);
 }
 
 }  // namespace
