@@ -220,9 +220,15 @@ void walkBinaryBody(std::istream& file, const PlyHeader& header, const std::stri
         file.seekg(header.body_offset + position);
         file.read(reinterpret_cast<char*>(b), count_bytes);
         position += count_bytes;
-        // assimp converts the count to unsigned 32 bits, so a negative one is a count of billions
         std::uint64_t count = 0;
         for (int i = 0; i < count_bytes; ++i) count |= std::uint64_t{b[big_endian ? count_bytes - 1 - i : i]} << (8 * i);
+        // a signed count type's negative count: assimp converts it to unsigned 32 bits and CGAL to
+        // size_t, both a count of billions
+        if (!isUnsignedType(p.count_type) && count >= (std::uint64_t{1} << (8 * count_bytes - 1))) {
+          const std::int64_t negative = static_cast<std::int64_t>(count) - (std::int64_t{1} << (8 * count_bytes));
+          throw InputError(path, line_number, e.name + " " + std::to_string(k + 1) + " " + p.name + " count",
+                           std::to_string(negative), "a list count >= 0");
+        }
         const std::int64_t values = (size - position) / plyTypeBytes(p.type);
         if (count > static_cast<std::uint64_t>(values)) {
           throw InputError(path, line_number, e.name + " " + std::to_string(k + 1) + " " + p.name + " count",
@@ -382,6 +388,11 @@ PlyHeader checkPlyFile(const std::string& path, PlyReader reader) {
     line = "element " + e.name + " " + std::to_string(e.count);
     if (e.count > 0 && e.properties.empty()) fail("element", "properties for an element with items");
     if (!assimp) continue;
+    // assimp reads an element it does not know by name as having as many items as the name's
+    // leading digits say (found by fuzz_mesh: "element 6ace 0", read as 6 items, one with a list
+    // of billions: tests/fuzz/regressions/mesh/ply-element-name-starting-with-a-digit)
+    if (isDigit(e.name[0])) fail("element", "an element name that does not start with a digit (assimp 5.2 reads "
+                                            "the digits as its count)");
     if (!assimpReadsElement(e.name) && e.count > 0) {
       other = e.name;
     } else if (assimpReadsElement(e.name) && !other.empty()) {

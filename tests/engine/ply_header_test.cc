@@ -144,9 +144,9 @@ TEST(PlyHeader, RefusesAListCountTheFileCannotCover) {
   EXPECT_NE(message.find(":11: vertex 1 x: 099999999999999999999: expected a decimal number"), std::string::npos)
       << message;
   EXPECT_EQ(refusal(kTriangleHeader + "-123456789012345678.25 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"), "");
-  // binary: a 4-byte count of 2^32 - 1 after 3 floats
+  // binary: an unsigned 4-byte count of 2^32 - 1 after a float
   std::string binary = "ply\nformat binary_little_endian 1.0\nelement vertex 1\nproperty float x\n"
-                       "element face 1\nproperty list int int vertex_indices\nend_header\n";
+                       "element face 1\nproperty list uint int vertex_indices\nend_header\n";
   binary += std::string(4, '\0') + std::string(4, '\xff') + std::string(12, '\0');
   message = refusal(binary);
   EXPECT_NE(message.find("face 1 vertex_indices count: 4294967295: expected a list count that the values "
@@ -156,6 +156,15 @@ TEST(PlyHeader, RefusesAListCountTheFileCannotCover) {
   // the same file with a count of 3 is read
   binary.replace(binary.size() - 16, 4, std::string("\x03\0\0\0", 4));
   EXPECT_EQ(refusal(binary), "");
+  // a signed count type's negative count is a count of billions to assimp and CGAL, unsigned to
+  // this walk: char -1, 255 values after it
+  std::string signed_binary = "ply\nformat binary_little_endian 1.0\nelement face 1\n"
+                              "property list char uchar vertex_indices\nend_header\n";
+  signed_binary += "\xff" + std::string(255, '\0');
+  message = refusal(signed_binary, PlyReader::kCgal);
+  EXPECT_NE(message.find("face 1 vertex_indices count: -1: expected a list count >= 0"), std::string::npos) << message;
+  signed_binary.replace(signed_binary.size() - 256, 1, "\x7f");
+  EXPECT_EQ(refusal(signed_binary, PlyReader::kCgal), "");
 }
 
 TEST(PlyHeader, ReadsEachAsciiValueAsANumberOfItsType) {
@@ -231,6 +240,9 @@ TEST(PlyHeader, RefusesHeadersThatAssimpReadsOtherwise) {
                                                "edge and material elements before any other element with items "
                                                "(camera comes first"},
       {"element empty 2\n", ":3: element: element empty 2: expected properties for an element with items"},
+      // "element 6ace 0", read by assimp as 6 items (found by fuzz_mesh, with a list count of billions)
+      {"element 6ace 0\nproperty float f\n", ":3: element: element 6ace 0: expected an element name that does "
+                                             "not start with a digit"},
   };
   for (const Case& c : refused) {
     const std::string message = refusal(start + c.lines + elements + body);

@@ -59,7 +59,8 @@ enum class PlyReader { kAssimp, kCgal };
 //   its line.
 // And for assimp (kAssimp) only:
 // - elements other than vertex, face, tristrip, edge and material come after those (assimp reads
-//   them as empty, so their data would be read as the next element's), and an element's
+//   them as empty, so their data would be read as the next element's), no element name starts
+//   with a digit (assimp reads those digits as the element's count), and an element's
 //   properties come together right after its element line (assimp ends the property list at a
 //   comment or obj_info line and drops the properties after it);
 // - a binary body does not start with the byte 10 after "end_header\n" (assimp skips it).
