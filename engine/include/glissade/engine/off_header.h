@@ -17,10 +17,14 @@ struct OffCounts {
   std::int64_t faces = 0;
 };
 
-// Reads the vertex and face counts of the OFF file at `path` and checks that the file holds at
-// least 3 values per vertex and one per face after them. Throws InputError naming the file, the
-// counts and what the file holds. A file whose header this does not recognise (binary OFF, or no
-// counts) is left to assimp to accept or refuse: zero counts are returned.
+// Reads the vertex and face counts of the OFF file at `path` as assimp 5.2 reads them (its
+// prefixes, comments, line ends and 32-bit wrapping, a file without the OFF keyword; found by
+// fuzz_mesh: a 24-digit first word after which assimp took a '\r' for a line's end, a 12 GB
+// allocation: tests/fuzz/regressions/mesh/off-counts-after-a-comment-ended-by-cr), and checks
+// that the file holds their values after them: each vertex's coordinates and one value per
+// face. Throws InputError naming the file, the line, the counts and what the file holds; also
+// for a header assimp would refuse (no counts, zero counts, binary OFF, UTF-16 text), so that
+// the error names the line.
 OffCounts checkOffFile(const std::string& path);
 
 }  // namespace glissade
