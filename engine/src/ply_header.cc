@@ -137,43 +137,51 @@ void walkAsciiBody(std::istream& file, const PlyHeader& header, const std::strin
   std::vector<std::string_view> values;
   for (const PlyElement& e : header.elements) {
     for (std::int64_t k = 0; k < e.count; ++k) {
-      const std::string where = e.name + " " + std::to_string(k + 1);
+      // the field an error names, built only then: "face 3 vertex_indices count", "... 2"
+      auto where = [&](const PlyProperty* p, std::int64_t item) {
+        std::string field = e.name + " " + std::to_string(k + 1);
+        if (p != nullptr) field += " " + p->name;
+        if (item == 0) field += " count";
+        if (item > 0) field += " " + std::to_string(item);
+        return field;
+      };
       if (!std::getline(file, line)) {
         throw InputError(path, line_number, "body", "(end of file)",
                          "a line for each of the elements the header declares (" + std::to_string(e.count) + " " +
-                             e.name + "); " + where + " is missing");
+                             e.name + "); " + where(nullptr, -1) + " is missing");
       }
       ++line_number;
       if (!line.empty() && line.back() == '\r') line.pop_back();
       splitValues(line, &values);
       std::size_t next = 0;
-      auto value = [&](const std::string& field, PlyType type) {
+      // the next value, of property `p`'s count (item 0), scalar (-1) or list value (1, 2, ...)
+      auto value = [&](const PlyProperty& p, std::int64_t item) {
         if (next == values.size()) {
-          throw InputError(path, line_number, field, line.empty() ? "(empty line)" : line,
+          throw InputError(path, line_number, where(&p, item), line.empty() ? "(empty line)" : line,
                            "a value for each of the element's properties, the element alone on its line");
         }
         const std::string_view v = values[next++];
-        if (!isValue(v, type)) throw InputError(path, line_number, field, std::string(v), expectedValue(type));
+        const PlyType type = item == 0 ? p.count_type : p.type;
+        if (!isValue(v, type)) throw InputError(path, line_number, where(&p, item), std::string(v), expectedValue(type));
         return v;
       };
       for (const PlyProperty& p : e.properties) {
         if (!p.is_list) {
-          value(where + " " + p.name, p.type);
+          value(p, -1);
           continue;
         }
-        const std::string field = where + " " + p.name + " count";
         std::int64_t count = 0;
-        parseInteger(value(field, p.count_type), true, &count);
+        parseInteger(value(p, 0), true, &count);
         const std::size_t after = values.size() - next;
         if (count < 0 || static_cast<std::size_t>(count) > after) {
-          throw InputError(path, line_number, field, std::to_string(count),
+          throw InputError(path, line_number, where(&p, 0), std::to_string(count),
                            "a list count >= 0 that the values after it on its line cover (" + std::to_string(after) +
                                " values follow it)");
         }
-        for (std::int64_t i = 0; i < count; ++i) value(where + " " + p.name + " " + std::to_string(i + 1), p.type);
+        for (std::int64_t i = 1; i <= count; ++i) value(p, i);
       }
       if (next != values.size()) {
-        throw InputError(path, line_number, where, std::string(values[next]),
+        throw InputError(path, line_number, where(nullptr, -1), std::string(values[next]),
                          "the element alone on its line: nothing after its last property (assimp reads one "
                          "element per line)");
       }
