@@ -101,3 +101,8 @@ foreach(src ${stress_tests})
   get_filename_component(name ${src} NAME_WE)
   glissade_test(${name} ${src} LIBS glissade_stress)
 endforeach()
+
+# the set-up scripts: deb-src entries derived from sample apt configurations (scripts/)
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME deb_src_entries_test
+  COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/scripts/deb_src_entries_test.py)
