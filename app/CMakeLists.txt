@@ -5,7 +5,25 @@ find_package(PkgConfig REQUIRED)
 find_package(Threads REQUIRED)
 pkg_check_modules(SDL2 REQUIRED IMPORTED_TARGET sdl2)
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
-pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+# OSMesa is the headless fallback where Mesa still has it (Debian 12 and 13; Mesa 25.1 removed
+# it): built in if its header compiles, left out otherwise.
+pkg_check_modules(OSMESA IMPORTED_TARGET osmesa)
+if(OSMESA_FOUND)
+  include(CheckCXXSourceCompiles)
+  set(CMAKE_REQUIRED_INCLUDES ${OSMESA_INCLUDE_DIRS})
+  set(CMAKE_REQUIRED_LIBRARIES ${OSMESA_LINK_LIBRARIES})
+  check_cxx_source_compiles("#include <GL/osmesa.h>
+    int main() { return OSMesaCreateContextAttribs(nullptr, nullptr) != nullptr; }"
+    GLISSADE_OSMESA_HEADER_COMPILES)
+  unset(CMAKE_REQUIRED_INCLUDES)
+  unset(CMAKE_REQUIRED_LIBRARIES)
+endif()
+if(OSMESA_FOUND AND GLISSADE_OSMESA_HEADER_COMPILES)
+  set(GLISSADE_HAVE_OSMESA ON)
+else()
+  set(GLISSADE_HAVE_OSMESA OFF)
+  message(STATUS "OSMesa: not found or its header does not compile; headless rendering is EGL only")
+endif()
 pkg_check_modules(PNG REQUIRED IMPORTED_TARGET libpng)
 find_program(GLAD_EXECUTABLE glad REQUIRED)
 
@@ -21,6 +39,20 @@ add_custom_command(
 add_library(glissade_glad STATIC ${glad_dir}/src/gl.c)
 target_include_directories(glissade_glad SYSTEM PUBLIC ${glad_dir}/include)
 target_link_libraries(glissade_glad PUBLIC ${CMAKE_DL_LIBS})
+
+# The EGL 1.5 loader for headless contexts, with glad's own library loader: libEGL.so.1 is
+# opened at run time (so a machine without it still runs everything but headless frames).
+set(glad_egl_dir ${CMAKE_CURRENT_BINARY_DIR}/glad-egl)
+add_custom_command(
+  OUTPUT ${glad_egl_dir}/src/egl.c ${glad_egl_dir}/include/glad/egl.h
+  COMMAND ${GLAD_EXECUTABLE} --quiet --api egl=1.5 --reproducible --out-path ${glad_egl_dir}
+          --extensions=EGL_EXT_platform_base,EGL_EXT_platform_device,EGL_EXT_device_base,EGL_EXT_device_enumeration,EGL_EXT_device_query,EGL_MESA_platform_surfaceless,EGL_KHR_surfaceless_context,EGL_KHR_no_config_context,EGL_KHR_create_context
+          c --loader
+  COMMENT "Generating the EGL 1.5 loader with glad2"
+  VERBATIM)
+add_library(glissade_glad_egl STATIC ${glad_egl_dir}/src/egl.c)
+target_include_directories(glissade_glad_egl SYSTEM PUBLIC ${glad_egl_dir}/include)
+target_link_libraries(glissade_glad_egl PUBLIC ${CMAKE_DL_LIBS})
 
 # Dear ImGui: the core and SDL2 backend from Debian's libimgui.a; its OpenGL3 backend built from
 # the source of the same Debian package (scripts/fetch-imgui-source) with the glad loader.
@@ -51,17 +83,19 @@ target_link_libraries(glissade_app_input PUBLIC glissade::engine)
 # Rendering: the 3-D view and the panel over OpenGL 3.3 core, in a window or headless.
 add_library(glissade_render
   render/camera.cc
+  render/egl_context.cc
   render/gpu_mesh.cc
   render/headless_context.cc
   render/offscreen_framebuffer.cc
-  render/osmesa_context.cc
+  $<IF:$<BOOL:${GLISSADE_HAVE_OSMESA}>,render/osmesa_context.cc,render/osmesa_missing.cc>
   render/png_writer.cc
   render/scene_renderer.cc
   render/shader_program.cc
   render/view_snapshot.cc)
 target_include_directories(glissade_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(glissade_render PUBLIC glissade::engine glissade_glad glissade_app_output
-                      PRIVATE PkgConfig::OSMESA PkgConfig::PNG)
+                      PRIVATE glissade_glad_egl PkgConfig::PNG
+                      $<$<BOOL:${GLISSADE_HAVE_OSMESA}>:PkgConfig::OSMESA>)
 
 # What a run writes (trace.csv, summary.json).
 add_library(glissade_app_output

@@ -158,7 +158,8 @@ nlohmann::json renderTimes(const BenchOptions& options) {
   const Scene scene = loadScene(resolveScenePath("ch3-zones"));
   Simulation sim(scene, SimulationOptions{});
   SyntheticOperator person(scene, OperatorParameters{}, options.seed);
-  FrameRecorder recorder(scene, options.render_width, options.render_height, true);
+  FrameRecorder recorder(scene, options.render_width, options.render_height, true,
+                         headlessGlOption(options.gl));
   const std::filesystem::path dir =
       std::filesystem::temp_directory_path() / ("glissade-bench-" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
@@ -177,6 +178,7 @@ nlohmann::json renderTimes(const BenchOptions& options) {
   nlohmann::json out;
   out["size"] = std::to_string(options.render_width) + "x" + std::to_string(options.render_height);
   out["frames"] = options.render_frames;
+  out["gl"] = headlessGlJson(recorder.context());
   out["draw_ms_p50"] = percentile(draw, 0.5);
   out["encode_ms_p50"] = percentile(encode, 0.5);
   out["frame_ms_p50"] = percentile(total, 0.5);
@@ -249,9 +251,11 @@ std::string benchTable(const nlohmann::json& r) {
   if (r.contains("headless_png")) {
     const nlohmann::json& p = r["headless_png"];
     std::snprintf(line, sizeof line,
-                  "headless PNG %s (view + panel): p50 %.1f ms (draw %.1f + encode %.1f), "
-                  "p95 %.1f ms (target <= 30 ms)\n",
-                  p["size"].get<std::string>().c_str(), p["frame_ms_p50"].get<double>(),
+                  "headless PNG %s (view + panel, %s: %s): p50 %.1f ms (draw %.1f + encode "
+                  "%.1f), p95 %.1f ms (target <= 30 ms)\n",
+                  p["size"].get<std::string>().c_str(),
+                  p["gl"]["backend"].get<std::string>().c_str(),
+                  p["gl"]["renderer"].get<std::string>().c_str(), p["frame_ms_p50"].get<double>(),
                   p["draw_ms_p50"].get<double>(), p["encode_ms_p50"].get<double>(),
                   p["frame_ms_p95"].get<double>());
     s << line;

@@ -15,6 +15,7 @@ struct BenchOptions {
   int render_width = 640;   // [px]
   int render_height = 480;  // [px]
   int render_frames = 60;
+  std::string gl = "auto";  // headless OpenGL: auto, egl or osmesa
 };
 
 // Measures, on ch3-zones and ch1-waypoints driven by the synthetic operator, the control tick

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 
+#include "glissade/engine/input_error.h"
 #include "render/png_writer.h"
 
 namespace glissade {
@@ -16,11 +17,26 @@ double msSince(Clock::time_point t0) {
 
 }  // namespace
 
-FrameRecorder::FrameRecorder(const Scene& scene, int width, int height, bool panel)
+HeadlessGl headlessGlOption(const std::string& text) {
+  HeadlessGl gl;
+  if (!parseHeadlessGl(text, &gl)) {
+    throw InputError("--gl: " + text + ": expected auto (EGL, else OSMesa), egl or osmesa");
+  }
+  return gl;
+}
+
+nlohmann::json headlessGlJson(const HeadlessContext& context) {
+  nlohmann::json out = {{"backend", context.backendName()}, {"renderer", context.renderer()}};
+  if (!context.fallbackReason().empty()) out["egl_unavailable"] = context.fallbackReason();
+  return out;
+}
+
+FrameRecorder::FrameRecorder(const Scene& scene, int width, int height, bool panel,
+                             HeadlessGl gl)
     : width_(width),
       height_(height),
       with_panel_(panel),
-      context_(createHeadlessContext(width, height)),
+      context_(createHeadlessContext(width, height, gl)),
       renderer_(std::make_unique<SceneRenderer>(scene)),
       camera_(defaultCamera(scene)),
       history_(scene.robot.dof()) {

@@ -7,12 +7,20 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "glissade/engine/simulation.h"
 #include "gui/panel.h"
 #include "render/headless_context.h"
 #include "render/scene_renderer.h"
 
 namespace glissade {
+
+// The value of a command's --gl option ("auto", "egl", "osmesa"); throws InputError otherwise.
+HeadlessGl headlessGlOption(const std::string& text);
+
+// Which context drew, as a summary records it: {"backend": "egl-surfaceless", "renderer": ...}.
+nlohmann::json headlessGlJson(const HeadlessContext& context);
 
 // Time one frame took, by stage [ms].
 struct FrameTiming {
@@ -24,7 +32,8 @@ struct FrameTiming {
 class FrameRecorder {
  public:
   // Throws std::runtime_error if no headless context can be created.
-  FrameRecorder(const Scene& scene, int width, int height, bool panel);
+  FrameRecorder(const Scene& scene, int width, int height, bool panel,
+                HeadlessGl gl = HeadlessGl::kAuto);
   ~FrameRecorder();
 
   // Records the simulation's state in the panel's plots (call every tick; samples at 50 Hz).
@@ -41,6 +50,8 @@ class FrameRecorder {
   RenderOptions& view() { return state_.settings.view; }
   int width() const { return width_; }
   int height() const { return height_; }
+  // The context that draws (which API, which renderer).
+  const HeadlessContext& context() const { return *context_; }
 
  private:
   int width_, height_;

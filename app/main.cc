@@ -74,6 +74,7 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(16, 8192));
   run_cmd->add_option("--render-height", run.render_height, "frame height [px]")
       ->check(CLI::Range(16, 8192));
+  run_cmd->add_option("--gl", run.gl, "headless OpenGL: auto (EGL, else OSMesa), egl, osmesa");
 
   glissade::BenchOptions bench;
   bool bench_json = false;
@@ -87,11 +88,12 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(16, 8192));
   bench_cmd->add_option("--render-height", bench.render_height, "headless frame height [px]")
       ->check(CLI::Range(16, 8192));
+  bench_cmd->add_option("--gl", bench.gl, "headless OpenGL: auto (EGL, else OSMesa), egl, osmesa");
 
   glissade::RenderCommandOptions render;
   bool render_no_panel = false;
   CLI::App* render_cmd =
-      app.add_subcommand("render", "draw one frame of a scene headless (OSMesa) into a PNG");
+      app.add_subcommand("render", "draw one frame of a scene headless (EGL, or OSMesa) into a PNG");
   render_cmd->add_option("--scene", render.scene, "scene name in assets/scenes/ or a file");
   render_cmd->add_option("--q", render.q, "joint positions [rad], comma separated (default: start)")
       ->delimiter(',');
@@ -101,6 +103,7 @@ int main(int argc, char** argv) {
   render_cmd->add_flag("--no-panel", render_no_panel, "the 3-D view only, without the panel");
   render_cmd->add_flag("--show-scan", render.show_scan,
                        "draw a scanned scene's raw scan under its hulls");
+  render_cmd->add_option("--gl", render.gl, "headless OpenGL: auto (EGL, else OSMesa), egl, osmesa");
 
   glissade::ScanOptions scan;
   bool scan_quiet = false;
@@ -233,7 +236,7 @@ int main(int argc, char** argv) {
       std::cout << glissade::scanReportText(report);
     } else if (*render_cmd) {
       render.panel = !render_no_panel;
-      glissade::renderFrame(render);
+      std::cout << glissade::renderFrame(render) << "\n";
     } else if (*study_cmd) {
       study.vsync = !study_no_vsync;
       const nlohmann::json result = glissade::runStudy(study);

@@ -8,7 +8,7 @@
 
 namespace glissade {
 
-void renderFrame(const RenderCommandOptions& options) {
+std::string renderFrame(const RenderCommandOptions& options) {
   if (options.out.empty()) throw InputError("--out: (missing): expected a PNG file path");
   if (options.width < 16 || options.width > 8192) {
     throw InputError("--width: " + std::to_string(options.width) + ": expected 16..8192 px");
@@ -16,6 +16,7 @@ void renderFrame(const RenderCommandOptions& options) {
   if (options.height < 16 || options.height > 8192) {
     throw InputError("--height: " + std::to_string(options.height) + ": expected 16..8192 px");
   }
+  const HeadlessGl gl = headlessGlOption(options.gl);
   Scene scene = loadScene(resolveScenePath(options.scene));
   if (!options.q.empty()) {
     const int dof = scene.robot.dof();
@@ -42,9 +43,15 @@ void renderFrame(const RenderCommandOptions& options) {
   }
 
   // draw the view (and the panel) off-screen, then write it
-  FrameRecorder recorder(sim.scene(), options.width, options.height, options.panel);
+  FrameRecorder recorder(sim.scene(), options.width, options.height, options.panel, gl);
   recorder.view().scan_mesh = options.show_scan;
   recorder.write(sim, options.out);
+  const HeadlessContext& context = recorder.context();
+  return "glissade: wrote " + options.out + " (" + std::to_string(options.width) + "x" +
+         std::to_string(options.height) + ", drawn by " + context.backendName() + ": " +
+         context.renderer() +
+         (context.fallbackReason().empty() ? ")"
+                                           : "; EGL could not start: " + context.fallbackReason() + ")");
 }
 
 }  // namespace glissade

@@ -1,4 +1,4 @@
-// `glissade render`: one frame of a scene drawn headless (OSMesa) into a PNG.
+// `glissade render`: one frame of a scene drawn headless (EGL, or OSMesa) into a PNG.
 #pragma once
 
 #include <string>
@@ -15,9 +15,11 @@ struct RenderCommandOptions {
   int height = 480;                 // [px]
   bool panel = true;                // draw the control panel beside the view
   bool show_scan = false;           // draw the raw scan of a scanned scene under its hulls
+  std::string gl = "auto";          // headless OpenGL: auto, egl or osmesa
 };
 
-// Renders the frame and writes it; throws InputError on bad arguments.
-void renderFrame(const RenderCommandOptions& options);
+// Renders the frame and writes it; returns the line that says what was written and which
+// OpenGL drew it. Throws InputError on bad arguments.
+std::string renderFrame(const RenderCommandOptions& options);
 
 }  // namespace glissade

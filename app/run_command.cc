@@ -30,6 +30,7 @@ nlohmann::json runScene(const RunOptions& options) {
     throw InputError("--render-every: " + std::to_string(options.render_every) +
                      ": expected a number of ticks >= 1 (or 0: no frames)");
   }
+  const HeadlessGl gl = headlessGlOption(options.gl);
   const Scene scene = loadScene(resolveScenePath(options.scene));
   const bool use_operator = options.input == "operator";
   std::unique_ptr<CommandScript> script;
@@ -53,7 +54,7 @@ nlohmann::json runScene(const RunOptions& options) {
   if (options.render_every > 0) {
     makeDirectory(options.out + "/frames");
     recorder = std::make_unique<FrameRecorder>(scene, options.render_width,
-                                               options.render_height, true);
+                                               options.render_height, true, gl);
   }
   int frames = 0;
   auto render = [&] {
@@ -83,7 +84,10 @@ nlohmann::json runScene(const RunOptions& options) {
   summary["seed"] = options.seed;
   summary["input"] = use_operator ? "operator" : options.input;
   summary["dynamics"] = options.kinematic ? "kinematic" : "multibody";
-  if (recorder) summary["frames"] = frames;
+  if (recorder) {
+    summary["frames"] = frames;
+    summary["gl"] = headlessGlJson(recorder->context());
+  }
   writeJson(options.out + "/summary.json", summary);
   return summary;
 }

@@ -21,6 +21,7 @@ struct RunOptions {
   int render_every = 0;         // > 0: a PNG (view and panel) every N ticks in OUT/frames/
   int render_width = 640;       // [px]
   int render_height = 480;      // [px]
+  std::string gl = "auto";      // headless OpenGL: auto, egl or osmesa
 };
 
 // Runs one mode; writes OUT/trace.csv and OUT/summary.json (and OUT/frames/TICK.png with

@@ -52,7 +52,7 @@ foreach(src ${app_input_tests})
   glissade_test(${name} ${src} LIBS glissade_app_input)
 endforeach()
 
-# the renderer and the GUI's pieces (OSMesa and SDL's virtual joystick need no display)
+# the renderer and the GUI's pieces (headless EGL or OSMesa, and SDL's virtual joystick, need no display)
 file(GLOB app_view_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/render/*_test.cc
      ${CMAKE_CURRENT_SOURCE_DIR}/app/gui/*_test.cc)
 foreach(src ${app_view_tests})

@@ -59,7 +59,49 @@ TEST(RunCommand, RenderEveryWritesOneFrameEveryNTicksAndTheStart) {
   EXPECT_EQ(frames, 3);
   EXPECT_TRUE(std::filesystem::exists(dir + "/frames/0000100.png"));
   std::ifstream summary_file(dir + "/summary.json");
-  EXPECT_EQ(nlohmann::json::parse(summary_file)["frames"], 3);
+  const nlohmann::json summary = nlohmann::json::parse(summary_file);
+  EXPECT_EQ(summary["frames"], 3);
+  // which OpenGL drew: EGL, the default
+  EXPECT_EQ(summary["gl"]["backend"].get<std::string>().rfind("egl-", 0), 0u) << summary["gl"];
+  EXPECT_FALSE(summary["gl"]["renderer"].get<std::string>().empty());
+}
+
+TEST(RenderCommand, SaysWhichOpenGlDrewTheFrame) {
+  const std::string dir = testing::testDirectory("render_");
+  const auto [code, out] = testing::runGlissadeOut("render --scene ch3-zones --width 200 --height 150 "
+                                                   "--out " + dir + "/f.png");
+  ASSERT_EQ(code, 0);
+  EXPECT_NE(out.find("wrote " + dir + "/f.png (200x150, drawn by egl-"), std::string::npos) << out;
+}
+
+// glvnd's libEGL with no vendor library: EGL is there but opens no display
+const std::string kNoEglVendor = "__EGL_VENDOR_LIBRARY_FILENAMES=/nonexistent/glissade-test.json ";
+
+TEST(RenderCommand, FallsBackToOsmesaAndSaysWhyWhenEglCannotStart) {
+  const std::string dir = testing::testDirectory("render_");
+  const auto [code, out] = testing::runShell(kNoEglVendor + GLISSADE_BINARY +
+                                             " render --scene ch3-zones --out " + dir + "/f.png 2>&1");
+  ASSERT_EQ(code, 0) << out;
+  EXPECT_NE(out.find("drawn by osmesa"), std::string::npos) << out;
+  EXPECT_NE(out.find("EGL could not start: "), std::string::npos) << out;
+  EXPECT_EQ(testing::pngSize(dir + "/f.png"), std::make_pair(640, 480));
+}
+
+TEST(RenderCommand, WithGlEglFailsClearlyWhenEglCannotStart) {
+  const std::string dir = testing::testDirectory("render_");
+  const auto [code, err] = testing::runShell(kNoEglVendor + GLISSADE_BINARY +
+                                             " render --gl egl --scene ch3-zones --out " + dir +
+                                             "/f.png 2>&1 >/dev/null");
+  EXPECT_EQ(code, 2);
+  EXPECT_NE(err.find("--gl egl): EGL could not start: "), std::string::npos) << err;
+  EXPECT_FALSE(std::filesystem::exists(dir + "/f.png"));
+}
+
+TEST(RenderCommand, RejectsAnUnknownGl) {
+  const std::string dir = testing::testDirectory("render_");
+  const auto [code, err] = testing::runGlissade("render --gl glx --out " + dir + "/f.png");
+  EXPECT_EQ(code, 2);
+  EXPECT_NE(err.find("--gl: glx: expected auto (EGL, else OSMesa), egl or osmesa"), std::string::npos) << err;
 }
 
 TEST(RunCommand, RenderEveryRejectsANegativeCount) {

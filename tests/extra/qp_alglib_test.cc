@@ -48,7 +48,7 @@ VectorT alglibProjection(int dim, const std::vector<VectorT>& normals, const Vec
     lin[i] = -u[i];
     scale[i] = 1.0;
   }
-  alglib::minqpsetquadraticterm(state, q);
+  alglib::minqpsetquadraticterm(state, q, true);  // the form both ALGLIB 3 and 4 have
   alglib::minqpsetlinearterm(state, lin);
   alglib::minqpsetscale(state, scale);
   if (k > 0) {

@@ -1,4 +1,4 @@
-// The 3-D view drawn headless (OSMesa): each thesis scene gives a real image, the arm's pixels
+// The 3-D view drawn headless (the default context: EGL): each thesis scene gives a real image, the arm's pixels
 // lie where the camera's projection puts the arm, and another pose gives another image.
 #include "render/scene_renderer.h"
 
