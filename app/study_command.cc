@@ -89,6 +89,7 @@ nlohmann::json runStudy(const StudyOptions& o) {
           {"aborted_trials", r.aborted_trials},
           {"resumed_sessions", r.resumed_sessions},
           {"kept_trials", r.skipped_trials},
+          {"skipped_participants", r.skipped_participants},
           {"simulated_s", r.simulated_seconds},
           {"wall_s", r.wall_seconds}};
 }

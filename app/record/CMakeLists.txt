@@ -8,7 +8,8 @@ add_library(glissade_study_record STATIC
   sqlite_handles.cc
   study_database.cc
   study_query.cc
-  study_rows.cc)
+  study_rows.cc
+  writer_lock.cc)
 target_include_directories(glissade_study_record PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 # public: the headers hold SQLite handles (sqlite_handles.h)
 target_link_libraries(glissade_study_record PUBLIC SQLite::SQLite3)

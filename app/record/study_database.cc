@@ -131,6 +131,12 @@ TrialPosition readPosition(const SqliteStatement& q) {
   return p;
 }
 
+// The system clock: seconds since 1970-01-01 UTC.
+double systemSeconds() {
+  const auto since_epoch = std::chrono::system_clock::now().time_since_epoch();
+  return std::chrono::duration<double>(since_epoch).count();
+}
+
 }  // namespace
 
 const char* toString(SessionState state) { return kSessionStateNames[static_cast<int>(state)]; }
@@ -158,11 +164,14 @@ bool parseTrialState(std::string_view name, TrialState* state) {
 }
 
 StudyDatabase::StudyDatabase(const std::string& path, StudyDatabaseOptions options)
-    : db_(path, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE), options_(std::move(options)) {
+    : options_(std::move(options)),
+      db_(path, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE) {
   // SQLite opens a file it may not write read-only without a word: refuse it here
   if (sqlite3_db_readonly(db_.get(), "main") == 1) {
     db_.fail(SQLITE_READONLY, "opening for writing", "the file is read-only");
   }
+  // one writer: refused here, before anything is written, if another process has it
+  lock_.emplace(path, isoUtc(systemSeconds()));  // the real time, whatever the clock
   sqlite3_busy_timeout(db_.get(), static_cast<int>(options_.busy_timeout * 1000.0));
 
   // a new file, one of ours, or something else
@@ -211,9 +220,7 @@ void StudyDatabase::createSchema() {
 }
 
 std::string StudyDatabase::now() {
-  if (options_.wall_clock) return isoUtc(options_.wall_clock());
-  const auto since_epoch = std::chrono::system_clock::now().time_since_epoch();
-  return isoUtc(std::chrono::duration<double>(since_epoch).count());
+  return isoUtc(options_.wall_clock ? options_.wall_clock() : systemSeconds());
 }
 
 std::string StudyDatabase::pragma(std::string_view name) {

@@ -32,7 +32,9 @@
 // NaN state is recorded as missing, never refused: a sample's columns other than trial_id,
 // tick, t, status and mode are nullable).
 //
-// A StudyDatabase and its SampleWriters are used from one thread.
+// One process writes a database at a time: opening one that another process has open is
+// refused at once, naming that process (writer_lock.h). A StudyDatabase and its SampleWriters
+// are used from one thread.
 #pragma once
 
 #include <cstdint>
@@ -45,6 +47,7 @@
 #include "record/record_error.h"
 #include "record/sample.h"
 #include "record/sqlite_handles.h"
+#include "record/writer_lock.h"
 
 namespace glissade::record {
 
@@ -180,8 +183,9 @@ struct StudyDatabaseOptions {
 class StudyDatabase {
  public:
   // Opens `path`, creating the file and the schema if it does not exist. Throws RecordError
-  // naming the file if it cannot be opened for writing (SQLITE_CANTOPEN, SQLITE_READONLY), is
-  // not a study database or was written by a newer schema.
+  // naming the file if another process has it open (and who), if it cannot be opened for
+  // writing (SQLITE_CANTOPEN, SQLITE_READONLY), is not a study database or was written by a
+  // newer schema.
   explicit StudyDatabase(const std::string& path, StudyDatabaseOptions options = {});
 
   const std::string& path() const { return db_.path(); }
@@ -256,8 +260,9 @@ class StudyDatabase {
   TrialState trialState(std::int64_t trial_id);
   SessionState sessionState(std::int64_t session_id);
 
-  SqliteConnection db_;
   StudyDatabaseOptions options_;
+  std::optional<WriterLock> lock_;  // taken before the first write, released after closing
+  SqliteConnection db_;
   std::vector<std::int64_t> own_sessions_;  // running through this object: not interrupted
   NameTable names_;                         // status and mode of read-back samples
 };

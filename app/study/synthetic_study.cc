@@ -135,6 +135,28 @@ SyntheticStudyResult runSyntheticStudy(const SyntheticStudyOptions& options,
     session_options.sample_decimation = options.sample_decimation;
     session_options.dynamics = options.dynamics;
     session_options.trial_timeout = options.trial_timeout;
+    // run again after a crash or a preemption, a batch goes on where it stopped: participants
+    // it completed are skipped, the one it was running is resumed (StudySession); a
+    // participant of another batch is refused
+    if (const std::optional<record::Participant> known = db.participant(person.id)) {
+      if (known->note != session_options.note) {
+        throw InputError(db.path(), 0, "participant", person.id + " (" + known->note + ")",
+                         "a participant of this batch (" + session_options.note +
+                             "): another seed or batch wrote it; give this batch its own --db "
+                             "or --first-participant");
+      }
+      const std::vector<record::Session> sessions = db.sessions(person.id);
+      if (!sessions.empty() && sessions.back().state == record::SessionState::kCompleted) {
+        if (sessions.back().start.protocol_hash != protocolHash(text)) {
+          throw InputError(db.path(), 0, "participant", person.id,
+                           "a participant of this protocol (" + protocol.name +
+                               " as it is now): the database has their session of another "
+                               "version of it; give this batch its own --db");
+        }
+        ++result.skipped_participants;
+        continue;
+      }
+    }
     StudySession session(db, protocol, text, session_options);
     if (session.resumed()) ++result.resumed_sessions;
     if (progress) progress(person.id);

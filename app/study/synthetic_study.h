@@ -51,6 +51,7 @@ struct SyntheticStudyResult {
   int aborted_trials = 0;
   int resumed_sessions = 0;
   int skipped_trials = 0;  // done before an interruption, kept as recorded
+  int skipped_participants = 0;  // completed by an earlier run of the same batch, left as they are
   double simulated_seconds = 0.0;
   double wall_seconds = 0.0;
 };
@@ -58,8 +59,10 @@ struct SyntheticStudyResult {
 // Runs the study; `progress` is told each participant's id as it starts. A participant already
 // in the database whose session was cut short (a crash, kill -9, power loss) is resumed: the
 // trials completed before are kept, the interrupted one is repeated (marked `repeated`, reason
-// "interrupted"), and the session goes on from there. InputError for a bad protocol or a
-// participant whose session is not interrupted.
+// "interrupted"), and the session goes on from there. A participant this batch (same seed,
+// same protocol) already completed is skipped, so the same command run again after a kill
+// finishes the batch. InputError for a bad protocol, a participant of another batch, or one
+// whose session was aborted; RecordError if another process has the database open.
 SyntheticStudyResult runSyntheticStudy(const SyntheticStudyOptions& options,
                                        const std::function<void(const std::string&)>& progress = {});
 

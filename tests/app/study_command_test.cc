@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <spawn.h>
+#include <fcntl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -174,6 +175,107 @@ TEST(StudyCommand, AStudyKilledMidTrialResumesAndRepeatsTheTrial) {
   EXPECT_EQ(sqlValue(db, "PRAGMA integrity_check"), "ok");
 }
 
+// Spawns `glissade ARGS...` with its standard output and error into `log`; returns its pid.
+pid_t spawnGlissade(std::vector<std::string> args, const std::string& log) {
+  args.insert(args.begin(), GLISSADE_BINARY);
+  std::vector<char*> argv;
+  for (std::string& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t files;
+  posix_spawn_file_actions_init(&files);
+  posix_spawn_file_actions_addopen(&files, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_adddup2(&files, 1, 2);
+  pid_t pid = 0;
+  const int spawned = posix_spawn(&pid, argv[0], &files, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&files);
+  return spawned == 0 ? pid : -1;
+}
+
+// Waits until `query` on `db` gives something other than "0" (or an error); false after 60 s.
+bool waitForRows(const std::string& db, const std::string& query) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    if (!std::filesystem::exists(db)) continue;
+    const std::string n = sqlValue(db, query);
+    if (n.rfind("error", 0) != 0 && n != "0") return true;
+  }
+  return false;
+}
+
+TEST(StudyCommand, ASecondWriterIsRefusedAtOnceNamingTheFirst) {
+  const std::string dir = testing::testDirectory("study_");
+  const std::string db = dir + "/shared.sqlite";
+  const pid_t first = spawnGlissade({"study", "ch1-study", "--synthetic", "3", "--timeout", "30",
+                                     "--db", db}, dir + "/first.log");
+  ASSERT_GT(first, 0);
+  ASSERT_TRUE(waitForRows(db, "SELECT count(*) FROM samples")) << "the first study recorded nothing";
+
+  // the experimenter's second click, while the first runs
+  const auto started = std::chrono::steady_clock::now();
+  const auto [code, err] = testing::runGlissade("study ch1-study --synthetic 3 --timeout 30 --db " + db);
+  const double took = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  EXPECT_EQ(code, 2);
+  EXPECT_NE(err.find(db + ": in use by another glissade (process " + std::to_string(first) + " on "),
+            std::string::npos) << err;
+  EXPECT_NE(err.find(", since 20"), std::string::npos) << err;
+  EXPECT_LT(took, 5.0) << "refused at once, not after a wait";
+
+  // the first is untouched: it finishes its three participants
+  int status = 0;
+  ASSERT_EQ(waitpid(first, &status, 0), first);
+  std::ifstream log(dir + "/first.log");
+  const std::string first_out((std::istreambuf_iterator<char>(log)), std::istreambuf_iterator<char>());
+  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << first_out;
+  EXPECT_EQ(sqlValue(db, "SELECT count(*) FROM sessions WHERE state = 'completed'"), "3");
+  EXPECT_EQ(sqlValue(db, "SELECT count(*) FROM sessions WHERE state != 'completed'"), "0");
+  EXPECT_EQ(sqlValue(db, "SELECT count(*) FROM trials WHERE state = 'interrupted'"), "0");
+}
+
+TEST(StudyCommand, ABatchKilledInItsSecondParticipantResumesAsAWhole) {
+  const std::string dir = testing::testDirectory("study_");
+  const std::string db = dir + "/k.sqlite";
+  const std::vector<std::string> args = {"study", "ch3-study", "--synthetic", "2", "--seed", "9",
+                                         "--timeout", "60", "--db", db};
+  const pid_t child = spawnGlissade(args, dir + "/killed.log");
+  ASSERT_GT(child, 0);
+  // killed once the second participant has samples
+  const bool second = waitForRows(db, "SELECT count(*) FROM samples s JOIN trials t ON t.id = s.trial_id "
+                                      "JOIN sessions n ON n.id = t.session_id WHERE n.participant_id = 'S02'");
+  ASSERT_EQ(kill(child, SIGKILL), 0);
+  int status = 0;
+  waitpid(child, &status, 0);
+  ASSERT_TRUE(second) << "S02 recorded nothing in 60 s";
+  ASSERT_TRUE(WIFSIGNALED(status)) << "the batch ended before it was killed";
+  EXPECT_EQ(sqlValue(db, "SELECT state FROM sessions WHERE participant_id = 'S01'"), "completed");
+  EXPECT_EQ(sqlValue(db, "SELECT state FROM sessions WHERE participant_id = 'S02'"), "running");
+  const std::string s01_trials = sqlValue(db, "SELECT count(*) FROM trials t JOIN sessions n ON n.id = t.session_id "
+                                              "WHERE n.participant_id = 'S01'");
+
+  // the same command again: S01 skipped as it is, S02 resumed, the batch finished
+  std::string command = "";
+  for (const std::string& a : args) command += a + " ";
+  const auto [code, out] = testing::runGlissadeOut(command);
+  ASSERT_EQ(code, 0) << out;
+  const nlohmann::json summary = nlohmann::json::parse(out);
+  EXPECT_EQ(summary["skipped_participants"], 1);
+  EXPECT_EQ(summary["participants"], 1);
+  EXPECT_EQ(summary["resumed_sessions"], 1);
+  EXPECT_EQ(sqlValue(db, "SELECT count(*) FROM sessions WHERE state = 'completed'"), "2");
+  EXPECT_EQ(sqlValue(db, "SELECT count(*) FROM sessions"), "2");
+  EXPECT_EQ(sqlValue(db, "SELECT count(*) FROM trials t JOIN sessions n ON n.id = t.session_id "
+                         "WHERE n.participant_id = 'S01'"), s01_trials);
+  EXPECT_EQ(sqlValue(db, "SELECT count(*) FROM trials WHERE state IN ('running', 'interrupted')"), "0");
+  EXPECT_EQ(sqlValue(db, "PRAGMA integrity_check"), "ok");
+
+  // and once more: nothing left to do, nothing changed
+  const auto [again_code, again] = testing::runGlissadeOut(command);
+  ASSERT_EQ(again_code, 0) << again;
+  EXPECT_EQ(nlohmann::json::parse(again)["skipped_participants"], 2);
+  EXPECT_EQ(nlohmann::json::parse(again)["trials"], 0);
+  EXPECT_EQ(sqlValue(db, "SELECT count(*) FROM sessions"), "2");
+}
+
 TEST(StudyCommand, BadArgumentsExitWithCodeTwo) {
   const std::string dir = testing::testDirectory("study_");
   auto [code, err] = testing::runGlissade("study ch3-study");
@@ -191,12 +293,13 @@ TEST(StudyCommand, BadArgumentsExitWithCodeTwo) {
   std::tie(code, err) = testing::runGlissade("replay " + dir + "/not-a-db.sqlite --trial 1");
   EXPECT_EQ(code, 2);
   EXPECT_NE(err.find("not-a-db.sqlite"), std::string::npos) << err;
-  // the same participants twice into one database
+  // the same participant of another batch (another seed) into one database
   const std::string db = dir + "/one.sqlite";
   ASSERT_EQ(testing::runGlissade("study ch3-study --synthetic 1 --timeout 20 --decimation 50 --db " + db).first, 0);
-  std::tie(code, err) = testing::runGlissade("study ch3-study --synthetic 1 --timeout 20 --db " + db);
+  std::tie(code, err) = testing::runGlissade("study ch3-study --synthetic 1 --seed 2 --timeout 20 --db " + db);
   EXPECT_EQ(code, 2);
-  EXPECT_NE(err.find("S01"), std::string::npos) << err;
+  EXPECT_NE(err.find("S01 (synthetic (seed 1)): expected a participant of this batch (synthetic (seed 2))"),
+            std::string::npos) << err;
   std::tie(code, err) = testing::runGlissade("replay " + db + " --trial 999");
   EXPECT_EQ(code, 2);
   EXPECT_NE(err.find("999"), std::string::npos) << err;

@@ -723,6 +723,79 @@ ChildOutcome runUnprivileged(const std::function<void()>& body) {
   return outcome;
 }
 
+// Runs `body` in a forked child as this user; returns what it reports, as runUnprivileged does.
+ChildOutcome runInChild(const std::function<void()>& body) {
+  int fds[2];
+  if (pipe(fds) != 0) return {};
+  const pid_t pid = fork();
+  if (pid == 0) {
+    close(fds[0]);
+    std::string text = "no error";
+    try {
+      body();
+    } catch (const RecordError& e) {
+      text = std::string("RecordError ") + e.what();
+    } catch (const std::exception& e) {
+      text = std::string("other exception ") + e.what();
+    }
+    const ssize_t written = write(fds[1], text.data(), text.size());
+    _exit(written == static_cast<ssize_t>(text.size()) ? 0 : 1);
+  }
+  close(fds[1]);
+  ChildOutcome outcome;
+  char buffer[4096];
+  for (ssize_t n; (n = read(fds[0], buffer, sizeof buffer)) > 0;) outcome.text.append(buffer, n);
+  close(fds[0]);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  outcome.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return outcome;
+}
+
+TEST(StudyDatabase, OneProcessWritesAtATimeAndADeadOneHoldsNothing) {
+  const std::string path = databasePath();
+  {
+    StudyDatabase db(path);
+    db.addParticipant("P01");
+    // another process is refused, naming this one; this process may open it again (a reader)
+    const ChildOutcome other = runInChild([&] { StudyDatabase second(path); });
+    EXPECT_EQ(other.exit_code, 0);
+    EXPECT_EQ(other.text.rfind("RecordError " + path + ": in use by another glissade (process " +
+                                   std::to_string(getpid()) + " on ", 0),
+              0u)
+        << other.text;
+    StudyDatabase reader(path);
+    EXPECT_TRUE(reader.participant("P01"));
+  }
+  // closed: another process may open it now
+  EXPECT_EQ(runInChild([&] { StudyDatabase second(path); }).text, "no error");
+
+  // a holder killed with SIGKILL leaves its lock file, but no lock
+  int ready[2];
+  ASSERT_EQ(pipe(ready), 0);
+  const pid_t holder = fork();
+  ASSERT_GE(holder, 0);
+  if (holder == 0) {
+    close(ready[0]);
+    StudyDatabase db(path);
+    const char byte = 1;
+    if (write(ready[1], &byte, 1) != 1) _exit(3);
+    for (;;) pause();
+  }
+  close(ready[1]);
+  char byte = 0;
+  ASSERT_EQ(read(ready[0], &byte, 1), 1);
+  close(ready[0]);
+  EXPECT_EQ(WriterLock::readHolder(WriterLock::lockPath(path)).pid, holder);
+  EXPECT_NE(runInChild([&] { StudyDatabase second(path); }).text.find("in use"), std::string::npos);
+  ASSERT_EQ(kill(holder, SIGKILL), 0);
+  waitpid(holder, nullptr, 0);
+  EXPECT_TRUE(std::filesystem::exists(WriterLock::lockPath(path)));
+  EXPECT_EQ(runInChild([&] { StudyDatabase second(path); }).text, "no error");
+  StudyDatabase db(path);
+  EXPECT_TRUE(db.participant("P01"));
+}
+
 TEST(StudyDatabase, AReadOnlyFileGivesARecordErrorNamingIt) {
   const std::string path = databasePath();
   std::int64_t trial_id = 0;
