@@ -1,6 +1,11 @@
 cmake_minimum_required(VERSION 3.22)
 project(glissade VERSION 0.1.0 LANGUAGES C CXX)
 
+# Boost through its own BoostConfig.cmake (Debian ships it): CMake 3.30 removed FindBoost
+if(POLICY CMP0167)
+  cmake_policy(SET CMP0167 NEW)
+endif()
+
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)

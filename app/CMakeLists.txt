@@ -120,10 +120,15 @@ target_include_directories(glissade_gui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(glissade_gui PUBLIC glissade_render glissade_app_input glissade_app_output
                       glissade_imgui_gl3 glissade_study PkgConfig::SDL2 Threads::Threads)
 
-# The adversarial safety sweep (glissade stress).
-add_library(glissade_stress stress/stress_sweep.cc)
+# One machine's part of a sharded run (--shard K/N).
+add_library(glissade_shard shard.cc)
+target_include_directories(glissade_shard PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(glissade_shard PUBLIC glissade::engine)
+
+# The adversarial safety sweep (glissade stress), and its shards merged.
+add_library(glissade_stress stress/stress_merge.cc stress/stress_sweep.cc)
 target_include_directories(glissade_stress PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(glissade_stress PUBLIC glissade::engine nlohmann_json::nlohmann_json
+target_link_libraries(glissade_stress PUBLIC glissade::engine glissade_shard nlohmann_json::nlohmann_json
                       PRIVATE Threads::Threads)
 
 add_library(glissade_app_commands

@@ -192,7 +192,12 @@ int main(int argc, char** argv) {
   stress_cmd->add_option("--episode-s", stress.episode_s, "simulated time per episode [s]");
   stress_cmd->add_flag("--kinematic", stress.kinematic, "integrate joint velocities exactly (no dynamics)");
   stress_cmd->add_option("--threads", stress.threads, "worker threads (0: all cores)");
-  stress_cmd->add_flag("--json", stress.json, "print one JSON object keyed by mode");
+  stress_cmd->add_flag("--json", stress.json, "print the report as JSON (the file --merge reads)");
+  stress_cmd->add_option("--shard", stress.shard,
+                         "K/N: run only shard K of N of the episodes (merge the N reports with --merge)");
+  stress_cmd->add_option("--merge", stress.merge,
+                         "the --json reports of a sweep's shards: print the whole sweep's report")
+      ->expected(1, -1);
 
   glissade::ExportOptions export_options;
   CLI::App* export_cmd = app.add_subcommand("export", "a study database as tidy CSV files");

@@ -7,11 +7,37 @@
 #include <unistd.h>
 
 #include "glissade/engine/input_error.h"
+#include "shard.h"
+#include "stress/stress_merge.h"
 #include "stress/stress_sweep.h"
 
 namespace glissade {
 
+namespace {
+
+// Prints the report; 1 if a guarded mode showed a violation, else 0.
+int finish(const StressReport& report, bool json) {
+  if (json) {
+    std::cout << stressJson(report).dump(2) << "\n";
+  } else {
+    std::cout << stressTable(report);
+  }
+  for (const ModeStress& m : report.modes) {
+    const bool guarded = m.mode == FilterMode::kTrTr || m.mode == FilterMode::kTtRr || m.mode == FilterMode::kQp;
+    if (guarded && m.violations() > 0) return 1;
+  }
+  return 0;
+}
+
+}  // namespace
+
 int stress(const StressCommandOptions& o) {
+  if (!o.merge.empty()) {
+    if (!o.shard.empty()) throw InputError("--merge: expected no --shard with it (it runs nothing)");
+    std::vector<StressReport> shards;
+    for (const std::string& file : o.merge) shards.push_back(readStressFile(file));
+    return finish(mergeStress(shards, o.merge), o.json);
+  }
   if (o.episodes < 1 || o.episodes > 10000000) {
     throw InputError("--episodes: " + std::to_string(o.episodes) + ": expected 1 to 10^7");
   }
@@ -28,6 +54,17 @@ int stress(const StressCommandOptions& o) {
   s.episodes = o.episodes;
   s.seed = o.seed;
   s.first_episode = o.first_episode;
+  if (!o.shard.empty()) {
+    // the shard's contiguous part of the episodes: the shards' union is the whole sweep
+    const Shard shard = parseShard(o.shard, "--shard");
+    if (shard.count > o.episodes) {
+      throw InputError("--shard: " + o.shard + ": expected at most as many shards as --episodes (" +
+                       std::to_string(o.episodes) + ")");
+    }
+    const ShardRange range = shardRange(o.episodes, shard);
+    s.first_episode = o.first_episode + range.begin;
+    s.episodes = range.end - range.begin;
+  }
   s.episode_s = o.episode_s;
   s.threads = o.threads;
   s.dynamics = o.kinematic ? Dynamics::kKinematic : Dynamics::kMultiBody;
@@ -43,21 +80,12 @@ int stress(const StressCommandOptions& o) {
   }
   const bool tty = !o.json && isatty(fileno(stderr));
   const StressReport report = runStress(s, [&](int done) {
-    if (tty && (done % 50 == 0 || done == s.episodes)) {
+    if (tty && (done % 50 == 0 || done == s.episodes)) {  // a log gets no progress
       std::fprintf(stderr, "\rstress: %d of %d episodes", done, s.episodes);
       if (done == s.episodes) std::fprintf(stderr, "\n");
     }
   });
-  if (o.json) {
-    std::cout << stressJson(report).dump(2) << "\n";
-  } else {
-    std::cout << stressTable(report);
-  }
-  for (const ModeStress& m : report.modes) {
-    const bool guarded = m.mode == FilterMode::kTrTr || m.mode == FilterMode::kTtRr || m.mode == FilterMode::kQp;
-    if (guarded && m.violations() > 0) return 1;
-  }
-  return 0;
+  return finish(report, o.json);
 }
 
 }  // namespace glissade

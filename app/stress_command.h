@@ -15,10 +15,13 @@ struct StressCommandOptions {
   bool kinematic = false;
   int threads = 0;
   bool json = false;
+  std::string shard;               // "K/N": only shard K of N of the episodes
+  std::vector<std::string> merge;  // reports of a sweep's shards to merge instead of running
 };
 
-// Runs the sweep and prints its table (or JSON). Returns 1 if a sliding or QP mode showed a
-// violation (the target is none), else 0; InputError for bad arguments.
+// Runs the sweep (or its shard, or merges shards' reports) and prints its table (or JSON).
+// Returns 1 if a sliding or QP mode showed a violation (the target is none), else 0;
+// InputError for bad arguments.
 int stress(const StressCommandOptions& options);
 
 }  // namespace glissade

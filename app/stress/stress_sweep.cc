@@ -452,7 +452,7 @@ StressReport runStress(const StressOptions& options, const std::function<void(in
       s.nan += r.nan;
       s.speed_excess_ticks += r.speed_excess_ticks;
       s.worst_speed_excess = std::max(s.worst_speed_excess, r.speed_excess);
-      s.stuck_s += r.stuck_s;
+      s.stuck_us += std::lround(r.stuck_s * 1e6);
       if (starts[e] == Start::kInsideObstacle) {
         ++s.inside_starts;
         s.inside_recovered += r.recovered;
@@ -487,7 +487,7 @@ std::string stressTable(const StressReport& report) {
   for (const ModeStress& s : report.modes) {
     std::snprintf(line, sizeof line, "%-7s %8d %8d %9d %6ld %5s %8.1f %8.0f%% %5d of %-4d %5d of %-4d %3d of %d\n",
                   toString(s.mode), s.penetrations, s.joint_limit_violations, s.nan, s.speed_excess_ticks, "",
-                  s.stuck_s, 100.0 * s.limited_ticks / std::max(1L, s.ticks), s.inside_recovered,
+                  s.stuck_us * 1e-6, 100.0 * s.limited_ticks / std::max(1L, s.ticks), s.inside_recovered,
                   s.inside_starts, s.past_limit_recovered, s.past_limit_starts, s.garbage_moved,
                   s.garbage_episodes);
     out += line;
@@ -506,28 +506,38 @@ std::string stressTable(const StressReport& report) {
 }
 
 nlohmann::json stressJson(const StressReport& report) {
-  nlohmann::json j;
+  const StressOptions& o = report.options;
+  nlohmann::json modes = nlohmann::json::object(), names = nlohmann::json::array();
   for (const ModeStress& s : report.modes) {
-    j[toString(s.mode)] = {{"episodes", s.episodes},
-                           {"ticks", s.ticks},
-                           {"limited_ticks", s.limited_ticks},
-                           {"penetrations", s.penetrations},
-                           {"worst_penetration_m", s.worst_penetration},
-                           {"joint_limit_violations", s.joint_limit_violations},
-                           {"worst_joint_excess_rad", s.worst_joint_excess},
-                           {"nan", s.nan},
-                           {"speed_excess_ticks", s.speed_excess_ticks},
-                           {"worst_speed_excess", s.worst_speed_excess},
-                           {"stuck_s", s.stuck_s},
-                           {"inside_starts", s.inside_starts},
-                           {"inside_recovered", s.inside_recovered},
-                           {"past_limit_starts", s.past_limit_starts},
-                           {"past_limit_recovered", s.past_limit_recovered},
-                           {"garbage_episodes", s.garbage_episodes},
-                           {"garbage_moved", s.garbage_moved},
-                           {"violating_episodes", s.violating}};
+    names.push_back(toString(s.mode));
+    modes[toString(s.mode)] = {{"episodes", s.episodes},
+                               {"ticks", s.ticks},
+                               {"limited_ticks", s.limited_ticks},
+                               {"penetrations", s.penetrations},
+                               {"worst_penetration_m", s.worst_penetration},
+                               {"joint_limit_violations", s.joint_limit_violations},
+                               {"worst_joint_excess_rad", s.worst_joint_excess},
+                               {"nan", s.nan},
+                               {"speed_excess_ticks", s.speed_excess_ticks},
+                               {"worst_speed_excess", s.worst_speed_excess},
+                               {"stuck_us", s.stuck_us},
+                               {"inside_starts", s.inside_starts},
+                               {"inside_recovered", s.inside_recovered},
+                               {"past_limit_starts", s.past_limit_starts},
+                               {"past_limit_recovered", s.past_limit_recovered},
+                               {"garbage_episodes", s.garbage_episodes},
+                               {"garbage_moved", s.garbage_moved},
+                               {"violating_episodes", s.violating}};
   }
-  return j;
+  return {{"sweep",
+           {{"seed", o.seed},
+            {"first_episode", o.first_episode},
+            {"episodes", o.episodes},
+            {"episode_s", o.episode_s},
+            {"dynamics", o.dynamics == Dynamics::kKinematic ? "kinematic" : "multibody"},
+            {"modes", names},
+            {"wall_s", report.wall_s}}},
+          {"modes", modes}};
 }
 
 }  // namespace glissade

@@ -47,7 +47,8 @@ struct ModeStress {
   int nan = 0;                  // episodes with a non-finite state
   long speed_excess_ticks = 0;  // ticks where |J qd| > |the command| (the whole twist)
   double worst_speed_excess = 0;   // [m/s or rad/s]
-  double stuck_s = 0;           // time the arm was held while commanded [s]
+  long stuck_us = 0;            // time the arm was held while commanded [us]: summed exactly,
+                                // so that merged shards add up to the unsharded sweep
   int inside_starts = 0;        // episodes that start inside an obstacle
   int inside_recovered = 0;     // ... and got out by at least 1 mm when told to move out
   int past_limit_starts = 0;    // episodes that start past a joint limit
@@ -72,7 +73,9 @@ struct StressReport {
 StressReport runStress(const StressOptions& options,
                        const std::function<void(int done)>& progress = {});
 
-// The report as a table (one row per mode), and as JSON keyed by mode.
+// The report as a table (one row per mode), and as JSON: {"sweep": {seed, first_episode,
+// episodes, episode_s, dynamics, modes, wall_s}, "modes": {MODE: {...}, ...}}, which
+// stressFromJson (stress_merge.h) reads back.
 std::string stressTable(const StressReport& report);
 nlohmann::json stressJson(const StressReport& report);
 

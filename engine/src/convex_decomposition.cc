@@ -15,7 +15,14 @@
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/Simple_cartesian.h>
 #include <CGAL/Surface_mesh.h>
+// CGAL 6 renamed the edge-count stop predicate (the old name is deprecated there)
+#if __has_include(<CGAL/Surface_mesh_simplification/Policies/Edge_collapse/Edge_count_stop_predicate.h>)
+#include <CGAL/Surface_mesh_simplification/Policies/Edge_collapse/Edge_count_stop_predicate.h>
+#define GLISSADE_CGAL_EDGE_COUNT_STOP Edge_count_stop_predicate
+#else
 #include <CGAL/Surface_mesh_simplification/Policies/Edge_collapse/Count_stop_predicate.h>
+#define GLISSADE_CGAL_EDGE_COUNT_STOP Count_stop_predicate
+#endif
 #include <CGAL/Surface_mesh_simplification/edge_collapse.h>
 #include <Eigen/Geometry>
 #include <HACD/hacdHACD.h>
@@ -223,7 +230,7 @@ bool decimateWithCgal(const TriangleSoup& mesh, int target, TriangleSoup* out) {
   if (!CGAL::is_triangle_mesh(surface)) return false;
 
   // the stop predicate counts edges: a closed triangle mesh has 3/2 edges per triangle
-  SMS::Count_stop_predicate<SurfaceMesh> stop(static_cast<std::size_t>(target) * 3 / 2);
+  SMS::GLISSADE_CGAL_EDGE_COUNT_STOP<SurfaceMesh> stop(static_cast<std::size_t>(target) * 3 / 2);
   SMS::edge_collapse(surface, stop);
   surface.collect_garbage();
 

@@ -70,6 +70,9 @@ PhysicsWorld::PhysicsWorld(const RobotModel& robot, const std::vector<ObstacleMo
   w.substeps = std::max(1, substeps);
   w.world = std::make_unique<btMultiBodyDynamicsWorld>(&w.dispatcher, &w.broadphase, &w.solver,
                                                        &w.configuration);
+  // contact pairs in proxy order, not in the order of heap addresses: the same run on every
+  // thread and in every process (addresses differ between malloc arenas)
+  w.world->getDispatchInfo().m_deterministicOverlappingPairs = true;
   w.world->setGravity(btVector3(0, 0, -9.81));
 
   // the arm: a fixed base at the world origin, one revolute joint per link

@@ -66,11 +66,13 @@ TEST(StressSweep, TheReportDoesNotDependOnTheThreads) {
   options.seed = 3;
   options.modes = {FilterMode::kTrTr};
   options.threads = 1;
-  const nlohmann::json one = stressJson(runStress(options));
+  nlohmann::json one = stressJson(runStress(options));
   options.threads = 3;
-  const nlohmann::json three = stressJson(runStress(options));
+  nlohmann::json three = stressJson(runStress(options));
+  one["sweep"].erase("wall_s");
+  three["sweep"].erase("wall_s");
   EXPECT_EQ(one.dump(), three.dump());
-  EXPECT_EQ(one["tr-tr"]["episodes"], 8);
+  EXPECT_EQ(one["modes"]["tr-tr"]["episodes"], 8);
 }
 
 }  // namespace
