@@ -13,7 +13,7 @@
 
 #include <imgui.h>
 #include <imgui_impl_opengl3.h>
-#include <imgui_impl_sdl.h>
+#include "gui/imgui_sdl_backend.h"
 #include <yaml-cpp/yaml.h>
 
 #include "glissade/engine/input_error.h"

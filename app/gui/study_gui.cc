@@ -16,7 +16,7 @@
 
 #include <imgui.h>
 #include <imgui_impl_opengl3.h>
-#include <imgui_impl_sdl.h>
+#include "gui/imgui_sdl_backend.h"
 
 #include "glissade/engine/input_error.h"
 #include "glissade/engine/robot_file.h"
