@@ -137,6 +137,7 @@ add_library(glissade_app_commands
   export_command.cc
   frame_recorder.cc
   inspect_command.cc
+  merge_command.cc
   render_command.cc
   replay_command.cc
   run_command.cc

@@ -7,6 +7,7 @@
 #include "analyze_command.h"
 #include "bench_command.h"
 #include "export_command.h"
+#include "merge_command.h"
 #include "gui/gui_session.h"
 #include "inspect_command.h"
 #include "render_command.h"
@@ -147,6 +148,9 @@ int main(int argc, char** argv) {
   study_cmd->add_option("--seed", study.seed, "seed of the synthetic participants");
   study_cmd->add_option("--first-participant", study.first_participant,
                         "number of the first synthetic participant (S01 is 1)");
+  study_cmd->add_option("--shard", study.shard,
+                        "K/N with --synthetic: only shard K of N of the participants (glissade "
+                        "merge joins the shards' databases)");
   study_cmd->add_option("--decimation", study.decimation,
                         "record every k-th tick (1: all, needed to replay)");
   study_cmd->add_option("--timeout", study.timeout, "abort a trial not done by then [s]");
@@ -199,6 +203,12 @@ int main(int argc, char** argv) {
                          "the --json reports of a sweep's shards: print the whole sweep's report")
       ->expected(1, -1);
 
+  glissade::MergeOptions merge_options;
+  CLI::App* merge_cmd = app.add_subcommand(
+      "merge", "study databases from several machines or sites into one new database");
+  merge_cmd->add_option("db", merge_options.inputs, "study databases to merge")->required();
+  merge_cmd->add_option("--out", merge_options.out, "the new database to write")->required();
+
   glissade::ExportOptions export_options;
   CLI::App* export_cmd = app.add_subcommand("export", "a study database as tidy CSV files");
   export_cmd->add_option("db", export_options.db, "study database")->required();
@@ -250,6 +260,8 @@ int main(int argc, char** argv) {
       if (!result.value("recording_error", std::string()).empty()) return 1;
     } else if (*stress_cmd) {
       return glissade::stress(stress);
+    } else if (*merge_cmd) {
+      std::cout << glissade::mergeStudies(merge_options).dump(2) << "\n";
     } else if (*export_cmd) {
       std::cout << glissade::exportStudy(export_options).dump(2) << "\n";
     } else if (*analyze_cmd) {

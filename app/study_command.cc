@@ -5,6 +5,7 @@
 
 #include "glissade/engine/input_error.h"
 #include "glissade/engine/robot_file.h"
+#include "shard.h"
 #include "gui/study_gui.h"
 #include "study/protocol.h"
 #include "study/synthetic_study.h"
@@ -23,6 +24,9 @@ nlohmann::json runStudy(const StudyOptions& o) {
   const std::string protocol_path = resolveProtocolPath(o.protocol);
   if (o.synthetic < 0) {
     throw InputError("--synthetic: " + std::to_string(o.synthetic) + ": expected 1 to 1000 participants");
+  }
+  if (!o.shard.empty() && o.synthetic == 0) {
+    throw InputError("--shard: " + o.shard + ": expected with --synthetic N (a batch to split)");
   }
   if (o.order_row < -1) {
     throw InputError("--order-row: " + std::to_string(o.order_row) + ": expected a row >= 0");
@@ -73,6 +77,18 @@ nlohmann::json runStudy(const StudyOptions& o) {
   s.participants = o.synthetic;
   s.seed = o.seed;
   s.first_participant = o.first_participant;
+  if (!o.shard.empty()) {
+    // the shard's participants: numbered as in the whole batch, so that their people, orders
+    // and seeds are the whole batch's (glissade merge puts the shards' databases together)
+    const Shard shard = parseShard(o.shard, "--shard");
+    if (shard.count > o.synthetic) {
+      throw InputError("--shard: " + o.shard + ": expected at most as many shards as --synthetic (" +
+                       std::to_string(o.synthetic) + ")");
+    }
+    const ShardRange range = shardRange(o.synthetic, shard);
+    s.first_participant = o.first_participant + range.begin;
+    s.participants = range.end - range.begin;
+  }
   s.sample_decimation = o.decimation;
   s.dynamics = o.kinematic ? Dynamics::kKinematic : Dynamics::kMultiBody;
   if (!(o.timeout > 0.0 && o.timeout <= 3600.0)) {

@@ -16,6 +16,7 @@ struct StudyOptions {
   int synthetic = 0;        // synthetic participants to run headless
   unsigned seed = 1;
   int first_participant = 1;
+  std::string shard;  // "K/N" with --synthetic: only shard K of N of the participants
   int decimation = 1;       // keep every k-th tick as a sample (1: all, needed for replay)
   bool kinematic = false;
   double timeout = 180.0;   // a trial not done by then is aborted [s]

@@ -7,6 +7,7 @@ add_library(glissade_study_record STATIC
   sample_writer.cc
   sqlite_handles.cc
   study_database.cc
+  study_merge.cc
   study_query.cc
   study_rows.cc
   writer_lock.cc)

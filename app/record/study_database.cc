@@ -165,7 +165,7 @@ bool parseTrialState(std::string_view name, TrialState* state) {
 
 StudyDatabase::StudyDatabase(const std::string& path, StudyDatabaseOptions options)
     : options_(std::move(options)),
-      db_(path, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE) {
+      db_(path, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE | SQLITE_OPEN_URI) {
   // SQLite opens a file it may not write read-only without a word: refuse it here
   if (sqlite3_db_readonly(db_.get(), "main") == 1) {
     db_.fail(SQLITE_READONLY, "opening for writing", "the file is read-only");

@@ -23,6 +23,8 @@
 //   answers      (session_id, part, condition, item, value INTEGER, answered_utc)
 //   samples      (trial_id, tick, t [s], q1..q8 [rad], user_vx..user_wz and exec_vx..exec_wz
 //                 [m/s, rad/s], ee_x, ee_y, ee_z [m], min_clearance [m], status, mode)
+//   origins      (session_id, source, source_session_id, merged_utc): only in a database that
+//                 mergeFrom made, where each session came from
 // Wall-clock times are ISO 8601 UTC with milliseconds ("2024-05-01T09:30:00.250Z"); sim times
 // are the simulation's clock [s]. Samples keep the joint positions in 8 nullable columns
 // q1..q8 (the engine's kMaxDof, numbered like trace.csv and the robot files' joint_1...), NULL
@@ -166,6 +168,12 @@ struct ResumePoint {
   std::optional<TrialPosition> interrupted;     // the trial cut short, to be repeated
 };
 
+// The rows mergeFrom copied, by table.
+struct MergeCounts {
+  std::int64_t participants = 0, sessions = 0, trials = 0, target_times = 0, events = 0,
+               answers = 0, samples = 0;
+};
+
 // Settings of a StudyDatabase.
 struct StudyDatabaseOptions {
   // The wall clock: seconds since 1970-01-01 UTC; the system clock when empty.
@@ -246,6 +254,15 @@ class StudyDatabase {
   // Returns the trial's samples by tick; their status and mode point into this object.
   std::vector<Sample> samples(std::int64_t trial_id);
   std::int64_t sampleCount(std::int64_t trial_id);
+
+  // Appends another study database (a shard's, another site's) in one transaction: its
+  // participants, sessions, trials, target times, events, answers and samples under new ids
+  // (the same rows otherwise, the wall-clock times included), and where each session came from
+  // in the table origins (session_id, source, source_session_id, merged_utc; a merged source's
+  // origins carried on). Throws RecordError naming the source, with nothing written, if it is
+  // not a study database of this schema, if a process is writing it, or if one of its
+  // participants is already here (a participant's sessions are never mixed).
+  MergeCounts mergeFrom(const std::string& source_path);
 
   // Returns the first value a pragma answers, e.g. pragma("journal_mode") == "wal",
   // pragma("integrity_check") == "ok"; `name` is a pragma's name, nothing else.

@@ -52,6 +52,16 @@ std::mutex& WriterLock::heldMutex() {
   return mutex;
 }
 
+std::optional<WriterLockHolder> WriterLock::heldBy(const std::string& database_path) {
+  const std::string path = lockPath(database_path);
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) return std::nullopt;  // never opened for writing, or its directory is elsewhere
+  const bool held = ::flock(fd, LOCK_SH | LOCK_NB) != 0 && errno == EWOULDBLOCK;
+  ::close(fd);
+  if (!held) return std::nullopt;
+  return readHolder(path);
+}
+
 WriterLock::WriterLock(const std::string& database_path, const std::string& since_utc) {
   const std::string path = lockPath(database_path);
   // read-only is enough for flock: a lock file another user made still locks

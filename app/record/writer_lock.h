@@ -8,6 +8,7 @@
 
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -32,6 +33,8 @@ class WriterLock {
 
   // The lock file's path.
   static std::string lockPath(const std::string& database_path);
+  // The process holding `database_path` now, if any (the lock is tried and let go at once).
+  static std::optional<WriterLockHolder> heldBy(const std::string& database_path);
   // Reads a lock file's holder; empty fields where it says nothing readable.
   static WriterLockHolder readHolder(const std::string& lock_path);
 

@@ -276,6 +276,97 @@ TEST(StudyCommand, ABatchKilledInItsSecondParticipantResumesAsAWhole) {
   EXPECT_EQ(sqlValue(db, "SELECT count(*) FROM sessions"), "2");
 }
 
+// Every row of every table of a study database, as Python's sqlite3 reads it, with the ids
+// replaced by what they point to (participant, ordinal, repetition) and the wall-clock times
+// left out: two databases of the same participants' same runs print the same.
+std::string studyContent(const std::string& db) {
+  const std::string py = testing::testDirectory("content_") + "/content.py";
+  std::ofstream(py) << R"py(
+import sqlite3, sys
+c = sqlite3.connect('file:' + sys.argv[1] + '?mode=ro', uri=True)
+trial = {r[0]: r[1:] for r in c.execute(
+    'SELECT t.id, s.participant_id, t.ordinal, t.state, t.started_sim FROM trials t '
+    'JOIN sessions s ON s.id = t.session_id')}
+session = {r[0]: r[1] for r in c.execute('SELECT id, participant_id FROM sessions')}
+ref = {'trial_id': trial, 'replaces_trial_id': trial, 'session_id': session}
+for table in ['participants', 'sessions', 'trials', 'target_times', 'events', 'answers', 'samples']:
+    cols = [r[1] for r in c.execute('PRAGMA table_info(%s)' % table)]
+    keep = [x for x in cols if not x.endswith('_utc') and x != 'id']
+    rows = []
+    for r in c.execute('SELECT %s FROM %s' % (','.join(keep), table)):
+        rows.append(tuple(ref[k].get(v, v) if k in ref else v for k, v in zip(keep, r)))
+    rows.sort(key=repr)
+    print(table, len(rows), hash(repr(rows)) if table == 'samples' else '')
+    if table != 'samples':
+        for r in rows: print(' ', r)
+)py";
+  const auto [code, out] = testing::runShell("PYTHONHASHSEED=0 /usr/bin/python3 " + py + " '" + db + "' 2>&1");
+  EXPECT_EQ(code, 0) << out;
+  return out;
+}
+
+TEST(StudyCommand, AShardedSyntheticStudyMergesIntoTheUnshardedOne) {
+  const std::string dir = testing::testDirectory("study_");
+  const std::string common = "study ch1-study --synthetic 3 --seed 4 --timeout 30 ";
+  ASSERT_EQ(testing::runGlissade(common + "--db " + dir + "/whole.sqlite").first, 0);
+  for (const std::string k : {"1", "2"}) {
+    const auto [code, out] = testing::runGlissadeOut(common + "--shard " + k + "/2 --db " + dir + "/s" + k + ".sqlite");
+    ASSERT_EQ(code, 0) << out;
+    EXPECT_EQ(nlohmann::json::parse(out)["participants"], k == "1" ? 1 : 2);
+  }
+  const auto [code, out] = testing::runGlissadeOut("merge " + dir + "/s2.sqlite " + dir + "/s1.sqlite --out " +
+                                                   dir + "/merged.sqlite");
+  ASSERT_EQ(code, 0) << out;
+  const nlohmann::json merged = nlohmann::json::parse(out);
+  EXPECT_EQ(merged["participants"], 3);
+  EXPECT_EQ(merged["sources"].size(), 2u);
+  const std::string whole = studyContent(dir + "/whole.sqlite");
+  EXPECT_NE(whole.find("samples "), std::string::npos);
+  EXPECT_EQ(studyContent(dir + "/merged.sqlite"), whole);
+  // where each session came from, and the merged database reads as any other
+  EXPECT_EQ(sqlValue(dir + "/merged.sqlite", "SELECT group_concat(source || ':' || source_session_id) FROM origins"),
+            dir + "/s2.sqlite:1," + dir + "/s2.sqlite:2," + dir + "/s1.sqlite:1");
+  EXPECT_EQ(sqlValue(dir + "/merged.sqlite", "SELECT count(*) FROM pragma_foreign_key_check"), "0");
+  EXPECT_EQ(testing::runGlissade("export " + dir + "/merged.sqlite --csv " + dir + "/csv").first, 0);
+  // and a batch run on the merged database goes on from there: nothing left to do
+  const auto [again_code, again] = testing::runGlissadeOut(common + "--db " + dir + "/merged.sqlite");
+  ASSERT_EQ(again_code, 0) << again;
+  EXPECT_EQ(nlohmann::json::parse(again)["skipped_participants"], 3);
+}
+
+TEST(StudyCommand, MergeRefusesConflictsAndWritesNothing) {
+  const std::string dir = testing::testDirectory("study_");
+  const std::string a = dir + "/a.sqlite", b = dir + "/b.sqlite", out = dir + "/out.sqlite";
+  ASSERT_EQ(testing::runGlissade("study ch1-study --synthetic 1 --timeout 20 --decimation 50 --db " + a).first, 0);
+  ASSERT_EQ(testing::runGlissade("study ch1-study --synthetic 1 --seed 2 --timeout 20 --decimation 50 --db " + b).first, 0);
+  // S01 twice: two different people under one id
+  auto [code, err] = testing::runGlissade("merge " + a + " " + b + " --out " + out);
+  EXPECT_EQ(code, 2);
+  EXPECT_NE(err.find(b + ": participant: S01: expected a participant in one database only (" + a + " has them too"),
+            std::string::npos) << err;
+  EXPECT_FALSE(std::filesystem::exists(out));
+  // an existing output, an input that is no study database, a shard count past the batch
+  std::ofstream(dir + "/exists.sqlite") << "x";
+  std::tie(code, err) = testing::runGlissade("merge " + a + " --out " + dir + "/exists.sqlite");
+  EXPECT_EQ(code, 2);
+  EXPECT_NE(err.find("expected a new file"), std::string::npos) << err;
+  std::ofstream(dir + "/text.sqlite") << "not a database";
+  std::tie(code, err) = testing::runGlissade("merge " + a + " " + dir + "/text.sqlite --out " + out);
+  EXPECT_EQ(code, 2);
+  EXPECT_NE(err.find(dir + "/text.sqlite"), std::string::npos) << err;
+  EXPECT_FALSE(std::filesystem::exists(out));
+  std::tie(code, err) = testing::runGlissade("study ch1-study --synthetic 2 --shard 3/3 --db " + dir + "/x.sqlite");
+  EXPECT_EQ(code, 2);
+  EXPECT_NE(err.find("--shard: 3/3: expected at most as many shards as --synthetic (2)"), std::string::npos) << err;
+  std::tie(code, err) = testing::runGlissade("study ch1-study --participant P1 --shard 1/2 --db " + dir + "/x.sqlite");
+  EXPECT_EQ(code, 2);
+  EXPECT_NE(err.find("--shard: 1/2: expected with --synthetic"), std::string::npos) << err;
+  // one database alone merges into a copy of itself
+  std::tie(code, err) = testing::runGlissade("merge " + a + " --out " + out);
+  EXPECT_EQ(code, 0) << err;
+  EXPECT_EQ(studyContent(out), studyContent(a));
+}
+
 TEST(StudyCommand, BadArgumentsExitWithCodeTwo) {
   const std::string dir = testing::testDirectory("study_");
   auto [code, err] = testing::runGlissade("study ch3-study");
