@@ -106,3 +106,10 @@ endforeach()
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 add_test(NAME deb_src_entries_test
   COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/scripts/deb_src_entries_test.py)
+
+# A real single-node Slurm (munge, slurmctld, slurmd on localhost) running the job-array scripts
+# of scripts/slurm/, their merged results against unsharded runs. Root only, and not in the
+# default suite: `ctest --preset slurm`.
+add_test(NAME slurm_shards_test
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm_shards_test.sh $<TARGET_FILE:glissade> ${PROJECT_SOURCE_DIR})
+set_tests_properties(slurm_shards_test PROPERTIES LABELS slurm TIMEOUT 900 RUN_SERIAL ON)

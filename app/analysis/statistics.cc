@@ -270,7 +270,8 @@ TestResult wilcoxonSignedRank(const std::vector<double>& x, const std::vector<do
     throw std::invalid_argument("wilcoxonSignedRank: all " + std::to_string(d.size()) +
                                 " differences x - y are zero, expected at least one non-zero");
   }
-  // scipy 1.10's method='auto': exact up to 50 pairs, but zeros force the approximation
+  // scipy 1.10's method='auto': exact up to 50 pairs, but zeros force the approximation (1.15
+  // runs a permutation test for ties or zeros up to 13 pairs, and the approximation above)
   const bool exact = d.size() <= kWilcoxonExactMaxPairs && zeros == 0;
   // zero_method='wilcox': drop the zero differences (only the approximation can have any)
   d.erase(std::remove(d.begin(), d.end(), 0.0), d.end());
@@ -287,9 +288,12 @@ TestResult wilcoxonSignedRank(const std::vector<double>& x, const std::vector<do
 
   double p = 1.0;
   if (exact) {
-    // exact null distribution of W+; with ties scipy truncates W+ to an integer
+    // exact null distribution of W+, defined on integers; with ties W+ can be a half-integer,
+    // rounded the conservative way for each tail (up for P(W+ <= w), down for P(W+ >= w)), as
+    // scipy does since 1.13 (gh-19872; 1.10 rounded down for both, too small a p for `less`)
     const std::vector<std::uint64_t> counts = wilcoxonCounts(count);
-    const std::size_t r = static_cast<std::size_t>(r_plus);
+    const std::size_t lo = static_cast<std::size_t>(std::floor(r_plus));
+    const std::size_t hi = static_cast<std::size_t>(std::ceil(r_plus));
     const auto tail = [&](std::size_t from, std::size_t to) {  // P(from <= W+ <= to)
       std::uint64_t sum = 0;
       for (std::size_t s = from; s <= to; ++s) sum += counts[s];
@@ -298,13 +302,13 @@ TestResult wilcoxonSignedRank(const std::vector<double>& x, const std::vector<do
     const std::size_t max_sum = counts.size() - 1;
     switch (alternative) {
       case Alternative::kLess:
-        p = tail(0, r);
+        p = tail(0, hi);
         break;
       case Alternative::kGreater:
-        p = tail(r, max_sum);
+        p = tail(lo, max_sum);
         break;
       case Alternative::kTwoSided:
-        p = r == max_sum / 2 ? 1.0 : 2.0 * std::min(tail(0, r), tail(r, max_sum));
+        p = std::min(1.0, 2.0 * std::min(tail(0, hi), tail(lo, max_sum)));
         break;
     }
   } else {

@@ -150,21 +150,25 @@ bool GamepadDevices::attachVirtual(std::string* error) {
     *error = SDL_GetError();
     return false;
   }
-  // SDL's own mapping of a virtual controller leaves out the touchpad button: give it a full
-  // one-to-one mapping (the GUID's CRC characters zeroed, or SDL ignores the mapping)
+  // SDL's own mapping of a virtual controller leaves out the touchpad button (2.26 and 2.32
+  // alike): give it a full one-to-one mapping, once for the GUID with its CRC characters zeroed
+  // (what SDL 2.26, Debian 12, matches) and once for the exact GUID (what 2.32, Debian 13,
+  // prefers to its own mapping)
   char guid[64];
   SDL_JoystickGetGUIDString(SDL_JoystickGetDeviceGUID(index), guid, sizeof guid);
-  for (int i = 4; i < 8; ++i) guid[i] = '0';
-  std::string mapping = std::string(guid) + "," + desc.name + ",";
+  std::string body = std::string(",") + desc.name + ",";
   for (int b = 0; b < SDL_CONTROLLER_BUTTON_MAX; ++b) {
-    mapping += std::string(SDL_GameControllerGetStringForButton(
-                   static_cast<SDL_GameControllerButton>(b))) + ":b" + std::to_string(b) + ",";
+    body += std::string(SDL_GameControllerGetStringForButton(
+                static_cast<SDL_GameControllerButton>(b))) + ":b" + std::to_string(b) + ",";
   }
   for (int a = 0; a < SDL_CONTROLLER_AXIS_MAX; ++a) {
-    mapping += std::string(SDL_GameControllerGetStringForAxis(
-                   static_cast<SDL_GameControllerAxis>(a))) + ":a" + std::to_string(a) + ",";
+    body += std::string(SDL_GameControllerGetStringForAxis(
+                static_cast<SDL_GameControllerAxis>(a))) + ":a" + std::to_string(a) + ",";
   }
-  SDL_GameControllerAddMapping(mapping.c_str());
+  std::string zeroed = guid;
+  for (int i = 4; i < 8; ++i) zeroed[i] = '0';
+  SDL_GameControllerAddMapping((zeroed + body).c_str());
+  SDL_GameControllerAddMapping((std::string(guid) + body).c_str());
   virtual_ = SDL_JoystickOpen(index);
   if (virtual_ == nullptr) {
     *error = SDL_GetError();

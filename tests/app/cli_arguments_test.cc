@@ -110,7 +110,7 @@ TEST(CliArguments, EveryBadArgumentExitsWithCodeTwoAndSaysWhy) {
       {"study ch1-study --synthetic 1 --timeout 0 --db DIR/x.sqlite", "--timeout"},
       {"study ch1-study --synthetic 1 --decimation 0 --db DIR/x.sqlite", "--decimation"},
       {"study ch1-study --synthetic 1 --db /proc/no/such.sqlite", "/proc/no/such.sqlite"},
-      {"study ch1-study --synthetic 1 --db DB", "S01"},
+      {"study ch1-study --synthetic 1 --seed 2 --db DB", "S01 (synthetic (seed 1)): expected a participant of this batch"},
       {"study ch1-study --synthetic 1 --participant P01", "--synthetic"},
       {"study ch1-study --synthetic 1 --operator --db DIR/x.sqlite", "--participant"},
       {"study ch1-study --participant P01 --width 10 --db DIR/y.sqlite", "--width"},

@@ -87,6 +87,17 @@ std::string readFile(const std::filesystem::path& path) {
   return text.str();
 }
 
+TestResult compute(const Case& c) {
+  switch (c.kind) {
+    case Kind::kFriedman: return friedman(c.rows);
+    case Kind::kSign: return signTest(c.rows.at(0), c.rows.at(1), c.alternative);
+    case Kind::kWilcoxon: return wilcoxonSignedRank(c.rows.at(0), c.rows.at(1), c.alternative);
+    case Kind::kMannWhitney: return mannWhitneyU(c.rows.at(0), c.rows.at(1), c.alternative);
+    case Kind::kSummary: break;
+  }
+  throw std::logic_error("compute: a summary is not a test");
+}
+
 // Writes the cases, runs scipy_reference.py on them and reads its answers back.
 ScipyAnswers runScipy(const std::vector<Case>& cases) {
   ScipyAnswers answers;
@@ -110,8 +121,17 @@ ScipyAnswers runScipy(const std::vector<Case>& cases) {
     file.precision(17);  // every double reads back as itself
     for (std::size_t i = 0; i < cases.size(); ++i) {
       const Case& c = cases[i];
+      // the method our function chose: scipy computes the same one, named, so that its
+      // answer does not depend on the version's 'auto' rules
+      std::string method = "-";
+      if (c.kind != Kind::kSummary) {
+        try {
+          method = compute(c).method;
+        } catch (const std::invalid_argument&) {
+        }
+      }
       file << i << ' ' << kindName(c.kind) << ' ' << alternativeName(c.alternative) << ' '
-           << c.rows.size() << '\n';
+           << c.rows.size() << ' ' << method << '\n';
       for (const std::vector<double>& row : c.rows) {
         file << row.size();
         for (double v : row) file << ' ' << v;
@@ -177,16 +197,6 @@ ScipyAnswers runScipy(const std::vector<Case>& cases) {
   return answers;
 }
 
-TestResult compute(const Case& c) {
-  switch (c.kind) {
-    case Kind::kFriedman: return friedman(c.rows);
-    case Kind::kSign: return signTest(c.rows.at(0), c.rows.at(1), c.alternative);
-    case Kind::kWilcoxon: return wilcoxonSignedRank(c.rows.at(0), c.rows.at(1), c.alternative);
-    case Kind::kMannWhitney: return mannWhitneyU(c.rows.at(0), c.rows.at(1), c.alternative);
-    case Kind::kSummary: break;
-  }
-  throw std::logic_error("compute: a summary is not a test");
-}
 
 void expectProbability(double actual, double expected, const std::string& what) {
   EXPECT_NEAR(actual, expected, kTolerance) << what;
@@ -217,7 +227,10 @@ void expectAgreement(const Case& c, const Reference& reference, const std::strin
     ASSERT_FALSE(scipy_rejects) << what << ": scipy rejects it, we answered p = " << r.p_value;
     EXPECT_NEAR(r.statistic, reference.values[0], kTolerance) << what << ": statistic";
     expectProbability(r.p_value, reference.values[1], what + ": p-value");
-    if (reference.method != "either") {
+    // the method 'auto' chose: our rules are scipy 1.10's (Debian 12), which later versions
+    // change (1.15, Debian 13, takes the exact distribution further): compared on 1.10 only,
+    // the p-values above on every version
+    if (reference.method != "either" && version.rfind("1.10.", 0) == 0) {
       EXPECT_EQ(r.method, reference.method) << what;
     }
   } catch (const std::invalid_argument& e) {
@@ -483,7 +496,6 @@ TEST(Summarize, AgreesWithNumpy) {
 // Where our functions throw, scipy raises or answers NaN as well.
 TEST(Statistics, RejectsWhatScipyRejects) {
   expectScipyAgrees({
-      {"wilcoxon/all zeros n=5", Kind::kWilcoxon, Alternative::kTwoSided, {{1, 2, 3, 4, 5}, {1, 2, 3, 4, 5}}},
       {"wilcoxon/all zeros n=60", Kind::kWilcoxon, Alternative::kLess,
        {std::vector<double>(60, 2.0), std::vector<double>(60, 2.0)}},
       {"sign/all zeros", Kind::kSign, Alternative::kGreater, {{1, 2, 3}, {1, 2, 3}}},
@@ -491,15 +503,25 @@ TEST(Statistics, RejectsWhatScipyRejects) {
       {"friedman/all blocks tied", Kind::kFriedman, Alternative::kTwoSided, {{1, 1, 1}, {4, 4, 4}}},
       {"summary/one value", Kind::kSummary, Alternative::kTwoSided, {{3.5}}},
   });
+  // all differences zero under 50 pairs: scipy 1.10 raises, 1.15 answers p = 1 (and NaN above
+  // 50 pairs); there is nothing to test, and we say so
+  EXPECT_THROW(wilcoxonSignedRank({1, 2, 3, 4, 5}, {1, 2, 3, 4, 5}, Alternative::kTwoSided),
+               std::invalid_argument);
 }
 
-// The version the 'auto' rules were taken from.
-TEST(Statistics, ReferenceIsScipy110) {
-  const ScipyAnswers answers = runScipy({});
-  ASSERT_TRUE(answers.failure.empty()) << answers.failure;
-  EXPECT_EQ(answers.version.rfind("1.10.", 0), 0u)
-      << "scipy " << answers.version << ": these functions reproduce the method='auto' rules "
-      << "of scipy 1.10 (Debian 12's python3-scipy 1.10.1), which other versions change";
+// A tied W+ (a half-integer) rounded the conservative way for each tail: the exact p-values of
+// a 4-pair sample with |d| = 1, 2, 2, 3 counted by hand over the 16 sign patterns.
+TEST(WilcoxonSignedRank, RoundsATiedStatisticConservatively) {
+  // d = +1, -2, +2, -3: ranks 1, 2.5, 2.5, 4, so W+ = 3.5. The subsets of {1, 2, 3, 4} (the
+  // integer distribution) by sum: 0:1 1:1 2:1 3:2 4:2 5:2 6:2 7:2 8:1 9:1 10:1.
+  const std::vector<double> x = {1, 0, 2, 0}, y = {0, 2, 0, 3};
+  const TestResult less = wilcoxonSignedRank(x, y, Alternative::kLess);
+  const TestResult greater = wilcoxonSignedRank(x, y, Alternative::kGreater);
+  EXPECT_EQ(less.method, "exact");
+  EXPECT_EQ(less.statistic, 3.5);
+  EXPECT_DOUBLE_EQ(less.p_value, 7.0 / 16.0);      // P(W+ <= 4): rounded up
+  EXPECT_DOUBLE_EQ(greater.p_value, 13.0 / 16.0);  // P(W+ >= 3): rounded down
+  EXPECT_DOUBLE_EQ(wilcoxonSignedRank(x, y, Alternative::kTwoSided).p_value, 14.0 / 16.0);
 }
 
 // Textbook values, independent of scipy.
