@@ -18,6 +18,7 @@ add_library(glissade_engine
   src/input_error.cc
   src/limitation_builder.cc
   src/mesh_file.cc
+  src/ply_mesh.cc
   src/off_header.cc
   src/physics_world.cc
   src/ply_header.cc

@@ -10,14 +10,16 @@
 #include "file_extension.h"
 #include "glissade/engine/input_error.h"
 #include "glissade/engine/off_header.h"
-#include "glissade/engine/ply_header.h"
+#include "glissade/engine/ply_mesh.h"
 
 namespace glissade {
 
 TriangleSoup readMeshFile(const std::string& path, bool allow_points_only) {
   const std::string ext = lowerExtension(path);
-  if (ext == ".ply") checkPlyFile(path, PlyReader::kAssimp);  // assimp can hang on a malformed PLY header
-  if (ext == ".off") checkOffFile(path);  // ... and allocate what an OFF header declares
+  // PLY is read here, the same whatever assimp the system has (5.2 and 5.4 read some files
+  // differently, and 5.2 can hang on a malformed header or allocate what a list count says)
+  if (ext == ".ply") return readPlyMesh(path, allow_points_only);
+  if (ext == ".off") checkOffFile(path);  // assimp allocates what an OFF header declares
   // the whole node hierarchy's transforms are applied (URDF meshes from COLLADA files carry them);
   // the importer's output is validated first, so that a malformed file (a face naming a vertex
   // that is not there) is refused there instead of tripping an assertion in a later step

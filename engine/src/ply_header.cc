@@ -1,6 +1,7 @@
 #include "glissade/engine/ply_header.h"
 
 #include <charconv>
+#include <cstring>
 #include <fstream>
 #include <iterator>
 #include <sstream>
@@ -132,10 +133,26 @@ void splitValues(const std::string& line, std::vector<std::string_view>* values)
   }
 }
 
-void walkAsciiBody(std::istream& file, const PlyHeader& header, const std::string& path, int line_number) {
+// A checked value as a number (a float, or an integer in range for its type).
+double numberOf(std::string_view v, PlyType type) {
+  if (isFloatType(type)) {
+    double x = 0.0;
+    const auto [end, error] = std::from_chars(v.data() + (!v.empty() && v[0] == '+' ? 1 : 0), v.data() + v.size(), x);
+    // out of a double's range: strtod's infinity or zero (a mesh reader refuses the infinity)
+    if (error != std::errc()) x = std::strtod(std::string(v).c_str(), nullptr);
+    return x;
+  }
+  std::int64_t n = 0;
+  parseInteger(v, true, &n);
+  return static_cast<double>(n);
+}
+
+void walkAsciiBody(std::istream& file, const PlyHeader& header, const std::string& path, int line_number,
+                   PlyValueSink* sink) {
   std::string line;
   std::vector<std::string_view> values;
-  for (const PlyElement& e : header.elements) {
+  for (std::size_t element = 0; element < header.elements.size(); ++element) {
+    const PlyElement& e = header.elements[element];
     for (std::int64_t k = 0; k < e.count; ++k) {
       // the field an error names, built only then: "face 3 vertex_indices count", "... 2"
       auto where = [&](const PlyProperty* p, std::int64_t item) {
@@ -163,6 +180,10 @@ void walkAsciiBody(std::istream& file, const PlyHeader& header, const std::strin
         const std::string_view v = values[next++];
         const PlyType type = item == 0 ? p.count_type : p.type;
         if (!isValue(v, type)) throw InputError(path, line_number, where(&p, item), std::string(v), expectedValue(type));
+        if (sink != nullptr) {
+          sink->value(static_cast<int>(element), k, static_cast<int>(&p - e.properties.data()), item,
+                      numberOf(v, type));
+        }
         return v;
       };
       for (const PlyProperty& p : e.properties) {
@@ -190,7 +211,37 @@ void walkAsciiBody(std::istream& file, const PlyHeader& header, const std::strin
 }
 
 // Walks a binary body: every byte declared must be there and every list count covered.
-void walkBinaryBody(std::istream& file, const PlyHeader& header, const std::string& path, int line_number) {
+// A binary value of `type` from its bytes, in the file's byte order.
+double binaryValue(const unsigned char* b, PlyType type, bool big_endian) {
+  const int n = plyTypeBytes(type);
+  unsigned char ordered[8] = {};
+  for (int i = 0; i < n; ++i) ordered[i] = b[big_endian ? n - 1 - i : i];  // to little-endian
+  std::uint64_t bits = 0;
+  for (int i = 0; i < n; ++i) bits |= std::uint64_t{ordered[i]} << (8 * i);
+  switch (type) {
+    case PlyType::kInt8: return static_cast<std::int8_t>(bits);
+    case PlyType::kUInt8: return static_cast<std::uint8_t>(bits);
+    case PlyType::kInt16: return static_cast<std::int16_t>(bits);
+    case PlyType::kUInt16: return static_cast<std::uint16_t>(bits);
+    case PlyType::kInt32: return static_cast<std::int32_t>(bits);
+    case PlyType::kUInt32: return static_cast<std::uint32_t>(bits);
+    case PlyType::kFloat32: {
+      const std::uint32_t word = static_cast<std::uint32_t>(bits);
+      float f;
+      std::memcpy(&f, &word, sizeof f);
+      return f;
+    }
+    case PlyType::kFloat64: {
+      double d;
+      std::memcpy(&d, &bits, sizeof d);
+      return d;
+    }
+  }
+  return 0.0;
+}
+
+void walkBinaryBody(std::istream& file, const PlyHeader& header, const std::string& path, int line_number,
+                    PlyValueSink* sink) {
   const bool big_endian = header.format == PlyHeader::Format::kBinaryBigEndian;
   file.clear();
   file.seekg(0, std::ios::end);
@@ -201,7 +252,17 @@ void walkBinaryBody(std::istream& file, const PlyHeader& header, const std::stri
                      "at least " + std::to_string(needed) + " bytes after end_header for the elements the header "
                      "declares (" + std::to_string(e.count) + " " + e.name + ")");
   };
-  for (const PlyElement& e : header.elements) {
+  // with a sink, each value is read and handed on as the walk passes it
+  auto hand_on = [&](int element, std::int64_t k, int property, std::int64_t item, PlyType type,
+                     std::int64_t at) {
+    unsigned char b[8];
+    file.clear();
+    file.seekg(header.body_offset + at);
+    file.read(reinterpret_cast<char*>(b), plyTypeBytes(type));
+    sink->value(element, k, property, item, binaryValue(b, type, big_endian));
+  };
+  for (std::size_t element = 0; element < header.elements.size(); ++element) {
+    const PlyElement& e = header.elements[element];
     if (e.properties.empty()) continue;  // and so without items
     bool has_list = false;
     std::int64_t bytes = 0;
@@ -209,16 +270,20 @@ void walkBinaryBody(std::istream& file, const PlyHeader& header, const std::stri
       has_list = has_list || p.is_list;
       bytes += plyTypeBytes(p.type);
     }
-    if (!has_list) {  // skipped whole
+    if (!has_list && sink == nullptr) {  // skipped whole
       if (e.count > (size - position) / bytes) ended(position + e.count * bytes, e);
       position += e.count * bytes;
       continue;
     }
+    if (!has_list && e.count > (size - position) / bytes) ended(position + e.count * bytes, e);
     for (std::int64_t k = 0; k < e.count; ++k) {
-      for (const PlyProperty& p : e.properties) {
+      for (std::size_t property = 0; property < e.properties.size(); ++property) {
+        const PlyProperty& p = e.properties[property];
+        const int pi = static_cast<int>(property);
         if (!p.is_list) {
+          if (position + plyTypeBytes(p.type) > size) ended(position + plyTypeBytes(p.type), e);
+          if (sink != nullptr) hand_on(static_cast<int>(element), k, pi, -1, p.type, position);
           position += plyTypeBytes(p.type);
-          if (position > size) ended(position, e);
           continue;
         }
         const int count_bytes = plyTypeBytes(p.count_type);
@@ -243,6 +308,13 @@ void walkBinaryBody(std::istream& file, const PlyHeader& header, const std::stri
                            std::to_string(count),
                            "a list count that the values after it cover (the file has " +
                                std::to_string(size - position + count_bytes) + " bytes from the count on)");
+        }
+        if (sink != nullptr) {
+          sink->value(static_cast<int>(element), k, pi, 0, static_cast<double>(count));
+          for (std::uint64_t i = 0; i < count; ++i) {
+            hand_on(static_cast<int>(element), k, pi, static_cast<std::int64_t>(i + 1), p.type,
+                    position + static_cast<std::int64_t>(i) * plyTypeBytes(p.type));
+          }
         }
         position += static_cast<std::int64_t>(count) * plyTypeBytes(p.type);
       }
@@ -270,7 +342,7 @@ int plyTypeBytes(PlyType type) {
   return 0;
 }
 
-PlyHeader checkPlyFile(const std::string& path, PlyReader reader) {
+PlyHeader checkPlyFile(const std::string& path, PlyReader reader, PlyValueSink* sink) {
   const bool assimp = reader == PlyReader::kAssimp;
   std::ifstream file(path, std::ios::binary);
   if (!file) throw InputError(path, 0, "file", path, "a readable PLY file");
@@ -414,10 +486,11 @@ PlyHeader checkPlyFile(const std::string& path, PlyReader reader) {
   // tests/fuzz/regressions/mesh/ply-list-count-past-the-file), and ASCII values must be read
   // alike by assimp, CGAL and this walk (ply-vertex-with-a-21-digit-number,
   // ply-word-among-a-face-list)
+  if (sink != nullptr) sink->header(header);
   if (header.format == PlyHeader::Format::kAscii) {
-    walkAsciiBody(file, header, path, header_lines);
+    walkAsciiBody(file, header, path, header_lines, sink);
   } else {
-    walkBinaryBody(file, header, path, header_lines);
+    walkBinaryBody(file, header, path, header_lines, sink);
   }
   return header;
 }

@@ -40,8 +40,19 @@ struct PlyHeader {
   std::int64_t body_offset = 0;  // bytes from the file's start to the first byte after end_header
 };
 
-// The library that reads the file after the check
-enum class PlyReader { kAssimp, kCgal };
+// Who reads the file's values: glissade's own mesh reader (ply_mesh.h: the values through a
+// PlyValueSink, as the walk reads them), or a library after the check.
+enum class PlyReader { kGlissade, kAssimp, kCgal };
+
+// Receives every value the walk reads: item `k` of element `element`, property `property`;
+// `list_item` -1 for a scalar, 0 for a list's count and 1, 2, ... for its values.
+class PlyValueSink {
+ public:
+  virtual ~PlyValueSink() = default;
+  // The header, read and checked, before the first value.
+  virtual void header(const PlyHeader& header) = 0;
+  virtual void value(int element, std::int64_t k, int property, std::int64_t list_item, double v) = 0;
+};
 
 // Reads the header of the PLY file at `path` and walks its body element by element. Throws
 // InputError naming the file, the line, the value and what was expected. Beyond the format's
@@ -64,6 +75,7 @@ enum class PlyReader { kAssimp, kCgal };
 //   properties come together right after its element line (assimp ends the property list at a
 //   comment or obj_info line and drops the properties after it);
 // - a binary body does not start with the byte 10 after "end_header\n" (assimp skips it).
-PlyHeader checkPlyFile(const std::string& path, PlyReader reader);
+// With a `sink`, every value is handed to it as it is read (kGlissade).
+PlyHeader checkPlyFile(const std::string& path, PlyReader reader, PlyValueSink* sink = nullptr);
 
 }  // namespace glissade
