@@ -30,4 +30,14 @@ ShardRange shardRange(int items, Shard shard) {
   return {at(shard.index - 1), at(shard.index)};
 }
 
+ShardRange shardOption(const std::string& text, const std::string& option, int items,
+                       const std::string& items_name) {
+  const Shard shard = parseShard(text, option);
+  if (shard.count > items) {
+    throw InputError(option + ": " + text + ": expected at most as many shards as " + items_name + " (" +
+                     std::to_string(items) + ")");
+  }
+  return shardRange(items, shard);
+}
+
 }  // namespace glissade

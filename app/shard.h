@@ -23,4 +23,9 @@ struct ShardRange {
 };
 ShardRange shardRange(int items, Shard shard);
 
+// The range of shard `text` ("K/N", the value of `option`) among `items` items, `items_name`
+// naming them in the error when N exceeds them (e.g. "--episodes"). Throws InputError.
+ShardRange shardOption(const std::string& text, const std::string& option, int items,
+                       const std::string& items_name);
+
 }  // namespace glissade

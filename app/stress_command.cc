@@ -56,12 +56,7 @@ int stress(const StressCommandOptions& o) {
   s.first_episode = o.first_episode;
   if (!o.shard.empty()) {
     // the shard's contiguous part of the episodes: the shards' union is the whole sweep
-    const Shard shard = parseShard(o.shard, "--shard");
-    if (shard.count > o.episodes) {
-      throw InputError("--shard: " + o.shard + ": expected at most as many shards as --episodes (" +
-                       std::to_string(o.episodes) + ")");
-    }
-    const ShardRange range = shardRange(o.episodes, shard);
+    const ShardRange range = shardOption(o.shard, "--shard", o.episodes, "--episodes");
     s.first_episode = o.first_episode + range.begin;
     s.episodes = range.end - range.begin;
   }

@@ -80,12 +80,7 @@ nlohmann::json runStudy(const StudyOptions& o) {
   if (!o.shard.empty()) {
     // the shard's participants: numbered as in the whole batch, so that their people, orders
     // and seeds are the whole batch's (glissade merge puts the shards' databases together)
-    const Shard shard = parseShard(o.shard, "--shard");
-    if (shard.count > o.synthetic) {
-      throw InputError("--shard: " + o.shard + ": expected at most as many shards as --synthetic (" +
-                       std::to_string(o.synthetic) + ")");
-    }
-    const ShardRange range = shardRange(o.synthetic, shard);
+    const ShardRange range = shardOption(o.shard, "--shard", o.synthetic, "--synthetic");
     s.first_participant = o.first_participant + range.begin;
     s.participants = range.end - range.begin;
   }

@@ -688,23 +688,24 @@ struct ChildOutcome {
   std::string text;
 };
 
-// Runs `body` in a child process as user nobody when this one is root, since root writes
-// read-only files and directories regardless; returns what it reports.
-ChildOutcome runUnprivileged(const std::function<void()>& body) {
+// Runs `body` in a forked child process (as user nobody with `unprivileged` when this one is
+// root, since root writes read-only files and directories regardless); returns the RecordError
+// it caught, or "no error".
+ChildOutcome runInChild(const std::function<void()>& body, bool unprivileged = false) {
   int fds[2];
   if (pipe(fds) != 0) return {};
   const pid_t pid = fork();
   if (pid == 0) {
     close(fds[0]);
     std::string text = "no error";
-    const bool root = geteuid() == 0;
-    if (root && (setgroups(0, nullptr) != 0 || setgid(65534) != 0 || setuid(65534) != 0)) {
+    const bool drop = unprivileged && geteuid() == 0;
+    if (drop && (setgroups(0, nullptr) != 0 || setgid(65534) != 0 || setuid(65534) != 0)) {
       text = "could not become nobody";
     } else {
       try {
         body();
       } catch (const RecordError& e) {
-        text = "RecordError " + std::to_string(e.code() & 0xff) + " " + e.what();
+        text = "RecordError " + (unprivileged ? std::to_string(e.code() & 0xff) + " " : std::string()) + e.what();
       } catch (const std::exception& e) {
         text = std::string("other exception ") + e.what();
       }
@@ -723,34 +724,7 @@ ChildOutcome runUnprivileged(const std::function<void()>& body) {
   return outcome;
 }
 
-// Runs `body` in a forked child as this user; returns what it reports, as runUnprivileged does.
-ChildOutcome runInChild(const std::function<void()>& body) {
-  int fds[2];
-  if (pipe(fds) != 0) return {};
-  const pid_t pid = fork();
-  if (pid == 0) {
-    close(fds[0]);
-    std::string text = "no error";
-    try {
-      body();
-    } catch (const RecordError& e) {
-      text = std::string("RecordError ") + e.what();
-    } catch (const std::exception& e) {
-      text = std::string("other exception ") + e.what();
-    }
-    const ssize_t written = write(fds[1], text.data(), text.size());
-    _exit(written == static_cast<ssize_t>(text.size()) ? 0 : 1);
-  }
-  close(fds[1]);
-  ChildOutcome outcome;
-  char buffer[4096];
-  for (ssize_t n; (n = read(fds[0], buffer, sizeof buffer)) > 0;) outcome.text.append(buffer, n);
-  close(fds[0]);
-  int status = 0;
-  waitpid(pid, &status, 0);
-  outcome.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return outcome;
-}
+ChildOutcome runUnprivileged(const std::function<void()>& body) { return runInChild(body, true); }
 
 TEST(StudyDatabase, OneProcessWritesAtATimeAndADeadOneHoldsNothing) {
   const std::string path = databasePath();
