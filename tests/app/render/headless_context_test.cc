@@ -47,7 +47,11 @@ TEST(HeadlessContext, TheDefaultIsEgl) {
 }
 
 TEST(HeadlessContext, EglAndOsmesaDrawTheSameFrame) {
-  if (!osmesaBuiltIn()) GTEST_SKIP() << "this build has no OSMesa (its Mesa ships none)";
+  if (!osmesaBuiltIn()) {
+    // a Mesa without OSMesa (25.1 and later): asking for it is a clear error, and EGL draws
+    EXPECT_THROW(createHeadlessContext(64, 48, HeadlessGl::kOsmesa), std::runtime_error);
+    return;
+  }
   for (const std::string scene : {"ch3-zones", "ch1-corridor"}) {
     std::string egl_backend, osmesa_backend;
     const std::vector<std::uint8_t> egl = frame(scene, HeadlessGl::kEgl, &egl_backend);
