@@ -154,7 +154,11 @@ StressReport mergeStress(const std::vector<StressReport>& shards, const std::vec
   merged.options.first_episode = shards[order[0]].options.first_episode;
   merged.options.episodes = 0;
   merged.modes = shards[order[0]].modes;
-  for (ModeStress& m : merged.modes) m = ModeStress{m.mode};
+  for (ModeStress& m : merged.modes) {
+    ModeStress empty;  // every count zero, the mode kept
+    empty.mode = m.mode;
+    m = empty;
+  }
   for (std::size_t k : order) {
     const StressReport& r = shards[k];
     merged.options.episodes += r.options.episodes;
