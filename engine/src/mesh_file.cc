@@ -54,9 +54,13 @@ TriangleSoup readMeshFile(const std::string& path, bool allow_points_only) {
       const aiVector3D& p = mesh->mVertices[v];
       soup.vertices.emplace_back(p.x, p.y, p.z);
       if (!soup.vertices.back().allFinite()) {
+        // the values from our copy: `p` is assimp's, freed with the scene (found by fuzz_mesh on
+        // assimp 5.4, which reads "inf80" as infinity: tests/fuzz/regressions/mesh/obj-infinite-vertex)
+        const Eigen::Vector3d& bad = soup.vertices.back();
+        const std::string value = std::to_string(bad.x()) + " " + std::to_string(bad.y()) + " " +
+                                  std::to_string(bad.z());
         aiReleaseImport(scene);
-        throw InputError(path, 0, "vertex " + std::to_string(soup.vertices.size()),
-                         std::to_string(p.x) + " " + std::to_string(p.y) + " " + std::to_string(p.z),
+        throw InputError(path, 0, "vertex " + std::to_string(soup.vertices.size()), value,
                          "finite coordinates");
       }
     }
