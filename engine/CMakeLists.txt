@@ -19,7 +19,7 @@ add_library(glissade_engine
   src/limitation_builder.cc
   src/mesh_file.cc
   src/ply_mesh.cc
-  src/off_header.cc
+  src/off_mesh.cc
   src/physics_world.cc
   src/ply_header.cc
   src/point_cloud.cc

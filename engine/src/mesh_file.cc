@@ -9,24 +9,25 @@
 
 #include "file_extension.h"
 #include "glissade/engine/input_error.h"
-#include "glissade/engine/off_header.h"
+#include "glissade/engine/off_mesh.h"
 #include "glissade/engine/ply_mesh.h"
 
 namespace glissade {
 
 TriangleSoup readMeshFile(const std::string& path, bool allow_points_only) {
   const std::string ext = lowerExtension(path);
-  // PLY is read here, the same whatever assimp the system has (5.2 and 5.4 read some files
-  // differently, and 5.2 can hang on a malformed header or allocate what a list count says)
+  // PLY and OFF are read by glissade, the same whatever assimp the system has (5.2 and 5.4 read
+  // some files differently; 5.2 can hang on a malformed PLY header, and both allocate what a PLY
+  // list count or an OFF header declares before reading it)
   if (ext == ".ply") return readPlyMesh(path, allow_points_only);
-  if (ext == ".off") checkOffFile(path);  // assimp allocates what an OFF header declares
+  if (ext == ".off") return readOffMesh(path, allow_points_only);
   // the whole node hierarchy's transforms are applied (URDF meshes from COLLADA files carry them);
   // the importer's output is validated first, so that a malformed file (a face naming a vertex
   // that is not there) is refused there instead of tripping an assertion in a later step
   const aiScene* scene = aiImportFile(path.c_str(), aiProcess_ValidateDataStructure);
   if (scene == nullptr) {
     throw InputError(path, 0, "file", path,
-                     std::string("a triangle mesh assimp can read (PLY, OBJ, STL, OFF): ") +
+                     std::string("a triangle mesh assimp can read (OBJ, STL, DAE): ") +
                          aiGetErrorString());
   }
   // a face without vertices passes assimp's validation but aborts its triangulation (found by
@@ -43,7 +44,7 @@ TriangleSoup readMeshFile(const std::string& path, bool allow_points_only) {
                                            aiProcess_SortByPType | aiProcess_PreTransformVertices);
   if (scene == nullptr) {
     throw InputError(path, 0, "file", path,
-                     std::string("a triangle mesh assimp can read (PLY, OBJ, STL, OFF): ") +
+                     std::string("a triangle mesh assimp can read (OBJ, STL, DAE): ") +
                          aiGetErrorString());
   }
   TriangleSoup soup;

@@ -15,11 +15,6 @@ namespace {
 constexpr std::int64_t kMaxElementCount = 1'000'000'000;
 constexpr std::size_t kMostDigits = 18;  // below 2^63, so that no reader overflows
 
-// The elements assimp 5.2 reads by name; it reads any other element as having no items
-bool assimpReadsElement(const std::string& name) {
-  return name == "vertex" || name == "face" || name == "tristrip" || name == "edge" || name == "material";
-}
-
 bool parseType(const std::string& word, PlyType* type) {
   static const struct {
     const char* a;
@@ -80,8 +75,8 @@ bool parseInteger(std::string_view s, bool sign, std::int64_t* value) {
 }
 
 // A decimal number as written: [+-](digits[.digits] | .digits)[(e|E)[+-]digits], with at most
-// 18 digits before the point and in the exponent (assimp's reader also eats a point without
-// digits after it, "1." and "1.e3", and so does an istream)
+// 18 digits before the point and in the exponent (so that an integer part or an exponent never
+// overflows a 64-bit reader); "1." and "1.e3" are read too, as most writers' readers read them
 bool isDecimal(std::string_view s) {
   std::size_t i = signLength(s);
   const std::size_t integer = digitsFrom(s, i);
@@ -120,8 +115,8 @@ bool isValue(std::string_view s, PlyType type) {
   return parseInteger(s, !isUnsignedType(type), &v) && v >= typeMin(type) && v <= typeMax(type);
 }
 
-// Splits an ASCII body line at spaces and tabs, the only separators assimp's reader knows; any
-// other control character stays inside a value, which it then does not read as a number
+// Splits an ASCII body line at spaces and tabs, the format's separators; any other control
+// character stays inside a value, which is then not a number
 void splitValues(const std::string& line, std::vector<std::string_view>* values) {
   values->clear();
   std::size_t i = 0;
@@ -203,7 +198,7 @@ void walkAsciiBody(std::istream& file, const PlyHeader& header, const std::strin
       }
       if (next != values.size()) {
         throw InputError(path, line_number, where(nullptr, -1), std::string(values[next]),
-                         "the element alone on its line: nothing after its last property (assimp reads one "
+                         "the element alone on its line: nothing after its last property (ASCII PLY holds one "
                          "element per line)");
       }
     }
@@ -295,8 +290,7 @@ void walkBinaryBody(std::istream& file, const PlyHeader& header, const std::stri
         position += count_bytes;
         std::uint64_t count = 0;
         for (int i = 0; i < count_bytes; ++i) count |= std::uint64_t{b[big_endian ? count_bytes - 1 - i : i]} << (8 * i);
-        // a signed count type's negative count: assimp converts it to unsigned 32 bits and CGAL to
-        // size_t, both a count of billions
+        // a signed count type's negative count (read as unsigned, a count of billions)
         if (!isUnsignedType(p.count_type) && count >= (std::uint64_t{1} << (8 * count_bytes - 1))) {
           const std::int64_t negative = static_cast<std::int64_t>(count) - (std::int64_t{1} << (8 * count_bytes));
           throw InputError(path, line_number, e.name + " " + std::to_string(k + 1) + " " + p.name + " count",
@@ -342,8 +336,7 @@ int plyTypeBytes(PlyType type) {
   return 0;
 }
 
-PlyHeader checkPlyFile(const std::string& path, PlyReader reader, PlyValueSink* sink) {
-  const bool assimp = reader == PlyReader::kAssimp;
+PlyHeader checkPlyFile(const std::string& path, PlyValueSink* sink) {
   std::ifstream file(path, std::ios::binary);
   if (!file) throw InputError(path, 0, "file", path, "a readable PLY file");
   PlyHeader header;
@@ -352,15 +345,13 @@ PlyHeader checkPlyFile(const std::string& path, PlyReader reader, PlyValueSink* 
   int line_number = 0;
   bool ended = false;
   bool has_format = false;
-  bool in_properties = false;  // whether the lines since the last element line are its properties
   auto fail = [&](const std::string& field, const std::string& expected) {
     throw InputError(path, line_number, field, line, expected);
   };
   while (!ended && std::getline(file, line)) {
     ++line_number;
-    const bool crlf = !line.empty() && line.back() == '\r';
-    if (crlf) line.pop_back();
-    // assimp ends a line at \r, \f and \0 too, and an istream splits words at \v and \f
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    // readers differ on \r, \f and \0 inside a line (some end it there), and on \v and \f
     for (const char c : line) {
       if ((static_cast<unsigned char>(c) < 0x20 && c != '\t') || c == 0x7f) {
         fail("header line", "printable characters and tabs only (a control character splits the line for one "
@@ -374,10 +365,7 @@ PlyHeader checkPlyFile(const std::string& path, PlyReader reader, PlyValueSink* 
     }
     if (w.empty()) fail("header line", "a PLY header line (format, element, property, comment, end_header)");
     const std::string& keyword = w[0];
-    if (keyword == "comment" || keyword == "obj_info") {
-      in_properties = false;
-      continue;
-    }
+    if (keyword == "comment" || keyword == "obj_info") continue;
     if (keyword == "format") {
       if (has_format || line_number != 2) fail("format", "one format line, right after \"ply\"");
       if (w.size() != 3 || w[2] != "1.0") fail("format", "format ascii|binary_little_endian|binary_big_endian 1.0");
@@ -405,16 +393,9 @@ PlyHeader checkPlyFile(const std::string& path, PlyReader reader, PlyValueSink* 
         if (e.name == w[1]) fail("element", "element names that differ (\"" + w[1] + "\" is declared twice)");
       }
       header.elements.push_back({w[1], count, {}});
-      in_properties = true;
       element_lines.push_back(line_number);
     } else if (keyword == "property") {
       if (header.elements.empty()) fail("property", "an element line before its properties");
-      // assimp 5.2 ends an element's property list at a comment or obj_info line, and drops the
-      // properties after it
-      if (assimp && !in_properties) {
-        fail("property", "an element's properties together, right after its element line (assimp 5.2 ends the "
-                         "property list at a comment or obj_info line)");
-      }
       PlyProperty property;
       PlyType count_type = PlyType::kUInt8;
       if (w.size() == 5 && w[1] == "list" && parseType(w[2], &count_type) && !isFloatType(count_type) &&
@@ -439,13 +420,6 @@ PlyHeader checkPlyFile(const std::string& path, PlyReader reader, PlyValueSink* 
     } else if (keyword == "end_header") {
       if (w.size() != 1) fail("end_header", "end_header alone on its line");
       if (!has_format) fail("end_header", "a format line before end_header");
-      // assimp 5.2 skips a "\n" right after "end_header\n", and so would read a binary body that
-      // starts with the byte 10 one byte late (it does not after "end_header\r\n")
-      if (assimp && !crlf && header.format != PlyHeader::Format::kAscii && file.peek() == '\n') {
-        fail("end_header", "a binary body whose first byte is not 10 (\"\\n\"), or end_header ended by "
-                           "\"\\r\\n\" (assimp 5.2 skips a \"\\n\" right after \"end_header\\n\" and would read the "
-                           "body one byte late)");
-      }
       ended = true;
     } else {
       fail("header line", "a PLY header line (format, element, property, comment, obj_info, end_header)");
@@ -458,34 +432,18 @@ PlyHeader checkPlyFile(const std::string& path, PlyReader reader, PlyValueSink* 
   file.clear();  // a last line without "\n" ended the file
   header.body_offset = static_cast<std::int64_t>(file.tellg());
 
-  // no element with items but no properties (assimp allocates for them, and CGAL loops over them),
-  // and for assimp, any element it does not know by name after those it does
+  // no element with items but no properties
   const int header_lines = line_number;
-  std::string other;
   for (std::size_t i = 0; i < header.elements.size(); ++i) {
     const PlyElement& e = header.elements[i];
     line_number = element_lines[i];
     line = "element " + e.name + " " + std::to_string(e.count);
     if (e.count > 0 && e.properties.empty()) fail("element", "properties for an element with items");
-    if (!assimp) continue;
-    // assimp reads an element it does not know by name as having as many items as the name's
-    // leading digits say (found by fuzz_mesh: "element 6ace 0", read as 6 items, one with a list
-    // of billions: tests/fuzz/regressions/mesh/ply-element-name-starting-with-a-digit)
-    if (isDigit(e.name[0])) fail("element", "an element name that does not start with a digit (assimp 5.2 reads "
-                                            "the digits as its count)");
-    if (!assimpReadsElement(e.name) && e.count > 0) {
-      other = e.name;
-    } else if (assimpReadsElement(e.name) && !other.empty()) {
-      fail("element", "vertex, face, tristrip, edge and material elements before any other element with items (" +
-                          other + " comes first; assimp 5.2 reads it as empty, and its data as this element's)");
-    }
   }
 
-  // the body, walked element by element: assimp allocates a list's count before it reads the
-  // values (found by fuzz_mesh: a count of billions, an 11 GB allocation:
-  // tests/fuzz/regressions/mesh/ply-list-count-past-the-file), and ASCII values must be read
-  // alike by assimp, CGAL and this walk (ply-vertex-with-a-21-digit-number,
-  // ply-word-among-a-face-list)
+  // the body, walked element by element, every value handed to the sink as it is read: nothing
+  // is allocated from a count before the values it counts are there (fuzz_mesh once found a
+  // list count of billions past a 200-byte file: tests/fuzz/regressions/mesh/ply-list-count-past-the-file)
   if (sink != nullptr) sink->header(header);
   if (header.format == PlyHeader::Format::kAscii) {
     walkAsciiBody(file, header, path, header_lines, sink);

@@ -103,7 +103,7 @@ class MeshSink final : public PlyValueSink {
 TriangleSoup readPlyMesh(const std::string& path, bool allow_points_only) {
   // one pass: the header says where the mesh's values are, the walk hands them on
   MeshSink sink(path);
-  checkPlyFile(path, PlyReader::kGlissade, &sink);
+  checkPlyFile(path, &sink);
   TriangleSoup soup = sink.finish();
   if (soup.triangles.empty() && !allow_points_only) {
     throw InputError(path, 0, "file", std::to_string(soup.vertices.size()) + " points, no faces",

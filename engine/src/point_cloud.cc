@@ -14,7 +14,7 @@
 
 #include "file_extension.h"
 #include "glissade/engine/input_error.h"
-#include "glissade/engine/ply_header.h"
+#include "glissade/engine/ply_mesh.h"
 
 namespace glissade {
 namespace {
@@ -44,12 +44,17 @@ std::vector<Eigen::Vector3d> readPointCloudFile(const std::string& path) {
                      "a point cloud: .xyz, .pwn or .ply");
   }
   if (!std::ifstream(path)) throw InputError(path, 0, "file", path, "a readable point cloud");
-  if (ext == ".ply") checkPlyFile(path, PlyReader::kCgal);
+  // PLY through glissade's own reader (ply_mesh.h: its vertices, any faces left aside), the
+  // same whatever CGAL the system has; XYZ and PWN through CGAL
+  if (ext == ".ply") {
+    std::vector<Eigen::Vector3d> points = readPlyMesh(path, true).vertices;
+    if (points.empty()) throw InputError(path, 0, "points", "none", "at least one point");
+    return points;
+  }
   std::vector<Point> read;
   if (!CGAL::IO::read_points(path, std::back_inserter(read))) {
     throw InputError(path, 0, "file", path,
-                     "a point cloud CGAL can read (XYZ/PWN: \"x y z [nx ny nz]\" per line; PLY: "
-                     "vertices with x, y, z)");
+                     "a point cloud CGAL can read (XYZ/PWN: \"x y z [nx ny nz]\" per line)");
   }
   if (read.empty()) throw InputError(path, 0, "points", "none", "at least one point");
   std::vector<Eigen::Vector3d> points;

@@ -1,9 +1,12 @@
-// The PLY header check that guards assimp's and CGAL's PLY readers.
+// The PLY header check and body walk behind glissade's PLY reader.
 #include "glissade/engine/ply_header.h"
 
 #include <gtest/gtest.h>
 
+#include <cstring>
+#include <limits>
 #include <string>
+#include <vector>
 
 #include "engine/file_check.h"
 #include "glissade/engine/input_error.h"
@@ -20,14 +23,13 @@ const std::string kTriangleHeader =
 using testing::writeTempFile;
 
 // The message of the InputError that checkPlyFile throws, or "" when it throws none
-std::string refusal(const std::string& bytes, PlyReader reader = PlyReader::kAssimp) {
-  return testing::refusalOf([reader](const std::string& path) { checkPlyFile(path, reader); }, "ply_header_test.ply",
-                            bytes);
+std::string refusal(const std::string& bytes) {
+  return testing::refusalOf([](const std::string& path) { checkPlyFile(path); }, "ply_header_test.ply", bytes);
 }
 
 TEST(PlyHeader, ReadsTheElementsOfAValidAsciiFile) {
   const std::string path = writeTempFile("triangle.ply", kTriangleHeader + "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
-  const PlyHeader header = checkPlyFile(path, PlyReader::kAssimp);
+  const PlyHeader header = checkPlyFile(path);
   EXPECT_EQ(header.format, PlyHeader::Format::kAscii);
   ASSERT_EQ(header.elements.size(), 2u);
   EXPECT_EQ(header.elements[0].name, "vertex");
@@ -37,7 +39,7 @@ TEST(PlyHeader, ReadsTheElementsOfAValidAsciiFile) {
   EXPECT_EQ(header.elements[1].properties[0].count_type, PlyType::kUInt8);
   EXPECT_EQ(header.elements[1].properties[0].type, PlyType::kInt32);
   EXPECT_EQ(header.body_offset, static_cast<std::int64_t>(kTriangleHeader.size()));
-  // and the reader behind the check still reads it
+  // and the mesh reader reads it
   EXPECT_EQ(readMeshFile(path, false).triangles.size(), 1u);
 }
 
@@ -45,24 +47,27 @@ TEST(PlyHeader, AcceptsABinaryFileWhoseBodyHoldsItsElements) {
   const std::string header_crlf = "ply\r\nformat binary_little_endian 1.0\r\nelement vertex 2\r\n"
                                   "property double x\r\nproperty uint8 flag\r\nend_header\r\n";
   const std::string body(2 * (8 + 1), '\0');
-  const PlyHeader header = checkPlyFile(writeTempFile("binary.ply", header_crlf + body), PlyReader::kAssimp);
+  const PlyHeader header = checkPlyFile(writeTempFile("binary.ply", header_crlf + body));
   EXPECT_EQ(header.format, PlyHeader::Format::kBinaryLittleEndian);
   EXPECT_EQ(header.elements[0].properties[0].type, PlyType::kFloat64);
   EXPECT_EQ(plyTypeBytes(header.elements[0].properties[0].type), 8);
   EXPECT_EQ(plyTypeBytes(header.elements[0].properties[1].type), 1);
   EXPECT_EQ(header.body_offset, static_cast<std::int64_t>(header_crlf.size()));
-  // assimp 5.2 skips a "\n" right after "end_header\n", so it would read a body that starts with
-  // the byte 10 one byte late; not after "end_header\r\n", and CGAL reads it as written
-  const std::string body_from_10 = "\n" + body.substr(1);
-  EXPECT_EQ(refusal(header_crlf + body_from_10), "");
+  // a binary body that starts with the byte 10 right after "end_header\n" is read from that byte
+  // (assimp 5.2 skipped it and read the body one byte late): the first x is 1.0 with its low
+  // byte 10, 1.0 + 10 ulp
   const std::string header_lf = "ply\nformat binary_little_endian 1.0\nelement vertex 2\nproperty double x\n"
-                                "property uint8 flag\nend_header\n";
-  EXPECT_EQ(refusal(header_lf + body), "");
-  const std::string message = refusal(header_lf + body_from_10);
-  EXPECT_NE(message.find(":6: end_header: end_header: expected a binary body whose first byte is not 10"),
-            std::string::npos)
-      << message;
-  EXPECT_EQ(refusal(header_lf + body_from_10, PlyReader::kCgal), "");
+                                "property double y\nproperty double z\nend_header\n";
+  std::string body_from_10(2 * 3 * 8, '\0');
+  const double one = 1.0, two = 2.0;
+  std::memcpy(&body_from_10[0], &one, 8);
+  std::memcpy(&body_from_10[24], &two, 8);
+  body_from_10[0] = '\n';  // the low byte of 1.0 is 0; now 1.0 + 10 ulp
+  const std::vector<Eigen::Vector3d> points =
+      readMeshFile(writeTempFile("from_10.ply", header_lf + body_from_10), true).vertices;
+  ASSERT_EQ(points.size(), 2u);
+  EXPECT_EQ(points[0].x(), 1.0 + 10 * std::numeric_limits<double>::epsilon());
+  EXPECT_EQ(points[1].x(), 2.0);
 }
 
 TEST(PlyHeader, RefusesAFileWithoutEndHeaderWhichAssimpLoopsOn) {
@@ -156,15 +161,15 @@ TEST(PlyHeader, RefusesAListCountTheFileCannotCover) {
   // the same file with a count of 3 is read
   binary.replace(binary.size() - 16, 4, std::string("\x03\0\0\0", 4));
   EXPECT_EQ(refusal(binary), "");
-  // a signed count type's negative count is a count of billions to assimp and CGAL, unsigned to
-  // this walk: char -1, 255 values after it
+  // a signed count type's negative count (a count of billions, read as unsigned): char -1, 255
+  // values after it
   std::string signed_binary = "ply\nformat binary_little_endian 1.0\nelement face 1\n"
                               "property list char uchar vertex_indices\nend_header\n";
   signed_binary += "\xff" + std::string(255, '\0');
-  message = refusal(signed_binary, PlyReader::kCgal);
+  message = refusal(signed_binary);
   EXPECT_NE(message.find("face 1 vertex_indices count: -1: expected a list count >= 0"), std::string::npos) << message;
   signed_binary.replace(signed_binary.size() - 256, 1, "\x7f");
-  EXPECT_EQ(refusal(signed_binary, PlyReader::kCgal), "");
+  EXPECT_EQ(refusal(signed_binary), "");
 }
 
 TEST(PlyHeader, ReadsEachAsciiValueAsANumberOfItsType) {
@@ -222,50 +227,35 @@ TEST(PlyHeader, ReadsEachAsciiElementAloneOnItsLine) {
   EXPECT_EQ(refusal(kTriangleHeader + "  0\t0 0 \r\n1 0 0\r\n0 1 0\r\n3 0 1 2\r\n\nanything\n"), "");
 }
 
-TEST(PlyHeader, RefusesHeadersThatAssimpReadsOtherwise) {
-  struct Case {
-    std::string lines;  // between the format line and the vertex element
-    std::string line_and_text;
-  };
+TEST(PlyHeader, RefusesControlCharactersAndEmptyElementsAndReadsOtherElementsInAnyOrder) {
   const std::string start = "ply\nformat ascii 1.0\n";
   const std::string elements = "element vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
                                "element face 1\nproperty list uchar int vertex_indices\n";
   const std::string body = "end_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n";
-  // each of these, but the empty element, assimp 5.2.5 was seen to misread: a form feed ends its
-  // line there, and an element it does not know by name it reads as empty (the camera's line
-  // became the first vertex)
-  const Case refused[] = {
-      {"comment \felement vertex 9\n", ":3: header line: comment \felement vertex 9: expected printable"},
-      {"element camera 1\nproperty float f\n", ":5: element: element vertex 3: expected vertex, face, tristrip, "
-                                               "edge and material elements before any other element with items "
-                                               "(camera comes first"},
-      {"element empty 2\n", ":3: element: element empty 2: expected properties for an element with items"},
-      // "element 6ace 0", read by assimp as 6 items (found by fuzz_mesh, with a list count of billions)
-      {"element 6ace 0\nproperty float f\n", ":3: element: element 6ace 0: expected an element name that does "
-                                             "not start with a digit"},
-  };
-  for (const Case& c : refused) {
-    const std::string message = refusal(start + c.lines + elements + body);
-    EXPECT_NE(message.find("ply_header_test.ply" + c.line_and_text), std::string::npos)
-        << "expected \"" << c.line_and_text << "\" in: " << message;
-  }
-  // CGAL reads elements in any order
-  EXPECT_EQ(refusal(start + "element camera 1\nproperty float f\n" + elements + "end_header\n0.5\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n",
-                    PlyReader::kCgal),
-            "");
-  // assimp ends an element's property list at a comment or an obj_info line, and drops the
-  // properties after it (seen with 5.2.5: y and z were read as 0)
-  for (const std::string line : {"comment hi", "obj_info scanner"}) {
-    const std::string split = start + "element vertex 3\nproperty float x\n" + line + "\nproperty float y\n"
-                              "property float z\nelement face 1\nproperty list uchar int vertex_indices\n" + body;
-    const std::string message = refusal(split);
-    EXPECT_NE(message.find(":6: property: property float y: expected an element's properties together"),
-              std::string::npos)
-        << message;
-    EXPECT_EQ(refusal(split, PlyReader::kCgal), "") << line;
-  }
-  // what assimp reads as the format has it: comments and obj_info between elements (also ones that
-  // start with a number or an element's name), other elements after the faces
+  // a form feed ends a line for some readers (assimp 5.2) and not for others
+  std::string message = refusal(start + "comment \felement vertex 9\n" + elements + body);
+  EXPECT_NE(message.find(":3: header line: comment \felement vertex 9: expected printable"), std::string::npos)
+      << message;
+  message = refusal(start + "element empty 2\n" + elements + body);
+  EXPECT_NE(message.find(":3: element: element empty 2: expected properties for an element with items"),
+            std::string::npos)
+      << message;
+  // what the format allows and some readers misread, read as the format has it: an element before
+  // the vertices (a MeshLab camera; assimp 5.2 read it as empty and its data as the first vertex),
+  // an element name starting with a digit (assimp 5.2 read the digits as its count), a comment or
+  // obj_info among an element's properties (assimp 5.2 dropped the properties after it)
+  const std::string camera = start + "element camera 1\nproperty float f\nelement 6ace 0\nproperty float g\n" +
+                             "element vertex 3\nproperty float x\ncomment between\nproperty float y\nobj_info z\n" +
+                             "property float z\nelement face 1\nproperty list uchar int vertex_indices\n" +
+                             "end_header\n0.5\n0 0 1\n1 0 1\n0 1 1\n3 0 1 2\n";
+  const TriangleSoup read = readMeshFile(writeTempFile("camera.ply", camera), false);
+  ASSERT_EQ(read.vertices.size(), 3u);
+  EXPECT_EQ(read.vertices[0], Eigen::Vector3d(0, 0, 1));
+  EXPECT_EQ(read.vertices[1], Eigen::Vector3d(1, 0, 1));
+  EXPECT_EQ(read.vertices[2], Eigen::Vector3d(0, 1, 1));
+  ASSERT_EQ(read.triangles.size(), 1u);
+  // and comments and obj_info between elements (also ones that start with a number or an
+  // element's name), other elements after the faces
   const std::string accepted = start + "obj_info scanner 2\ncomment 3 scans merged\ncomment vertex 12\n" +
                                "element vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
                                "comment 7 of them\nobj_info x\nelement face 1\nproperty list uchar int vertex_indices\n"

@@ -1,5 +1,6 @@
-// libFuzzer target: the scan readers, meshes (assimp: PLY, OBJ, STL, OFF) and point clouds
-// (CGAL: XYZ, PLY without faces). The first byte picks the format; the rest is the file.
+// libFuzzer target: the scan readers, meshes (PLY and OFF read by glissade, OBJ and STL by
+// assimp) and point clouds (XYZ by CGAL, PLY by glissade). The first byte picks the format; the
+// rest is the file.
 #include "fuzz_input.h"
 #include "glissade/engine/mesh_file.h"
 #include "glissade/engine/point_cloud.h"

@@ -1,4 +1,5 @@
-// Reading and writing triangle mesh files (assimp): scans and URDF meshes in, the cleaned scan
+// Reading and writing triangle mesh files: scans and URDF meshes in (PLY and OFF read by
+// glissade itself, ply_mesh.h and off_mesh.h; OBJ, STL and COLLADA by assimp), the cleaned scan
 // out.
 #pragma once
 
@@ -9,7 +10,7 @@
 namespace glissade {
 
 // Every mesh of a PLY, OBJ, STL, OFF or DAE file as one triangle soup, in the file's units. A
-// file assimp cannot read, one with a non-finite vertex, or one without faces (unless
+// file that cannot be read, one with a non-finite vertex, or one without faces (unless
 // `allow_points_only`: then the soup has vertices and no triangles) is an InputError naming it.
 TriangleSoup readMeshFile(const std::string& path, bool allow_points_only = false);
 

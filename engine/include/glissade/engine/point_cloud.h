@@ -14,8 +14,8 @@ namespace glissade {
 // True for the extensions only point clouds have (.xyz, .pwn); a .ply may be either.
 bool isPointCloudPath(const std::string& path);
 
-// The points of an XYZ/PWN file ("x y z [nx ny nz]" per line) or of a PLY file's vertices
-// (CGAL's readers), in the file's units. A file that cannot be read, that holds no point or a
+// The points of an XYZ/PWN file ("x y z [nx ny nz]" per line, CGAL's reader) or of a PLY
+// file's vertices (glissade's, ply_mesh.h), in the file's units. A file that cannot be read, that holds no point or a
 // non-finite one is an InputError naming the file (and the point's number).
 std::vector<Eigen::Vector3d> readPointCloudFile(const std::string& path);
 
