@@ -95,7 +95,11 @@ add_library(glissade_render
 target_include_directories(glissade_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(glissade_render PUBLIC glissade::engine glissade_glad glissade_app_output
                       PRIVATE glissade_glad_egl PkgConfig::PNG
-                      $<$<BOOL:${GLISSADE_HAVE_OSMESA}>:PkgConfig::OSMESA>)
+                      ${CMAKE_DL_LIBS})
+if(GLISSADE_HAVE_OSMESA)
+  # its header only: libOSMesa is opened at run time (osmesa_context.cc), not linked
+  target_include_directories(glissade_render SYSTEM PRIVATE ${OSMESA_INCLUDE_DIRS})
+endif()
 
 # What a run writes (trace.csv, summary.json).
 add_library(glissade_app_output
