@@ -1,91 +1,59 @@
-# The test suite: one executable per source file under test, mirroring the sources.
+# The test suite. The sources mirror the tree (tests/controllers/ for controllers/, tests/engine/
+# for engine/, tests/app/... for app/...); they are built into one executable per layer, so that
+# a fresh build links three test programs instead of one per source. ctest still knows every test
+# by its own name (Suite.Test) and runs each as a process of its own.
 find_package(GTest REQUIRED)
 include(GoogleTest)
+find_package(nlohmann_json REQUIRED)
 
-# glissade_test(NAME SOURCE... LIBS lib...): a GoogleTest executable registered with ctest.
-function(glissade_test name)
-  cmake_parse_arguments(T "" "" "LIBS" ${ARGN})
-  add_executable(${name} ${T_UNPARSED_ARGUMENTS})
+# glissade_test_program(NAME SOURCES src... LIBS lib... [PCH_FROM program]): a GoogleTest
+# executable whose tests are registered with ctest one by one. Each links allocation_counter.cc
+# (allocation_counter.h), and parses GoogleTest, Eigen and the standard library once, from a
+# precompiled header of its own or, with PCH_FROM, of a program built with the same flags.
+function(glissade_test_program name)
+  cmake_parse_arguments(T "" "PCH_FROM" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${T_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/allocation_counter.cc)
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE
     GLISSADE_TEST_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets"
     GLISSADE_BINARY="$<TARGET_FILE:glissade>")
+  if(T_PCH_FROM)
+    target_precompile_headers(${name} REUSE_FROM ${T_PCH_FROM})
+  else()
+    target_precompile_headers(${name} PRIVATE
+      <gtest/gtest.h> <Eigen/Dense> <Eigen/Geometry>
+      <algorithm> <array> <cmath> <cstdint> <filesystem> <fstream> <functional> <map> <memory>
+      <random> <set> <sstream> <string> <vector>)
+  endif()
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
+# controllers/ and the Eigen-only kinematics, and the tick's allocations (no_allocation_test.cc:
+# none, counted as operator new and malloc calls)
 file(GLOB controller_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/controllers/*_test.cc)
-foreach(src ${controller_tests})
-  get_filename_component(name ${src} NAME_WE)
-  glissade_test(${name} ${src} LIBS glissade::controllers glissade::engine)
-endforeach()
+glissade_test_program(controllers_tests SOURCES ${controller_tests}
+  LIBS glissade::controllers glissade::engine)
 
+# engine/: engine-internal headers without Bullet types (physics_world.h) are tested directly
 file(GLOB engine_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/engine/*_test.cc)
-foreach(src ${engine_tests})
-  get_filename_component(name ${src} NAME_WE)
-  glissade_test(${name} ${src} LIBS glissade::engine)
-  # engine-internal headers without Bullet types (physics_world.h) are tested directly
-  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/engine/src)
-endforeach()
+glissade_test_program(engine_tests SOURCES ${engine_tests} LIBS glissade::engine PCH_FROM controllers_tests)
+target_include_directories(engine_tests PRIVATE ${PROJECT_SOURCE_DIR}/engine/src)
 
-# The command tests: those that only run the glissade binary link nothing of it (a link of the
-# whole app per test is most of the suite's build time); the others link what they call.
-find_package(nlohmann_json REQUIRED)
-set(binary_only_tests bench_command_test cli_arguments_test gui_command_test render_command_test study_command_test
-    study_gui_test)
-file(GLOB app_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/*_test.cc)
-foreach(src ${app_tests})
-  get_filename_component(name ${src} NAME_WE)
-  if(name IN_LIST binary_only_tests)
-    glissade_test(${name} ${src} LIBS nlohmann_json::nlohmann_json)
-  elseif(name STREQUAL "scan_command_test")
-    glissade_test(${name} ${src} LIBS glissade::engine nlohmann_json::nlohmann_json)
-  else()
-    glissade_test(${name} ${src} LIBS glissade_app_commands)
-  endif()
-  add_dependencies(${name} glissade)  # the binary they run
-endforeach()
-
-file(GLOB app_input_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/input/*_test.cc)
-foreach(src ${app_input_tests})
-  get_filename_component(name ${src} NAME_WE)
-  glissade_test(${name} ${src} LIBS glissade_app_input)
-endforeach()
-
-# the renderer and the GUI's pieces (headless EGL or OSMesa, and SDL's virtual joystick, need no display)
-file(GLOB app_view_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/render/*_test.cc
-     ${CMAKE_CURRENT_SOURCE_DIR}/app/gui/*_test.cc)
-foreach(src ${app_view_tests})
-  get_filename_component(name ${src} NAME_WE)
-  glissade_test(${name} ${src} LIBS glissade_app_commands)
-endforeach()
-
-# the user-study statistics, compared case by case with scipy (Debian's python3-scipy)
-glissade_test(statistics_test ${CMAKE_CURRENT_SOURCE_DIR}/app/analysis/statistics_test.cc
-              LIBS glissade_analysis)
-target_compile_definitions(statistics_test PRIVATE
+# app/ (its own precompiled header: SDL's flags define _REENTRANT): the commands (through their functions, or by running the glissade binary they need
+# built), the input, the renderer and the GUI's pieces (headless EGL or OSMesa, and SDL's virtual
+# joystick, need no display), the user studies (protocols, condition orders, the trial's
+# measures, the Stroop task), their record (schema, batches, a writer killed with SIGKILL, CSV
+# export), their analysis (the statistics compared case by case with scipy, Debian's
+# python3-scipy; the report; the SVG charts) and the adversarial safety sweep
+file(GLOB app_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/*_test.cc
+     ${CMAKE_CURRENT_SOURCE_DIR}/app/*/*_test.cc)
+glissade_test_program(app_tests SOURCES ${app_tests}
+  LIBS glissade_app_commands glissade_app_input glissade_analysis glissade_study_analysis glissade_study
+       glissade_study_record glissade_stress nlohmann_json::nlohmann_json)
+target_compile_definitions(app_tests PRIVATE
   GLISSADE_SCIPY_REFERENCE="${CMAKE_CURRENT_SOURCE_DIR}/app/analysis/scipy_reference.py")
-
-# the study report from a database built here (tables, tests, figures, stats.json, errors),
-# with `glissade analyze`'s command function; and the SVG bar charts
-glissade_test(study_report_test ${CMAKE_CURRENT_SOURCE_DIR}/app/analysis/study_report_test.cc
-              LIBS glissade_app_commands)
-glissade_test(svg_chart_test ${CMAKE_CURRENT_SOURCE_DIR}/app/analysis/svg_chart_test.cc
-              LIBS glissade_study_analysis)
-
-# the user studies: protocols (the shipped ones against the thesis), condition orders, the
-# trial's measures, the Stroop task
-file(GLOB study_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/study/*_test.cc)
-foreach(src ${study_tests})
-  get_filename_component(name ${src} NAME_WE)
-  glissade_test(${name} ${src} LIBS glissade_study)
-endforeach()
-
-# the study record: schema, read-back, batches, a writer killed with SIGKILL, errors, CSV export
-glissade_test(study_database_test ${CMAKE_CURRENT_SOURCE_DIR}/app/record/study_database_test.cc
-              LIBS glissade_study_record)
-glissade_test(csv_export_test ${CMAKE_CURRENT_SOURCE_DIR}/app/record/csv_export_test.cc
-              LIBS glissade_study_record)
+add_dependencies(app_tests glissade)  # the binary the command tests run
 
 add_subdirectory(extra)
 
@@ -94,13 +62,6 @@ add_test(NAME controllers_package_find_package
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/package/run_package_test.sh ${PROJECT_BINARY_DIR}
           "${CMAKE_EXE_LINKER_FLAGS}")
 set_tests_properties(controllers_package_find_package PROPERTIES TIMEOUT 300)
-
-# the adversarial safety sweep
-file(GLOB stress_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/stress/*_test.cc)
-foreach(src ${stress_tests})
-  get_filename_component(name ${src} NAME_WE)
-  glissade_test(${name} ${src} LIBS glissade_stress)
-endforeach()
 
 # the set-up scripts: deb-src entries derived from sample apt configurations (scripts/)
 find_package(Python3 REQUIRED COMPONENTS Interpreter)

@@ -1,9 +1,7 @@
 // The control tick of glissade::controllers never allocates: every filter mode (with static and
 // moving limitations), the damped inverse, the limitation transfer, the joint velocity solver
-// and the kinematics. This target compiles the controller sources
-// itself with EIGEN_RUNTIME_NO_MALLOC and assertions on, so any Eigen heap allocation inside a
-// window opened by set_is_malloc_allowed(false) aborts; a replaced global operator new counts
-// every other C++ heap allocation in the same window.
+// and the kinematics, as the installed library has them. Every operator new and every malloc
+// (Eigen's own allocator among them) inside a window is counted (allocation_counter.h).
 #include <gtest/gtest.h>
 
 #include <atomic>
@@ -19,29 +17,21 @@
 #include "glissade/controllers/velocity_filter.h"
 #include "glissade/kinematics/kinematics.h"
 
-#ifdef NDEBUG
-#error "no_allocation_test needs assertions: Eigen reports a forbidden allocation by eigen_assert"
-#endif
-#ifndef EIGEN_RUNTIME_NO_MALLOC
-#error "no_allocation_test must be built with EIGEN_RUNTIME_NO_MALLOC"
-#endif
-
 #include "allocation_counter.h"
 
 namespace glissade {
 namespace {
 
-// Opens a window in which heap allocation is forbidden (Eigen) or counted (operator new).
+// A window in which heap allocations are counted: operator new's and malloc's (news() is their
+// sum; malloc is counted only where glibc's is not a sanitizer's).
 class NoAllocation {
  public:
-  NoAllocation() : before_(testing::allocations()) {
-    Eigen::internal::set_is_malloc_allowed(false);
-  }
-  ~NoAllocation() { Eigen::internal::set_is_malloc_allowed(true); }
-  long news() const { return testing::allocations() - before_; }
+  NoAllocation() : new_before_(testing::allocations()), malloc_before_(testing::mallocs()) {}
+  long news() const { return testing::allocations() - new_before_ + testing::mallocs() - malloc_before_; }
 
  private:
-  long before_;
+  long new_before_;
+  long malloc_before_;
 };
 
 VectorT randomVector(std::mt19937& rng, int dim) {
@@ -52,16 +42,28 @@ VectorT randomVector(std::mt19937& rng, int dim) {
 }
 
 TEST(NoAllocation, TheCheckIsLive) {
-  // a dynamic Eigen matrix inside the window must abort: the mechanism below is not a no-op
-  EXPECT_DEATH(
-      {
-        NoAllocation window;
-        Eigen::MatrixXd m(8, 8);
-        m.setZero();
-        std::printf("%g\n", m.sum());
-      },
-      "heap allocation is forbidden");
-  // and operator new is counted
+  // a dynamic Eigen matrix (Eigen's allocator: malloc) inside the window is counted, and so is
+  // a C library's malloc: the mechanism below is not a no-op
+  if (testing::countsMalloc()) {
+    long counted = 0;
+    {
+      NoAllocation window;
+      Eigen::MatrixXd m(8, 8);
+      m.setZero();
+      counted = window.news();
+      EXPECT_EQ(m.sum(), 0.0);
+    }
+    EXPECT_EQ(counted, 1);
+    {
+      NoAllocation window;
+      void* p = std::malloc(24);
+      p = std::realloc(p, 48);
+      counted = window.news();
+      std::free(p);
+    }
+    EXPECT_EQ(counted, 2);
+  }
+  // and operator new is counted (once as new, once as the malloc beneath it)
   long counted = 0;
   {
     NoAllocation window;
@@ -69,7 +71,7 @@ TEST(NoAllocation, TheCheckIsLive) {
     counted = window.news();
     EXPECT_EQ(*p, 3);
   }
-  EXPECT_EQ(counted, 1);
+  EXPECT_EQ(counted, testing::countsMalloc() ? 2 : 1);
 }
 
 TEST(NoAllocation, QpFilterUpdateDoesNotAllocate) {
