@@ -22,6 +22,15 @@ option(GLISSADE_FUZZ "Build the libFuzzer targets (clang, with the fuzz preset's
 
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 
+# Every target compiles as a unity build (CMake joins up to 8 sources of a target into one
+# translation unit): the Eigen, Bullet and CGAL headers and their templates are then parsed and
+# instantiated once per batch instead of once per source, about a third of a fresh build. So two
+# sources of one target cannot both define a helper of the same name in their anonymous
+# namespaces: share it (tests/test_directory.h, tests/controllers/qp_problems.h) or name it
+# after its file. -DGLISSADE_UNITY_BUILD=OFF for an edit-compile loop of one source at a time.
+option(GLISSADE_UNITY_BUILD "Compile every target as a unity build" ON)
+set(CMAKE_UNITY_BUILD ${GLISSADE_UNITY_BUILD})
+
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
 # controllers/ (with the Eigen-only kinematics it needs) is an installable package of its own.

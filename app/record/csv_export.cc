@@ -157,19 +157,13 @@ std::int64_t writeTable(SqliteConnection& db, const Table& table, const std::str
   return rows;
 }
 
-std::int64_t pragmaValue(SqliteConnection& db, const char* sql) {
-  SqliteStatement q(db, sql);
-  q.step(sql);
-  return q.columnInt(0);
-}
-
 }  // namespace
 
 std::vector<CsvFile> exportCsv(const std::string& database_path, const std::string& out_dir) {
   // read-only: an export never changes the record, even by creating a missing file
   SqliteConnection db(database_path, SQLITE_OPEN_READONLY);
-  const std::int64_t application_id = pragmaValue(db, "PRAGMA application_id");
-  const std::int64_t version = pragmaValue(db, "PRAGMA user_version");
+  const std::int64_t application_id = queryInteger(db, "PRAGMA application_id", "reading PRAGMA application_id");
+  const std::int64_t version = queryInteger(db, "PRAGMA user_version", "reading PRAGMA user_version");
   if (application_id != kApplicationId || version != kSchemaVersion) {
     db.fail(SQLITE_NOTADB, "exporting",
             "not a glissade study database of schema version " + std::to_string(kSchemaVersion) +

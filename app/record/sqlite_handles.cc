@@ -116,6 +116,13 @@ void SqliteStatement::reset() {
   sqlite3_clear_bindings(stmt_);
 }
 
+std::int64_t queryInteger(SqliteConnection& db, const std::string& sql, std::string_view what) {
+  SqliteStatement q(db, sql.c_str());
+  const std::int64_t value = q.step(what) ? q.columnInt(0) : 0;
+  q.reset();
+  return value;
+}
+
 bool SqliteStatement::isNull(int column) const {
   return sqlite3_column_type(stmt_, column) == SQLITE_NULL;
 }

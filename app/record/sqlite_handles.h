@@ -87,6 +87,10 @@ class SqliteStatement {
   sqlite3_stmt* stmt_ = nullptr;
 };
 
+// The integer in the first column of the first row that `sql` answers (a count, a pragma), 0
+// when it answers no row; throws RecordError saying `what` on failure.
+std::int64_t queryInteger(SqliteConnection& db, const std::string& sql, std::string_view what);
+
 // A write transaction (BEGIN IMMEDIATE: the write lock is taken at once, so a busy database
 // fails here rather than half-way), rolled back by the destructor unless committed.
 class SqliteTransaction {

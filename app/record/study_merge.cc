@@ -46,15 +46,8 @@ constexpr const char* kCopy[] = {
     "user_vx, user_vy, user_vz, user_wx, user_wy, user_wz, exec_vx, exec_vy, exec_vz, exec_wx, "
     "exec_wy, exec_wz, ee_x, ee_y, ee_z, min_clearance, status, mode FROM source.samples",
 };
-constexpr const char* kTables[] = {"participants", "sessions", "trials", "target_times",
-                                   "events", "answers", "samples"};
-
-std::int64_t count(SqliteConnection& db, const std::string& sql, std::string_view what) {
-  SqliteStatement q(db, sql.c_str());
-  const std::int64_t n = q.step(what) ? q.columnInt(0) : 0;
-  q.reset();
-  return n;
-}
+constexpr const char* kMergedTables[] = {"participants", "sessions", "trials", "target_times",
+                                         "events", "answers", "samples"};
 
 }  // namespace
 
@@ -78,11 +71,11 @@ MergeCounts StudyDatabase::mergeFrom(const std::string& source_path) {
   const auto source_fail = [&](const std::string& message) {
     throw RecordError(source_path, message, SQLITE_NOTADB);
   };
-  if (count(db_, "PRAGMA source.application_id", "reading " + source_path) != kApplicationId) {
+  if (queryInteger(db_, "PRAGMA source.application_id", "reading " + source_path) != kApplicationId) {
     source_fail("not a glissade study database (its application_id is not " +
                 std::to_string(kApplicationId) + ")");
   }
-  if (count(db_, "PRAGMA source.user_version", "reading " + source_path) != kSchemaVersion) {
+  if (queryInteger(db_, "PRAGMA source.user_version", "reading " + source_path) != kSchemaVersion) {
     source_fail("schema version other than " + std::to_string(kSchemaVersion) +
                 " (written by another version of glissade)");
   }
@@ -103,9 +96,9 @@ MergeCounts StudyDatabase::mergeFrom(const std::string& source_path) {
            "session_id INTEGER PRIMARY KEY REFERENCES sessions (id), "
            "source TEXT NOT NULL, source_session_id INTEGER NOT NULL, merged_utc TEXT NOT NULL)",
            "creating the origins table");
-  const std::int64_t session_shift = count(db_, "SELECT coalesce(max(id), 0) FROM main.sessions", "reading ids");
-  const std::int64_t trial_shift = count(db_, "SELECT coalesce(max(id), 0) FROM main.trials", "reading ids");
-  const std::int64_t event_shift = count(db_, "SELECT coalesce(max(id), 0) FROM main.events", "reading ids");
+  const std::int64_t session_shift = queryInteger(db_, "SELECT coalesce(max(id), 0) FROM main.sessions", "reading ids");
+  const std::int64_t trial_shift = queryInteger(db_, "SELECT coalesce(max(id), 0) FROM main.trials", "reading ids");
+  const std::int64_t event_shift = queryInteger(db_, "SELECT coalesce(max(id), 0) FROM main.events", "reading ids");
   MergeCounts before;
   for (std::size_t i = 0; i < std::size(kCopy); ++i) {
     SqliteStatement copy(db_, kCopy[i]);
@@ -113,11 +106,11 @@ MergeCounts StudyDatabase::mergeFrom(const std::string& source_path) {
     if (sql.find("?1") != std::string::npos) copy.bind(1, session_shift);
     if (sql.find("?2") != std::string::npos) copy.bind(2, trial_shift);
     if (sql.find("?3") != std::string::npos) copy.bind(3, event_shift);
-    copy.run(std::string("copying the ") + kTables[i] + " of " + source_path);
+    copy.run(std::string("copying the ") + kMergedTables[i] + " of " + source_path);
   }
   // where each session came from: this file, or where a merged source says it came from
   const bool source_has_origins =
-      count(db_, "SELECT count(*) FROM source.sqlite_schema WHERE name = 'origins'", "reading the schema") > 0;
+      queryInteger(db_, "SELECT count(*) FROM source.sqlite_schema WHERE name = 'origins'", "reading the schema") > 0;
   {
     SqliteStatement origin(
         db_, source_has_origins
@@ -136,11 +129,11 @@ MergeCounts StudyDatabase::mergeFrom(const std::string& source_path) {
   std::int64_t* counts[] = {&copied.participants, &copied.sessions, &copied.trials,
                             &copied.target_times, &copied.events,  &copied.answers,
                             &copied.samples};
-  for (std::size_t i = 0; i < std::size(kTables); ++i) {
-    *counts[i] = count(db_, std::string("SELECT count(*) FROM source.") + kTables[i], "counting");
+  for (std::size_t i = 0; i < std::size(kMergedTables); ++i) {
+    *counts[i] = queryInteger(db_, std::string("SELECT count(*) FROM source.") + kMergedTables[i], "counting");
   }
-  const std::int64_t sessions_now = count(db_, "SELECT count(*) FROM main.sessions WHERE id > " + std::to_string(session_shift), "counting");
-  const std::int64_t samples_now = count(db_, "SELECT count(*) FROM main.samples WHERE trial_id > " + std::to_string(trial_shift), "counting");
+  const std::int64_t sessions_now = queryInteger(db_, "SELECT count(*) FROM main.sessions WHERE id > " + std::to_string(session_shift), "counting");
+  const std::int64_t samples_now = queryInteger(db_, "SELECT count(*) FROM main.samples WHERE trial_id > " + std::to_string(trial_shift), "counting");
   if (sessions_now != copied.sessions || samples_now != copied.samples) {
     db_.fail(SQLITE_INTERNAL, "merging " + source_path, "rows went missing while copying");
   }

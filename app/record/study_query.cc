@@ -17,20 +17,12 @@ RecordedTrial readRecordedTrial(const SqliteStatement& q) {
   return r;
 }
 
-// The integer a pragma answers.
-std::int64_t pragmaValue(SqliteConnection& db, const char* pragma) {
-  SqliteStatement q(db, pragma);
-  const std::int64_t value = q.step(std::string("reading ") + pragma) ? q.columnInt(0) : 0;
-  q.reset();
-  return value;
-}
-
 }  // namespace
 
 StudyQuery::StudyQuery(const std::string& path) : db_(path, SQLITE_OPEN_READONLY) {
   // the first read of the header: a file that is not SQLite fails here with SQLITE_NOTADB
-  const std::int64_t application_id = pragmaValue(db_, "PRAGMA application_id");
-  const std::int64_t version = pragmaValue(db_, "PRAGMA user_version");
+  const std::int64_t application_id = queryInteger(db_, "PRAGMA application_id", "reading PRAGMA application_id");
+  const std::int64_t version = queryInteger(db_, "PRAGMA user_version", "reading PRAGMA user_version");
   if (application_id != kApplicationId) {
     db_.fail(SQLITE_NOTADB, "opening for analysis",
              "not a glissade study database (application_id " + std::to_string(application_id) +

@@ -20,15 +20,23 @@ inline std::pair<int, std::string> runShell(const std::string& cmd) {
   return {WEXITSTATUS(status), out};
 }
 
+// "GLISSADE_BINARY ARGS", built by appending (GCC 12 warns falsely, -Warray-bounds, about the
+// inlined copy in `std::string(literal) + " " + args`)
+inline std::string glissadeCommand(const std::string& args) {
+  std::string command = GLISSADE_BINARY;
+  command.append(1, ' ').append(args);
+  return command;
+}
+
 // Runs `glissade ARGS`; returns its exit code and what it printed on standard error.
 inline std::pair<int, std::string> runGlissade(const std::string& args) {
-  return runShell(std::string(GLISSADE_BINARY) + " " + args + " 2>&1 >/dev/null");
+  return runShell(glissadeCommand(args) + " 2>&1 >/dev/null");
 }
 
 // Runs `glissade ARGS`; returns its exit code and what it printed on standard output (standard
 // error goes to the test's log).
 inline std::pair<int, std::string> runGlissadeOut(const std::string& args) {
-  return runShell(std::string(GLISSADE_BINARY) + " " + args);
+  return runShell(glissadeCommand(args));
 }
 
 // One value from a SQLite database, read by Python's sqlite3 read-only (another reader, as R or

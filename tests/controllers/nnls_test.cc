@@ -9,6 +9,8 @@
 #include <cmath>
 #include <random>
 
+#include "controllers/qp_problems.h"
+
 namespace glissade {
 namespace {
 
@@ -24,12 +26,7 @@ NnlsMatrix matrix(int m, int n, std::initializer_list<double> col_major) {
   return A;
 }
 
-VectorT vec(std::initializer_list<double> values) {
-  VectorT v(static_cast<int>(values.size()));
-  int i = 0;
-  for (double x : values) v[i++] = x;
-  return v;
-}
+using testing::vec;
 
 double objective(const NnlsMatrix& A, const VectorT& b, const NnlsVector& x) {
   return (A * x - b).squaredNorm();

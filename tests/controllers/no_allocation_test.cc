@@ -18,6 +18,7 @@
 #include "glissade/kinematics/kinematics.h"
 
 #include "allocation_counter.h"
+#include "controllers/qp_problems.h"
 
 namespace glissade {
 namespace {
@@ -34,12 +35,7 @@ class NoAllocation {
   long malloc_before_;
 };
 
-VectorT randomVector(std::mt19937& rng, int dim) {
-  std::normal_distribution<double> g;
-  VectorT v(dim);
-  for (int i = 0; i < dim; ++i) v[i] = g(rng);
-  return v;
-}
+using testing::randomVector;
 
 TEST(NoAllocation, TheCheckIsLive) {
   // a dynamic Eigen matrix (Eigen's allocator: malloc) inside the window is counted, and so is

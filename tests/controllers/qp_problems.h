@@ -1,6 +1,8 @@
-// Random projection problems and a one-call QpFilter run, shared by the QP tests.
+// Vectors written out or drawn at random, random projection problems and a one-call QpFilter
+// run, shared by the controllers' tests.
 #pragma once
 
+#include <initializer_list>
 #include <memory>
 #include <random>
 #include <vector>
@@ -8,6 +10,14 @@
 #include "glissade/controllers/qp_filter.h"
 
 namespace glissade::testing {
+
+// A vector with these entries.
+inline VectorT vec(std::initializer_list<double> values) {
+  VectorT v(static_cast<int>(values.size()));
+  int i = 0;
+  for (double x : values) v[i++] = x;
+  return v;
+}
 
 // A vector of standard normal entries.
 inline VectorT randomVector(std::mt19937& rng, int dim) {

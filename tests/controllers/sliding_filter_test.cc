@@ -5,15 +5,12 @@
 
 #include <random>
 
+#include "controllers/qp_problems.h"
+
 namespace glissade {
 namespace {
 
-VectorT vec(std::initializer_list<double> values) {
-  VectorT v(static_cast<int>(values.size()));
-  int i = 0;
-  for (double x : values) v[i++] = x;
-  return v;
-}
+using testing::vec;
 
 Limitation limitation(const VectorT& n, double distance = 0.01) {
   Limitation l;

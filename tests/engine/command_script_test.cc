@@ -7,17 +7,12 @@
 #include <fstream>
 
 #include "glissade/engine/input_error.h"
+#include "test_directory.h"
 
 namespace glissade {
 namespace {
 
-// A directory of this test's own: ctest runs tests in parallel processes.
-std::string testDirectory() {
-  const std::string dir = ::testing::TempDir() + "/" +
-                          ::testing::UnitTest::GetInstance()->current_test_info()->name();
-  std::filesystem::create_directories(dir);
-  return dir;
-}
+using glissade::testing::testDirectory;
 
 std::string writeCsv(const std::string& text) {
   const std::string path = testDirectory() + "/commands.csv";

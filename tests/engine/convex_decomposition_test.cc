@@ -61,7 +61,7 @@ TriangleSoup readOff(const std::string& path) {
 
 // The Stanford bunny shipped in CGAL's data, extracted into the test's temporary directory.
 TriangleSoup loadBunny() {
-  const std::string dir = testing::TempDir() + "/glissade_bunny";
+  const std::string dir = ::testing::TempDir() + "/glissade_bunny";
   const std::string command = "mkdir -p '" + dir + "' && tar xzf /usr/share/doc/libcgal-dev/data.tar.gz -C '" +
                               dir + "' data/meshes/bunny00.off";
   if (std::system(command.c_str()) != 0) return {};

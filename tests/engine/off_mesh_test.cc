@@ -24,7 +24,7 @@ const std::string kCubeFaces = "4 0 2 3 1\n4 4 5 7 6\n4 0 1 5 4\n4 2 6 7 3\n4 0 
 
 using testing::writeTempFile;
 
-std::string refusal(const std::string& bytes, bool allow_points_only = false) {
+std::string offRefusal(const std::string& bytes, bool allow_points_only = false) {
   return testing::refusalOf([&](const std::string& path) { readOffMesh(path, allow_points_only); },
                             "off_mesh_test.off", bytes);
 }
@@ -101,35 +101,35 @@ TEST(OffMesh, LeavesOutNormalsColoursAndTextureCoordinates) {
 }
 
 TEST(OffMesh, RefusesTheHeaderNamingItsLine) {
-  std::string message = refusal("# made by hand\nnot an off file");
+  std::string message = offRefusal("# made by hand\nnot an off file");
   EXPECT_NE(message.find("off_mesh_test.off:2: header: not: expected an OFF header"), std::string::npos) << message;
-  message = refusal("OFFSET\n3 1 0\n");
+  message = offRefusal("OFFSET\n3 1 0\n");
   EXPECT_NE(message.find(":1: header: OFFSET: expected an OFF header"), std::string::npos) << message;
-  message = refusal("OFF BINARY\n\x01\x02");
+  message = offRefusal("OFF BINARY\n\x01\x02");
   EXPECT_NE(message.find(":1: header: OFF BINARY: expected an ASCII OFF file (binary OFF is not read"),
             std::string::npos)
       << message;
-  message = refusal("nOFF 4\n3 1 0\n0 0 0 0\n3 0 0 0\n");
+  message = offRefusal("nOFF 4\n3 1 0\n0 0 0 0\n3 0 0 0\n");
   EXPECT_NE(message.find(":1: dimension: 4: expected a vertex dimension of 2 or 3 after nOFF"), std::string::npos)
       << message;
-  message = refusal(std::string("\xff\xfeO\0F\0F\0", 8));
+  message = offRefusal(std::string("\xff\xfeO\0F\0F\0", 8));
   EXPECT_NE(message.find(":1: file: a UTF-16 or UTF-32 byte order mark"), std::string::npos) << message;
-  EXPECT_NE(refusal("").find("off_mesh_test.off: file: (empty file): expected an OFF file"), std::string::npos);
-  EXPECT_NE(refusal("# nothing\n\n").find(":2: file: only comments: expected an OFF file"), std::string::npos);
-  message = refusal("OFF\n");
+  EXPECT_NE(offRefusal("").find("off_mesh_test.off: file: (empty file): expected an OFF file"), std::string::npos);
+  EXPECT_NE(offRefusal("# nothing\n\n").find(":2: file: only comments: expected an OFF file"), std::string::npos);
+  message = offRefusal("OFF\n");
   EXPECT_NE(message.find(":1: counts: (end of file): expected the counts after the header"), std::string::npos)
       << message;
-  message = refusal("OFF\n3 1 0 0 0 0\n");
+  message = offRefusal("OFF\n3 1 0 0 0 0\n");
   EXPECT_NE(message.find(":2: counts: 3 1 0 0 0 0: expected the counts alone on their line"), std::string::npos)
       << message;
-  message = refusal("OFF\n3 -1 0\n");
+  message = offRefusal("OFF\n3 -1 0\n");
   EXPECT_NE(message.find(":2: face count: -1: expected an integer in [0, 1e9]"), std::string::npos) << message;
-  message = refusal("OFF\n3 2000000000 0\n");
+  message = offRefusal("OFF\n3 2000000000 0\n");
   EXPECT_NE(message.find(":2: face count: 2000000000: expected an integer in [0, 1e9]"), std::string::npos) << message;
-  message = refusal("OFF\n0 0 0\n");
+  message = offRefusal("OFF\n0 0 0\n");
   EXPECT_NE(message.find(":2: vertex count: 0: expected at least one vertex"), std::string::npos) << message;
   // the fuzzer's input: "OFF4 555...54.0": 4 vertices, and a face count that is not an integer
-  message = refusal("OFF4 " + std::string(80, '5') + "4.0");
+  message = offRefusal("OFF4 " + std::string(80, '5') + "4.0");
   EXPECT_NE(message.find(":1: face count: 5555555555"), std::string::npos) << message;
   EXPECT_NE(message.find("...: expected an integer in [0, 1e9]"), std::string::npos) << message;
 }
@@ -137,19 +137,19 @@ TEST(OffMesh, RefusesTheHeaderNamingItsLine) {
 TEST(OffMesh, NeverHoldsMoreThanTheFileDoes) {
   // a header declaring a billion vertices in a file of a few bytes is refused where the file
   // ends (the vertices are grown as they are read, never reserved from the counts)
-  std::string message = refusal("OFF\n1000000000 1000000000 0\n0 0 0\n1 0 0\n0 1 0\n");
+  std::string message = offRefusal("OFF\n1000000000 1000000000 0\n0 0 0\n1 0 0\n0 1 0\n");
   EXPECT_NE(message.find(":5: vertices: the file ends after 3 of 1000000000: expected as many as the counts on "
                          "line 2 declare"),
             std::string::npos)
       << message;
-  message = refusal("OFF\n4 4 6\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 1 2\n");
+  message = offRefusal("OFF\n4 4 6\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 1 2\n");
   EXPECT_NE(message.find(":7: faces: the file ends after 1 of 4"), std::string::npos) << message;
   // the fuzzer's input (off-face-past-a-vertical-tab): a vertical tab separates values on a line,
   // it does not end it, so the fourth face is missing
-  message = refusal("OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 1 2\n3 0 1 3\n3 0 2 3\v3 1 2 3\n");
+  message = offRefusal("OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 1 2\n3 0 1 3\n3 0 2 3\v3 1 2 3\n");
   EXPECT_NE(message.find(":9: faces: the file ends after 3 of 4"), std::string::npos) << message;
   // a face's count past the values on its line
-  message = refusal("OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n200 0 1 2\n");
+  message = offRefusal("OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n200 0 1 2\n");
   EXPECT_NE(message.find(":6: face 1: 200 vertices, 3 values after the count: expected as many vertex indices"),
             std::string::npos)
       << message;
@@ -157,27 +157,27 @@ TEST(OffMesh, NeverHoldsMoreThanTheFileDoes) {
 
 TEST(OffMesh, RefusesBadValuesNamingTheVertexOrFace) {
   const std::string header = "OFF\n3 1 0\n";
-  std::string message = refusal(header + "0 0 0\n1 0\n0 1 0\n3 0 1 2\n");
+  std::string message = offRefusal(header + "0 0 0\n1 0\n0 1 0\n3 0 1 2\n");
   EXPECT_NE(message.find(":4: vertex 2: 2 values: expected 3 coordinates"), std::string::npos) << message;
-  message = refusal(header + "0 0 0\n1 0 inf\n0 1 0\n3 0 1 2\n");
+  message = offRefusal(header + "0 0 0\n1 0 inf\n0 1 0\n3 0 1 2\n");
   EXPECT_NE(message.find(":4: vertex 2: inf: expected a finite number"), std::string::npos) << message;
-  message = refusal(header + "0 0 0\n1 0 1e999\n0 1 0\n3 0 1 2\n");
+  message = offRefusal(header + "0 0 0\n1 0 1e999\n0 1 0\n3 0 1 2\n");
   EXPECT_NE(message.find(":4: vertex 2: 1e999: expected a finite number"), std::string::npos) << message;
-  message = refusal(header + "0 0 0\n1 0 0,5\n0 1 0\n3 0 1 2\n");
+  message = offRefusal(header + "0 0 0\n1 0 0,5\n0 1 0\n3 0 1 2\n");
   EXPECT_NE(message.find(":4: vertex 2: 0,5: expected a finite number"), std::string::npos) << message;
-  message = refusal("4OFF\n3 1 0\n0 0 0 1\n1 0 0 0\n0 1 0 1\n3 0 1 2\n");
+  message = offRefusal("4OFF\n3 1 0\n0 0 0 1\n1 0 0 0\n0 1 0 1\n3 0 1 2\n");
   EXPECT_NE(message.find(":4: vertex 2: w = 0: expected a homogeneous coordinate w other than 0"), std::string::npos)
       << message;
-  message = refusal(header + "0 0 0\n1 0 0\n0 1 0\n3 0 1 3\n");
+  message = offRefusal(header + "0 0 0\n1 0 0\n0 1 0\n3 0 1 3\n");
   EXPECT_NE(message.find(":6: face 1 vertex 3: 3: expected a vertex index in 0..2"), std::string::npos) << message;
-  message = refusal(header + "0 0 0\n1 0 0\n0 1 0\n3 0 1 1.5\n");
+  message = offRefusal(header + "0 0 0\n1 0 0\n0 1 0\n3 0 1 1.5\n");
   EXPECT_NE(message.find(":6: face 1 vertex 3: 1.5: expected a vertex index in 0..2"), std::string::npos) << message;
-  message = refusal(header + "0 0 0\n1 0 0\n0 1 0\nthree 0 1 2\n");
+  message = offRefusal(header + "0 0 0\n1 0 0\n0 1 0\nthree 0 1 2\n");
   EXPECT_NE(message.find(":6: face 1: three: expected a vertex count"), std::string::npos) << message;
   // points without faces are a cloud, not a mesh, unless asked for
   const std::string points = "OFF\n3 0 0\n0 0 0\n1 0 0\n0 1 0\n";
-  EXPECT_NE(refusal(points).find("file: 3 points, no faces: expected a triangle mesh"), std::string::npos);
-  EXPECT_EQ(refusal(points, true), "");
+  EXPECT_NE(offRefusal(points).find("file: 3 points, no faces: expected a triangle mesh"), std::string::npos);
+  EXPECT_EQ(offRefusal(points, true), "");
 }
 
 }  // namespace

@@ -9,21 +9,16 @@
 #include <fstream>
 
 #include "glissade/engine/input_error.h"
+#include "test_directory.h"
 
 namespace glissade {
 namespace {
 
-std::string assetScene(const std::string& name) {
+std::string assetScenePath(const std::string& name) {
   return std::string(GLISSADE_TEST_ASSET_DIR) + "/scenes/" + name + ".yaml";
 }
 
-// A directory of this test's own: ctest runs tests in parallel processes.
-std::string testDirectory() {
-  const std::string dir = ::testing::TempDir() + "/" +
-                          ::testing::UnitTest::GetInstance()->current_test_info()->name();
-  std::filesystem::create_directories(dir);
-  return dir;
-}
+using glissade::testing::testDirectory;
 
 // Writes `text` to a temporary scene file and returns the load error (empty if it loaded).
 std::string errorOf(const std::string& text) {
@@ -56,18 +51,18 @@ std::string replaced(std::string text, const std::string& from, const std::strin
 
 TEST(Scene, ShippedScenesLoad) {
   for (const char* name : {"ch1-waypoints", "ch1-corridor", "ch3-zones", "ch3-partial"}) {
-    const Scene s = loadScene(assetScene(name));
+    const Scene s = loadScene(assetScenePath(name));
     EXPECT_EQ(s.name, name);
     EXPECT_FALSE(s.task.empty()) << name;
     EXPECT_DOUBLE_EQ(s.control_rate, 500.0);
   }
-  const Scene wp = loadScene(assetScene("ch1-waypoints"));
+  const Scene wp = loadScene(assetScenePath("ch1-waypoints"));
   int unprotected = 0;
   for (const ObstacleModel& o : wp.obstacles) unprotected += o.is_protected ? 0 : 1;
   EXPECT_EQ(unprotected, 4);  // the four thin cylinders of Fig. 1.5
   EXPECT_EQ(wp.task.size(), 4u);
-  EXPECT_EQ(loadScene(assetScene("ch3-zones")).task.size(), 3u);
-  EXPECT_EQ(loadScene(assetScene("ch3-partial")).task.size(), 1u);
+  EXPECT_EQ(loadScene(assetScenePath("ch3-zones")).task.size(), 3u);
+  EXPECT_EQ(loadScene(assetScenePath("ch3-partial")).task.size(), 1u);
 }
 
 TEST(Scene, MinimalLoads) { EXPECT_EQ(errorOf(kScene), ""); }

@@ -148,14 +148,14 @@ TEST(TeleopController, NonFiniteStateHoldsStillAndIsCounted) {
 
 // A wall ahead of the UR5's wrist, turned 30 degrees about z, and the command
 // [1, 0, 0, 0, 0, 0] into it (thesis Fig. 3.5 / 3.6), integrated kinematically.
-struct WallRun {
+struct ControllerWallRun {
   double rotation_deg = 0.0;  // orientation change of the tool over the run
   double slid_m = 0.0;        // displacement of the tool parallel to the wall
   double min_clearance = 1e9;
   int sliding_ticks = 0;
 };
 
-WallRun driveIntoWall(FilterMode mode, VectorQ q) {
+ControllerWallRun driveIntoWall(FilterMode mode, VectorQ q) {
   const RobotModel robot = loadAssetRobot("ur5");
   KinematicsData data(robot);
   forwardKinematics(robot, q, &data);
@@ -183,7 +183,7 @@ WallRun driveIntoWall(FilterMode mode, VectorQ q) {
   v[0] = 0.1;
   const Eigen::Matrix3d R0 = data.X_W_E.linear();
   const Eigen::Vector3d p0 = data.X_W_E.translation();
-  WallRun run;
+  ControllerWallRun run;
   for (int k = 0; k < 1500; ++k) {  // 3 s at 500 Hz
     const TickResult& r = controller.tick(q, v);
     run.min_clearance = std::min(run.min_clearance, r.min_clearance);
@@ -206,7 +206,7 @@ VectorQ wallStart() {
 
 TEST(TeleopController, Fig35TrTrRotatesAtTheWall) {
   // the limitation at the wrist has rotational components: TR-TR turns the tool to follow
-  const WallRun run = driveIntoWall(FilterMode::kTrTr, wallStart());
+  const ControllerWallRun run = driveIntoWall(FilterMode::kTrTr, wallStart());
   EXPECT_GT(run.sliding_ticks, 500);
   EXPECT_GT(run.rotation_deg, 0.5);
   EXPECT_GT(run.slid_m, 0.02);
@@ -214,7 +214,7 @@ TEST(TeleopController, Fig35TrTrRotatesAtTheWall) {
 }
 
 TEST(TeleopController, Fig36TtRrKeepsTheOrientationAndSlides) {
-  const WallRun run = driveIntoWall(FilterMode::kTtRr, wallStart());
+  const ControllerWallRun run = driveIntoWall(FilterMode::kTtRr, wallStart());
   EXPECT_GT(run.sliding_ticks, 500);
   EXPECT_LT(run.rotation_deg, 0.01);
   EXPECT_GT(run.slid_m, 0.02);

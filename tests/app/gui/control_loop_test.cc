@@ -15,6 +15,7 @@
 
 #include "glissade/engine/input_error.h"
 #include "glissade/engine/scene.h"
+#include "test_directory.h"
 
 namespace glissade {
 namespace {
@@ -24,13 +25,7 @@ using namespace std::chrono_literals;
 constexpr double kPeriod = 0.002;  // ch3-zones runs at 500 Hz [s]
 
 // A fresh directory for the running test (ctest runs tests in parallel).
-std::string testDir() {
-  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  const std::string dir = ::testing::TempDir() + "/control_loop_test_" + info->name();
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  return dir;
-}
+using glissade::testing::freshTestDirectory;
 
 // The scene every test runs, integrated exactly (no Bullet dynamics) for determinism.
 Scene zones() { return loadScene(resolveScenePath("ch3-zones")); }
@@ -108,7 +103,7 @@ Csv readCsv(const std::string& path) {
 }
 
 TEST(ControlLoop, RunsExactlyToTheStopTime) {
-  const std::string trace = testDir() + "/trace.csv";
+  const std::string trace = freshTestDirectory() + "/trace.csv";
   {
     ControlLoop loop(zones(), kinematic(), trace, 0.4);
     loop.start();
@@ -150,7 +145,7 @@ TEST(ControlLoop, RunsExactlyToTheStopTime) {
 
 TEST(ControlLoop, TraceIsCompleteOnceStopped) {
   // a stopped loop's outputs are final: summary() and trace.csv agree before the loop is gone
-  const std::string trace = testDir() + "/trace.csv";
+  const std::string trace = freshTestDirectory() + "/trace.csv";
   ControlLoop loop(zones(), kinematic(), trace, 0.4);
   loop.start();
   ASSERT_TRUE(waitFor(loop, [](const ControlStats& s) { return s.finished; }));
@@ -163,7 +158,7 @@ TEST(ControlLoop, TraceIsCompleteOnceStopped) {
 }
 
 TEST(ControlLoop, CommandMovesTheToolAlongIt) {
-  const std::string trace = testDir() + "/trace.csv";
+  const std::string trace = freshTestDirectory() + "/trace.csv";
   Vector6d V_W_user = Vector6d::Zero();
   V_W_user[0] = 0.05;  // +x [m/s]
   Eigen::Vector3d p_W_start, p_W_end;
@@ -274,7 +269,7 @@ TEST(ControlLoop, SnapshotsShowTheTickASingleStepRan) {
 }
 
 TEST(ControlLoop, SettingsTakeEffectOnTheNextTicks) {
-  const std::string trace = testDir() + "/trace.csv";
+  const std::string trace = freshTestDirectory() + "/trace.csv";
   {
     ControlLoop loop(zones(), kinematic(FilterMode::kTrTr), trace, 0.0);
     EXPECT_EQ(loop.settings().mode, FilterMode::kTrTr);
@@ -305,7 +300,7 @@ TEST(ControlLoop, SettingsTakeEffectOnTheNextTicks) {
 }
 
 TEST(ControlLoop, ResetStartsANewAttemptAndKeepsTheOldTrace) {
-  const std::string trace = testDir() + "/trace.csv";
+  const std::string trace = freshTestDirectory() + "/trace.csv";
   long first_attempt_ticks = 0;
   {
     ControlLoop loop(zones(), kinematic(), trace, 0.0);
@@ -418,7 +413,7 @@ TEST(ControlLoop, LockStepTicksExactlyToTheHorizonAndWaits) {
 }
 
 TEST(ControlLoop, ACommandNotRenewedIsHeldStill) {
-  const std::string trace = testDir() + "/trace.csv";
+  const std::string trace = freshTestDirectory() + "/trace.csv";
   Vector6d V_W_user = Vector6d::Zero();
   V_W_user[0] = 0.05;
   ControlLoop loop(zones(), kinematic(), trace, 0.5);
@@ -435,7 +430,7 @@ TEST(ControlLoop, ACommandNotRenewedIsHeldStill) {
 }
 
 TEST(ControlLoop, AFailureOnTheControlThreadReachesStopNotTerminate) {
-  const std::string dir = testDir();
+  const std::string dir = freshTestDirectory();
   ControlLoop loop(zones(), kinematic(), dir + "/trace.csv", 0.0);
   loop.start();
   ASSERT_TRUE(waitFor(loop, [](const ControlStats& s) { return s.ticks > 10; }));

@@ -8,17 +8,12 @@
 #include <fstream>
 
 #include "glissade/engine/input_error.h"
+#include "test_directory.h"
 
 namespace glissade {
 namespace {
 
-// A directory of this test's own: ctest runs tests in parallel processes.
-std::string testDirectory() {
-  const std::string dir = ::testing::TempDir() + "/gamepad_mapping_" +
-                          ::testing::UnitTest::GetInstance()->current_test_info()->name();
-  std::filesystem::create_directories(dir);
-  return dir;
-}
+using glissade::testing::testDirectory;
 
 std::string writeYaml(const std::string& text) {
   const std::string path = testDirectory() + "/pad.yaml";
@@ -27,7 +22,7 @@ std::string writeYaml(const std::string& text) {
 }
 
 // the error's text from the file name on ("" if none)
-std::string errorOf(const std::string& text) {
+std::string mappingError(const std::string& text) {
   try {
     loadGamepadMapping(writeYaml(text));
   } catch (const InputError& e) {
@@ -119,56 +114,56 @@ TEST(GamepadMapping, FieldsGivenReplaceTheDefaultsAndOthersStay) {
 }
 
 TEST(GamepadMapping, MistakesNameFileLineFieldAndValue) {
-  EXPECT_EQ(errorOf("expo: 0.2\ndeadzone: 0.1\n"),
+  EXPECT_EQ(mappingError("expo: 0.2\ndeadzone: 0.1\n"),
             "pad.yaml:2: deadzone: deadzone: expected one of the known fields (twist, dead_zone, "
             "trigger_dead_zone, expo, max_linear_speed, max_angular_speed, initial_space, "
             "speed_scale, actions, six_axis)");
-  EXPECT_EQ(errorOf("twist:\n  vx: [{axis: leftz}]\n"),
+  EXPECT_EQ(mappingError("twist:\n  vx: [{axis: leftz}]\n"),
             "pad.yaml:2: twist.vx[0].axis: leftz: expected an axis (leftx, lefty, rightx, righty, "
             "lefttrigger, righttrigger)");
-  EXPECT_EQ(errorOf("twist:\n  vw: []\n"),
+  EXPECT_EQ(mappingError("twist:\n  vw: []\n"),
             "pad.yaml:2: twist.vw: vw: expected one of the known fields (vx, vy, vz, wx, wy, wz)");
-  EXPECT_EQ(errorOf("twist:\n  wz:\n    - {button: rb, scale: 1}\n"),
+  EXPECT_EQ(mappingError("twist:\n  wz:\n    - {button: rb, scale: 1}\n"),
             "pad.yaml:3: twist.wz[0].button: rb: expected a button (a, b, x, y, back, guide, start, "
             "leftstick, rightstick, leftshoulder, rightshoulder, dpup, dpdown, dpleft, dpright, "
             "misc1, paddle1, paddle2, paddle3, paddle4, touchpad)");
-  EXPECT_EQ(errorOf("twist:\n  vx:\n    - {axis: leftx, button: a}\n"),
+  EXPECT_EQ(mappingError("twist:\n  vx:\n    - {axis: leftx, button: a}\n"),
             "pad.yaml:3: twist.vx[0]: (a mapping): expected exactly one of axis or button");
-  EXPECT_EQ(errorOf("twist:\n  vx: [{axis: leftx, scale: 2}]\n"),
+  EXPECT_EQ(mappingError("twist:\n  vx: [{axis: leftx, scale: 2}]\n"),
             "pad.yaml:2: twist.vx[0].scale: 2: expected a scale in [-1, 1]");
-  EXPECT_EQ(errorOf("twist:\n  vx: {axis: leftx}\n"),
+  EXPECT_EQ(mappingError("twist:\n  vx: {axis: leftx}\n"),
             "pad.yaml:2: twist.vx: (a mapping): expected a list of sources ([] for none)");
-  EXPECT_EQ(errorOf("twist:\n  vx: [{axis: leftx, sign: 1}]\n"),
+  EXPECT_EQ(mappingError("twist:\n  vx: [{axis: leftx, sign: 1}]\n"),
             "pad.yaml:2: twist.vx[0].sign: sign: expected one of the known fields (axis, button, scale)");
-  EXPECT_EQ(errorOf("dead_zone: 1\n"), "pad.yaml:1: dead_zone: 1: expected a dead zone in [0, 0.9]");
-  EXPECT_EQ(errorOf("expo: -0.1\n"), "pad.yaml:1: expo: -0.1: expected an expo in [0, 1]");
-  EXPECT_EQ(errorOf("expo: .nan\n"), "pad.yaml:1: expo: .nan: expected a number");
-  EXPECT_EQ(errorOf("max_linear_speed: 0\n"),
+  EXPECT_EQ(mappingError("dead_zone: 1\n"), "pad.yaml:1: dead_zone: 1: expected a dead zone in [0, 0.9]");
+  EXPECT_EQ(mappingError("expo: -0.1\n"), "pad.yaml:1: expo: -0.1: expected an expo in [0, 1]");
+  EXPECT_EQ(mappingError("expo: .nan\n"), "pad.yaml:1: expo: .nan: expected a number");
+  EXPECT_EQ(mappingError("max_linear_speed: 0\n"),
             "pad.yaml:1: max_linear_speed: 0: expected a speed in (0, 2] m/s");
-  EXPECT_EQ(errorOf("\nmax_angular_speed: 7\n"),
+  EXPECT_EQ(mappingError("\nmax_angular_speed: 7\n"),
             "pad.yaml:2: max_angular_speed: 7: expected an angular speed in (0, 6] rad/s");
-  EXPECT_EQ(errorOf("initial_space: all\n"),
+  EXPECT_EQ(mappingError("initial_space: all\n"),
             "pad.yaml:1: initial_space: all: expected translation, rotation or both");
-  EXPECT_EQ(errorOf("speed_scale: {step: 1}\n"), "pad.yaml:1: speed_scale.step: 1: expected a factor in (1, 4]");
-  EXPECT_EQ(errorOf("speed_scale: {min: 1.5}\n"), "pad.yaml:1: speed_scale.min: 1.5: expected a scale in (0, 1]");
-  EXPECT_EQ(errorOf("actions:\n  pause: select\n"),
+  EXPECT_EQ(mappingError("speed_scale: {step: 1}\n"), "pad.yaml:1: speed_scale.step: 1: expected a factor in (1, 4]");
+  EXPECT_EQ(mappingError("speed_scale: {min: 1.5}\n"), "pad.yaml:1: speed_scale.min: 1.5: expected a scale in (0, 1]");
+  EXPECT_EQ(mappingError("actions:\n  pause: select\n"),
             "pad.yaml:2: actions.pause: select: expected a button (a, b, x, y, back, guide, start, "
             "leftstick, rightstick, leftshoulder, rightshoulder, dpup, dpdown, dpleft, dpright, "
             "misc1, paddle1, paddle2, paddle3, paddle4, touchpad) or none");
-  EXPECT_EQ(errorOf("actions:\n  jump: a\n"),
+  EXPECT_EQ(mappingError("actions:\n  jump: a\n"),
             "pad.yaml:2: actions.jump: jump: expected one of the known fields (toggle_space, "
             "next_mode, reset, pause, slower, faster)");
-  EXPECT_EQ(errorOf("six_axis:\n  twist:\n    vx: [{axis: 6}]\n"),
+  EXPECT_EQ(mappingError("six_axis:\n  twist:\n    vx: [{axis: 6}]\n"),
             "pad.yaml:3: six_axis.twist.vx[0].axis: 6: expected an axis index 0 to 5");
-  EXPECT_EQ(errorOf("six_axis:\n  twist:\n    vx: [{axis: leftx}]\n"),
+  EXPECT_EQ(mappingError("six_axis:\n  twist:\n    vx: [{axis: leftx}]\n"),
             "pad.yaml:3: six_axis.twist.vx[0].axis: leftx: expected an integer");
-  EXPECT_EQ(errorOf("six_axis: {deadzone: 0.1}\n"),
+  EXPECT_EQ(mappingError("six_axis: {deadzone: 0.1}\n"),
             "pad.yaml:1: six_axis.deadzone: deadzone: expected one of the known fields (dead_zone, "
             "expo, twist)");
   // a key without a value is a mistake, not "keep the default"
-  EXPECT_EQ(errorOf("dead_zone:\n"), "pad.yaml:1: dead_zone: (missing): expected a value");
-  EXPECT_EQ(errorOf("actions:\n  pause:\n"), "pad.yaml:2: actions.pause: (missing): expected a value");
-  EXPECT_EQ(errorOf("twist: [1, 2]\n"),
+  EXPECT_EQ(mappingError("dead_zone:\n"), "pad.yaml:1: dead_zone: (missing): expected a value");
+  EXPECT_EQ(mappingError("actions:\n  pause:\n"), "pad.yaml:2: actions.pause: (missing): expected a value");
+  EXPECT_EQ(mappingError("twist: [1, 2]\n"),
             "pad.yaml:1: twist: (a sequence): expected a mapping of twist components (vx, vy, vz, "
             "wx, wy, wz)");
 }

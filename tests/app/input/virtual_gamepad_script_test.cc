@@ -8,17 +8,12 @@
 #include <fstream>
 
 #include "glissade/engine/input_error.h"
+#include "test_directory.h"
 
 namespace glissade {
 namespace {
 
-// A directory of this test's own: ctest runs tests in parallel processes.
-std::string testDirectory() {
-  const std::string dir = ::testing::TempDir() + "/virtual_gamepad_" +
-                          ::testing::UnitTest::GetInstance()->current_test_info()->name();
-  std::filesystem::create_directories(dir);
-  return dir;
-}
+using glissade::testing::testDirectory;
 
 std::string writeCsv(const std::string& text) {
   const std::string path = testDirectory() + "/pad.csv";
@@ -27,7 +22,7 @@ std::string writeCsv(const std::string& text) {
 }
 
 // the error's text from the file name on ("" if none)
-std::string errorOf(const std::string& text) {
+std::string scriptError(const std::string& text) {
   try {
     VirtualGamepadScript::load(writeCsv(text));
   } catch (const InputError& e) {
@@ -93,45 +88,45 @@ TEST(VirtualGamepadScript, WithoutAConnectedColumnThePadIsAlwaysConnected) {
 }
 
 TEST(VirtualGamepadScript, HeaderMistakesNameTheColumnAndTheList) {
-  EXPECT_EQ(errorOf("t,leftx,lefstick\n0,0,0\n"),
+  EXPECT_EQ(scriptError("t,leftx,lefstick\n0,0,0\n"),
             "pad.csv:1: column 3: lefstick: expected a column name: " + kColumns);
-  EXPECT_EQ(errorOf("# comment first\nt,a,leftx,a\n0,0,0,0\n"),
+  EXPECT_EQ(scriptError("# comment first\nt,a,leftx,a\n0,0,0,0\n"),
             "pad.csv:2: column 4: a: expected a column not named before: " + kColumns);
-  EXPECT_EQ(errorOf("t,connected,connected\n"),
+  EXPECT_EQ(scriptError("t,connected,connected\n"),
             "pad.csv:1: column 3: connected: expected a column not named before: " + kColumns);
-  EXPECT_EQ(errorOf("time,leftx\n0,0\n"),
+  EXPECT_EQ(scriptError("time,leftx\n0,0\n"),
             "pad.csv:1: column 1: time: expected t (the header: " + kColumns + ")");
   // no header: the first row is not taken for one
-  EXPECT_EQ(errorOf("0,0.5\n"), "pad.csv:1: column 1: 0: expected t (the header: " + kColumns + ")");
-  EXPECT_EQ(errorOf("t,LeftX\n0,0\n"), "pad.csv:1: column 2: LeftX: expected a column name: " + kColumns);
-  EXPECT_EQ(errorOf("t,leftx,\n0,0,0\n"), "pad.csv:1: column 3: (missing): expected a column name: " + kColumns);
+  EXPECT_EQ(scriptError("0,0.5\n"), "pad.csv:1: column 1: 0: expected t (the header: " + kColumns + ")");
+  EXPECT_EQ(scriptError("t,LeftX\n0,0\n"), "pad.csv:1: column 2: LeftX: expected a column name: " + kColumns);
+  EXPECT_EQ(scriptError("t,leftx,\n0,0,0\n"), "pad.csv:1: column 3: (missing): expected a column name: " + kColumns);
 }
 
 TEST(VirtualGamepadScript, CellMistakesNameLineColumnAndValue) {
   const std::string header = "t,leftx,righttrigger,start,connected\n";
-  EXPECT_EQ(errorOf(header + "0,1.5,0,0,1\n"), "pad.csv:2: leftx: 1.5: expected a stick value in [-1, 1]");
-  EXPECT_EQ(errorOf(header + "0,nan,0,0,1\n"), "pad.csv:2: leftx: nan: expected a stick value in [-1, 1]");
-  EXPECT_EQ(errorOf(header + "0,,0,0,1\n"), "pad.csv:2: leftx: (missing): expected a stick value in [-1, 1]");
-  EXPECT_EQ(errorOf(header + "0,0,-0.5,0,1\n"),
+  EXPECT_EQ(scriptError(header + "0,1.5,0,0,1\n"), "pad.csv:2: leftx: 1.5: expected a stick value in [-1, 1]");
+  EXPECT_EQ(scriptError(header + "0,nan,0,0,1\n"), "pad.csv:2: leftx: nan: expected a stick value in [-1, 1]");
+  EXPECT_EQ(scriptError(header + "0,,0,0,1\n"), "pad.csv:2: leftx: (missing): expected a stick value in [-1, 1]");
+  EXPECT_EQ(scriptError(header + "0,0,-0.5,0,1\n"),
             "pad.csv:2: righttrigger: -0.5: expected a trigger value in [0, 1]");
-  EXPECT_EQ(errorOf(header + "0,0,1.01,0,1\n"),
+  EXPECT_EQ(scriptError(header + "0,0,1.01,0,1\n"),
             "pad.csv:2: righttrigger: 1.01: expected a trigger value in [0, 1]");
-  EXPECT_EQ(errorOf(header + "0,0,0,2,1\n"), "pad.csv:2: start: 2: expected 0 (released) or 1 (held)");
-  EXPECT_EQ(errorOf(header + "0,0,0,1.0,1\n"), "pad.csv:2: start: 1.0: expected 0 (released) or 1 (held)");
-  EXPECT_EQ(errorOf(header + "0,0,0,0,yes\n"),
+  EXPECT_EQ(scriptError(header + "0,0,0,2,1\n"), "pad.csv:2: start: 2: expected 0 (released) or 1 (held)");
+  EXPECT_EQ(scriptError(header + "0,0,0,1.0,1\n"), "pad.csv:2: start: 1.0: expected 0 (released) or 1 (held)");
+  EXPECT_EQ(scriptError(header + "0,0,0,0,yes\n"),
             "pad.csv:2: connected: yes: expected 0 (unplugged) or 1 (connected)");
-  EXPECT_EQ(errorOf(header + "-0.1,0,0,0,1\n"), "pad.csv:2: t: -0.1: expected a time >= 0 s");
-  EXPECT_EQ(errorOf(header + "0x,0,0,0,1\n"), "pad.csv:2: t: 0x: expected a time >= 0 s");
-  EXPECT_EQ(errorOf(header + "0,0,0,0,1\n\n# pause\n0,0,0,0,1\n"),
+  EXPECT_EQ(scriptError(header + "-0.1,0,0,0,1\n"), "pad.csv:2: t: -0.1: expected a time >= 0 s");
+  EXPECT_EQ(scriptError(header + "0x,0,0,0,1\n"), "pad.csv:2: t: 0x: expected a time >= 0 s");
+  EXPECT_EQ(scriptError(header + "0,0,0,0,1\n\n# pause\n0,0,0,0,1\n"),
             "pad.csv:5: t: 0: expected a time after the previous row's");
-  EXPECT_EQ(errorOf(header + "1,0,0,0,1\n0.5,0,0,0,1\n"),
+  EXPECT_EQ(scriptError(header + "1,0,0,0,1\n0.5,0,0,0,1\n"),
             "pad.csv:3: t: 0.5: expected a time after the previous row's");
-  EXPECT_EQ(errorOf(header + "0,0,0,0\n"),
+  EXPECT_EQ(scriptError(header + "0,0,0,0\n"),
             "pad.csv:2: row: 4 columns: expected 5 columns (t,leftx,righttrigger,start,connected)");
-  EXPECT_EQ(errorOf(header + "0,0,0,0,1,\n"),
+  EXPECT_EQ(scriptError(header + "0,0,0,0,1,\n"),
             "pad.csv:2: row: 6 columns: expected 5 columns (t,leftx,righttrigger,start,connected)");
-  EXPECT_EQ(errorOf(header), "pad.csv:1: rows: (missing): expected at least one row");
-  EXPECT_EQ(errorOf("# nothing\n\n"), "pad.csv:2: header: (missing): expected a header row: " + kColumns);
+  EXPECT_EQ(scriptError(header), "pad.csv:1: rows: (missing): expected at least one row");
+  EXPECT_EQ(scriptError("# nothing\n\n"), "pad.csv:2: header: (missing): expected a header row: " + kColumns);
 }
 
 TEST(VirtualGamepadScript, MissingFileIsAnInputError) {

@@ -14,8 +14,8 @@
 namespace glissade {
 namespace {
 
-constexpr int kWidth = 480;
-constexpr int kHeight = 320;
+constexpr int kFrameWidth = 480;
+constexpr int kFrameHeight = 320;
 
 // One frame (view and panel) of `scene_name` after 50 ticks of a fixed command, drawn by `gl`;
 // the context is gone before it returns (one context at a time per process).
@@ -28,7 +28,7 @@ std::vector<std::uint8_t> frame(const std::string& scene_name, HeadlessGl gl,
   VectorT v = VectorT::Zero(scene.robot.task_dim());
   v[0] = 0.05;
   for (int k = 0; k < 50; ++k) sim.step(v);
-  FrameRecorder recorder(scene, kWidth, kHeight, true, gl);
+  FrameRecorder recorder(scene, kFrameWidth, kFrameHeight, true, gl);
   *backend = recorder.context().backendName();
   recorder.draw(sim);
   return recorder.pixels();
@@ -70,7 +70,7 @@ TEST(HeadlessContext, EglAndOsmesaDrawTheSameFrame) {
       max_difference = std::max(max_difference, worst);
       sum += worst;
     }
-    const int pixels = kWidth * kHeight;
+    const int pixels = kFrameWidth * kFrameHeight;
     EXPECT_LE(far, pixels / 200) << scene << ": " << far << " pixels differ by more than 8 levels";
     EXPECT_LE(double(sum) / pixels, 1.0) << scene << ": mean difference " << double(sum) / pixels;
     // and the frames are frames: not both blank

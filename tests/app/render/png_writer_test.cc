@@ -10,18 +10,13 @@
 #include <string>
 
 #include "glissade/engine/input_error.h"
+#include "test_directory.h"
 
 namespace glissade {
 namespace {
 
 // A fresh directory for the running test (ctest runs tests in parallel).
-std::string testDir() {
-  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  const std::string dir = ::testing::TempDir() + "/png_writer_test_" + info->name();
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  return dir;
-}
+using glissade::testing::freshTestDirectory;
 
 std::vector<std::uint8_t> randomRgba(int width, int height, unsigned seed) {
   std::mt19937 rng(seed);
@@ -61,7 +56,7 @@ ReadPng readPng(const std::string& path) {
 }
 
 TEST(WritePng, RandomPixelsReadBackIdentical) {
-  const std::string dir = testDir();
+  const std::string dir = freshTestDirectory();
   // odd sizes, so that no row length is a multiple of anything convenient
   for (const auto& [width, height] : {std::pair{37, 23}, std::pair{1, 1}, std::pair{64, 3}}) {
     const std::vector<std::uint8_t> rgba = randomRgba(width, height, 42);
@@ -87,7 +82,7 @@ TEST(WritePng, RandomPixelsReadBackIdentical) {
 }
 
 TEST(WritePng, OverwritesAnExistingFile) {
-  const std::string dir = testDir();
+  const std::string dir = freshTestDirectory();
   const std::string path = dir + "/frame.png";
   writePng(path, 37, 23, randomRgba(37, 23, 1));
   const std::vector<std::uint8_t> second = randomRgba(5, 7, 2);
@@ -110,7 +105,7 @@ void expectInputErrorNaming(const std::string& path, F f) {
 }
 
 TEST(WritePng, WrongSizedBufferIsRejectedNamingThePath) {
-  const std::string dir = testDir();
+  const std::string dir = freshTestDirectory();
   const std::string path = dir + "/frame.png";
   const std::vector<std::uint8_t> rgba = randomRgba(37, 23, 42);
   expectInputErrorNaming(path, [&] { writePng(path, 37, 24, rgba); });
@@ -125,7 +120,7 @@ TEST(WritePng, WrongSizedBufferIsRejectedNamingThePath) {
 }
 
 TEST(WritePng, UnwritablePathIsRejectedNamingIt) {
-  const std::string dir = testDir();
+  const std::string dir = freshTestDirectory();
   const std::vector<std::uint8_t> rgba = randomRgba(37, 23, 42);
   const std::string missing_dir = dir + "/no/such/dir/frame.png";
   expectInputErrorNaming(missing_dir, [&] { writePng(missing_dir, 37, 23, rgba); });

@@ -16,8 +16,8 @@
 namespace glissade {
 namespace {
 
-constexpr int kWidth = 320;
-constexpr int kHeight = 240;
+constexpr int kRenderWidth = 320;
+constexpr int kRenderHeight = 240;
 
 // Draws `scene` at its start (one zero-command tick) with `options`.
 std::vector<std::uint8_t> render(HeadlessContext& context, const Scene& scene,
@@ -30,7 +30,7 @@ std::vector<std::uint8_t> render(HeadlessContext& context, const Scene& scene,
   takeSnapshot(sim, &snapshot);
   SceneRenderer renderer(scene);
   context.beginFrame();
-  renderer.draw(snapshot, defaultCamera(scene), kWidth, kHeight, 0, options);
+  renderer.draw(snapshot, defaultCamera(scene), kRenderWidth, kRenderHeight, 0, options);
   std::vector<std::uint8_t> rgba;
   context.readPixels(&rgba);
   return rgba;
@@ -45,7 +45,7 @@ bool differs(const std::vector<std::uint8_t>& a, const std::vector<std::uint8_t>
 
 class SceneRendererTest : public ::testing::TestWithParam<std::string> {
  protected:
-  static void SetUpTestSuite() { context_ = createHeadlessContext(kWidth, kHeight).release(); }
+  static void SetUpTestSuite() { context_ = createHeadlessContext(kRenderWidth, kRenderHeight).release(); }
   static void TearDownTestSuite() {
     delete context_;
     context_ = nullptr;
@@ -62,11 +62,11 @@ TEST_P(SceneRendererTest, ArmPixelsAreWhereTheProjectionSaysAndOnlyThere) {
   no_arm.arm = false;
   const std::vector<std::uint8_t> with_arm = render(*context_, scene, plain);
   const std::vector<std::uint8_t> without = render(*context_, scene, no_arm);
-  ASSERT_EQ(with_arm.size(), static_cast<std::size_t>(kWidth * kHeight * 4));
+  ASSERT_EQ(with_arm.size(), static_cast<std::size_t>(kRenderWidth * kRenderHeight * 4));
 
   // a real image: many colours, not a cleared buffer
   std::set<std::uint32_t> colours;
-  for (int p = 0; p < kWidth * kHeight; ++p) {
+  for (int p = 0; p < kRenderWidth * kRenderHeight; ++p) {
     colours.insert(with_arm[4 * p] << 16 | with_arm[4 * p + 1] << 8 | with_arm[4 * p + 2]);
   }
   EXPECT_GT(colours.size(), 200u);
@@ -83,19 +83,19 @@ TEST_P(SceneRendererTest, ArmPixelsAreWhereTheProjectionSaysAndOnlyThere) {
       const Eigen::Vector3d p_W = X_W_L * ((1 - s) * c.capsule.p_L_a + s * c.capsule.p_L_b);
       // the pixel radius of the capsule at that depth bounds the outline
       Eigen::Vector2d centre, rim;
-      ASSERT_TRUE(projectToPixel(camera, kWidth, kHeight, p_W, &centre));
+      ASSERT_TRUE(projectToPixel(camera, kRenderWidth, kRenderHeight, p_W, &centre));
       const Eigen::Matrix4d V = camera.view();
       const Eigen::Vector3d right = V.block<1, 3>(0, 0).transpose();
-      ASSERT_TRUE(projectToPixel(camera, kWidth, kHeight, p_W + c.capsule.radius * right, &rim));
+      ASSERT_TRUE(projectToPixel(camera, kRenderWidth, kRenderHeight, p_W + c.capsule.radius * right, &rim));
       const double r = (rim - centre).norm() + 1.5;
       lo_x = std::min(lo_x, centre.x() - r);
       hi_x = std::max(hi_x, centre.x() + r);
       lo_y = std::min(lo_y, centre.y() - r);
       hi_y = std::max(hi_y, centre.y() + r);
       const int px = static_cast<int>(centre.x()), py = static_cast<int>(centre.y());
-      if (px < 0 || py < 0 || px >= kWidth || py >= kHeight) continue;
+      if (px < 0 || py < 0 || px >= kRenderWidth || py >= kRenderHeight) continue;
       ++inside;
-      if (differs(with_arm, without, py * kWidth + px)) ++hits;
+      if (differs(with_arm, without, py * kRenderWidth + px)) ++hits;
     }
   }
   ASSERT_GT(inside, 6);
@@ -103,9 +103,9 @@ TEST_P(SceneRendererTest, ArmPixelsAreWhereTheProjectionSaysAndOnlyThere) {
   EXPECT_GE(hits, inside - 1) << hits << " of " << inside;
   // ...and nowhere outside the projected outline
   int changed = 0, outside = 0;
-  for (int y = 0; y < kHeight; ++y) {
-    for (int x = 0; x < kWidth; ++x) {
-      if (!differs(with_arm, without, y * kWidth + x)) continue;
+  for (int y = 0; y < kRenderHeight; ++y) {
+    for (int x = 0; x < kRenderWidth; ++x) {
+      if (!differs(with_arm, without, y * kRenderWidth + x)) continue;
       ++changed;
       if (x < lo_x || x > hi_x || y < lo_y || y > hi_y) ++outside;
     }
@@ -122,7 +122,7 @@ TEST_P(SceneRendererTest, AnotherPoseGivesAnotherImage) {
   scene.q_start[1] += 0.35;
   const std::vector<std::uint8_t> b = render(*context_, scene, RenderOptions{});
   int changed = 0;
-  for (int p = 0; p < kWidth * kHeight; ++p) changed += differs(a, b, p);
+  for (int p = 0; p < kRenderWidth * kRenderHeight; ++p) changed += differs(a, b, p);
   EXPECT_GT(changed, 300);
 }
 

@@ -11,6 +11,8 @@
 
 #include "glissade/engine/input_error.h"
 #include "study/condition_order.h"
+#include "app/study/quick_trial_scene.h"
+#include "test_directory.h"
 
 namespace glissade::study {
 namespace {
@@ -18,18 +20,9 @@ namespace {
 const std::string kStudies = std::string(GLISSADE_TEST_ASSET_DIR) + "/studies/";
 
 // A fresh directory of this test's own: ctest runs tests in parallel processes.
-std::string testDirectory() {
-  const std::string dir = ::testing::TempDir() + "/study_protocol_" +
-                          ::testing::UnitTest::GetInstance()->current_test_info()->name();
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  return dir;
-}
+using glissade::testing::freshTestDirectory;
 
-void writeFile(const std::string& path, const std::string& text) {
-  std::filesystem::create_directories(std::filesystem::path(path).parent_path());
-  std::ofstream(path) << text;
-}
+using testing::writeFile;
 
 // A small valid protocol; the error tests change one line of it or add lines at its end.
 const std::string kValid = R"(name: t
@@ -69,7 +62,7 @@ std::string errorOf(const std::string& path) {
 // field and the value (then "expected ..."); returns the message.
 std::string expectError(const std::string& text, int line, const std::string& field,
                         const std::string& value) {
-  const std::string path = testDirectory() + "/protocol.yaml";
+  const std::string path = freshTestDirectory() + "/protocol.yaml";
   writeFile(path, text);
   const std::string message = errorOf(path);
   const std::string head =
@@ -193,7 +186,7 @@ TEST(Protocol, DefaultLabelsAreLettersThenPairs) {
 }
 
 TEST(Protocol, ReadsEveryFieldAndASceneBesideIt) {
-  const std::string dir = testDirectory();
+  const std::string dir = freshTestDirectory();
   // a small scene of its own, found relative to the protocol file and not to the working
   // directory
   writeFile(dir + "/scenes/mini.yaml", R"(name: mini
@@ -298,13 +291,13 @@ parts:
 }
 
 TEST(ProtocolErrors, TheValidBaseLoads) {
-  const std::string path = testDirectory() + "/protocol.yaml";
+  const std::string path = freshTestDirectory() + "/protocol.yaml";
   writeFile(path, kValid);
   EXPECT_EQ(errorOf(path), "");
 }
 
 TEST(ProtocolErrors, MissingFileNamesIt) {
-  const std::string path = testDirectory() + "/nowhere.yaml";
+  const std::string path = freshTestDirectory() + "/nowhere.yaml";
   EXPECT_EQ(errorOf(path), path + ": file: " + path + ": expected a readable YAML file");
 }
 
@@ -347,7 +340,7 @@ TEST(ProtocolErrors, SceneThatDoesNotExist) {
 }
 
 TEST(ProtocolErrors, SceneThatDoesNotLoad) {
-  const std::string dir = testDirectory();
+  const std::string dir = freshTestDirectory();
   writeFile(dir + "/broken.yaml", "name: broken\nrobot: no-such-robot\nstart: [0, 0, 0]\n");
   const std::string path = dir + "/protocol.yaml";
   writeFile(path, withLine(5, "    task: {scene: broken.yaml}"));
@@ -359,7 +352,7 @@ TEST(ProtocolErrors, SceneThatDoesNotLoad) {
 }
 
 TEST(ProtocolErrors, SceneWithoutTargets) {
-  const std::string dir = testDirectory();
+  const std::string dir = freshTestDirectory();
   writeFile(dir + "/empty.yaml", "name: empty\nrobot: jaco3\nstart: [3.141592653589793, 4.0, 1.1]\n");
   const std::string path = dir + "/protocol.yaml";
   writeFile(path, withLine(5, "    task: {scene: empty.yaml}"));

@@ -1,0 +1,27 @@
+// A directory of the running test's own, for the files it writes: ctest runs the tests as
+// processes side by side, in one temporary directory.
+#pragma once
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <string>
+
+namespace glissade::testing {
+
+// TempDir()/SUITE.TEST, created if needed and kept across calls within the test.
+inline std::string testDirectory() {
+  const ::testing::TestInfo* test = ::testing::UnitTest::GetInstance()->current_test_info();
+  const std::string dir = ::testing::TempDir() + "/" + test->test_suite_name() + "." + test->name();
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
+// The same directory, emptied first (what an earlier run of the test left is gone).
+inline std::string freshTestDirectory() {
+  const ::testing::TestInfo* test = ::testing::UnitTest::GetInstance()->current_test_info();
+  std::filesystem::remove_all(::testing::TempDir() + "/" + test->test_suite_name() + "." + test->name());
+  return testDirectory();
+}
+
+}  // namespace glissade::testing
