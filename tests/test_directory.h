@@ -24,4 +24,14 @@ inline std::string freshTestDirectory() {
   return testDirectory();
 }
 
+// A fresh, empty directory for the running test, named `prefix` + the test's name (ctest runs
+// tests in parallel).
+inline std::string testDirectory(const std::string& prefix) {
+  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  const std::string dir = ::testing::TempDir() + "/" + prefix + info->name();
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
 }  // namespace glissade::testing

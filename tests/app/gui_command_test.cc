@@ -52,9 +52,8 @@ Trace readTrace(const std::string& path) {
 // Runs glissade with an X server of its own (xvfb-run picks a free display); a hang is killed
 // after two minutes rather than holding CI.
 int runUnderXvfb(const std::string& args) {
-  const std::string cmd = "timeout 120 xvfb-run -a -s '-screen 0 1280x720x24' " +
-                          std::string(GLISSADE_BINARY) +
-                          " " + args + " > /dev/null 2>&1";
+  const std::string cmd =
+      "timeout 120 xvfb-run -a -s '-screen 0 1280x720x24' " + testing::glissadeCommand(args) + " > /dev/null 2>&1";
   const int status = std::system(cmd.c_str());
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }

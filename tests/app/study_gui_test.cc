@@ -56,8 +56,8 @@ parts:
 
 // Runs `glissade ARGS` with an X server of its own; returns the exit code and standard output.
 std::pair<int, std::string> underXvfb(const std::string& args) {
-  return testing::runShell("timeout 120 xvfb-run -a -s '-screen 0 1920x1080x24' " +
-                           std::string(GLISSADE_BINARY) + " " + args + " 2>/dev/null");
+  return testing::runShell("timeout 120 xvfb-run -a -s '-screen 0 1920x1080x24' " + testing::glissadeCommand(args) +
+                           " 2>/dev/null");
 }
 
 TEST(StudyGui, ASessionRunsInTheAppAndItsTrialsReplayExactly) {
@@ -116,7 +116,7 @@ TEST(StudyGui, ASessionKilledMidTrialResumesInTheApp) {
       "/usr/bin/python3 -c \"import sqlite3; c = sqlite3.connect('file:" + db +
       "?mode=ro', uri=True); print(c.execute('SELECT count(*) FROM samples s JOIN trials t ON "
       "t.id = s.trial_id WHERE t.ordinal = 1').fetchone()[0])\" 2>/dev/null || echo 0";
-  const std::string script = std::string(GLISSADE_BINARY) + " study " + protocol +
+  const std::string script = testing::glissadeCommand("study " + protocol) +
                              " --participant P07 --db " + db +
                              " --operator --kinematic >/dev/null 2>&1 & pid=$!; n=0; "
                              "for i in $(seq 600); do sleep 0.1; n=$(" + count +

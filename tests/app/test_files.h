@@ -1,24 +1,16 @@
-// Files for the app's command-line tests: a fresh directory per test, and PNG headers.
+// Files for the app's command-line tests: a fresh directory per test (test_directory.h), and PNG
+// headers.
 #pragma once
 
 #include <gtest/gtest.h>
 
-#include <filesystem>
 #include <fstream>
 #include <string>
 #include <utility>
 
-namespace glissade::testing {
+#include "test_directory.h"
 
-// A fresh, empty directory for the running test, named `prefix` + the test's name (ctest runs
-// tests in parallel).
-inline std::string testDirectory(const std::string& prefix) {
-  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  const std::string dir = ::testing::TempDir() + "/" + prefix + info->name();
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  return dir;
-}
+namespace glissade::testing {
 
 // The width and height stored in a PNG file's header, or (0, 0) if it is not a PNG [px].
 inline std::pair<int, int> pngSize(const std::string& path) {
