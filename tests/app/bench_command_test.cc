@@ -1,4 +1,4 @@
-// `glissade bench --json`: every scene the README's performance table reports is measured,
+// `glissade bench --json`: every scene docs/performance.md's table reports is measured,
 // including ch3-zones with the scanned tabletop (its table split by the scan pipeline's
 // decomposition into hull obstacles). No timing is asserted: the figures depend on the machine.
 #include <gtest/gtest.h>

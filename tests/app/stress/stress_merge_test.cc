@@ -23,7 +23,7 @@ StressOptions smallSweep() {
   o.modes = {FilterMode::kTrTr, FilterMode::kVsd, FilterMode::kOff};
   o.episode_s = 0.3;
   // one thread: with dynamics, two threads can still differ from one in the last digits of
-  // the worst penetration (Bullet's multibody contacts; a known limit, see the README)
+  // the worst penetration (Bullet's multibody contacts; a known limit, see docs/large-runs.md)
   o.threads = 1;
   return o;
 }
