@@ -97,8 +97,10 @@ target_link_libraries(glissade_render PUBLIC glissade::engine glissade_glad glis
                       PRIVATE glissade_glad_egl PkgConfig::PNG
                       ${CMAKE_DL_LIBS})
 if(GLISSADE_HAVE_OSMESA)
-  # its header only: libOSMesa is opened at run time (osmesa_context.cc), not linked
+  # its header only: libOSMesa is opened at run time (osmesa_context.cc), not linked. Mesa 25's
+  # <GL/osmesa.h> needs Mesa's own <GL/gl.h>, not glad's: that source stays out of the unity batch
   target_include_directories(glissade_render SYSTEM PRIVATE ${OSMESA_INCLUDE_DIRS})
+  set_source_files_properties(render/osmesa_context.cc PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 endif()
 
 # What a run writes (trace.csv, summary.json).
