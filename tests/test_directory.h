@@ -9,18 +9,22 @@
 
 namespace glissade::testing {
 
+// TempDir()/SUITE.TEST, the running test's directory (not created)
+inline std::string testDirectoryPath() {
+  const ::testing::TestInfo* test = ::testing::UnitTest::GetInstance()->current_test_info();
+  return ::testing::TempDir() + "/" + test->test_suite_name() + "." + test->name();
+}
+
 // TempDir()/SUITE.TEST, created if needed and kept across calls within the test.
 inline std::string testDirectory() {
-  const ::testing::TestInfo* test = ::testing::UnitTest::GetInstance()->current_test_info();
-  const std::string dir = ::testing::TempDir() + "/" + test->test_suite_name() + "." + test->name();
+  const std::string dir = testDirectoryPath();
   std::filesystem::create_directories(dir);
   return dir;
 }
 
 // The same directory, emptied first (what an earlier run of the test left is gone).
 inline std::string freshTestDirectory() {
-  const ::testing::TestInfo* test = ::testing::UnitTest::GetInstance()->current_test_info();
-  std::filesystem::remove_all(::testing::TempDir() + "/" + test->test_suite_name() + "." + test->name());
+  std::filesystem::remove_all(testDirectoryPath());
   return testDirectory();
 }
 

@@ -27,19 +27,17 @@ std::string shown(std::string_view word) {
   return word.size() > 40 ? out + "..." : out;
 }
 
-bool parseNumber(std::string_view word, double* value) {
+// The whole word as a number of type T (a leading '+' allowed); false for anything else
+template <typename T>
+bool parseWhole(std::string_view word, T* value) {
   if (!word.empty() && word[0] == '+') word.remove_prefix(1);
   const char* end = word.data() + word.size();
   const auto [stop, error] = std::from_chars(word.data(), end, *value);
   return error == std::errc() && stop == end && !word.empty();
 }
 
-bool parseInteger(std::string_view word, std::int64_t* value) {
-  if (!word.empty() && word[0] == '+') word.remove_prefix(1);
-  const char* end = word.data() + word.size();
-  const auto [stop, error] = std::from_chars(word.data(), end, *value);
-  return error == std::errc() && stop == end && !word.empty();
-}
+bool parseNumber(std::string_view word, double* value) { return parseWhole(word, value); }
+bool parseInteger(std::string_view word, std::int64_t* value) { return parseWhole(word, value); }
 
 bool allDigits(std::string_view word) {
   if (word.empty()) return false;
