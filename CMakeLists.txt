@@ -34,7 +34,6 @@ set(CMAKE_UNITY_BUILD ${GLISSADE_UNITY_BUILD})
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
 # controllers/ (with the Eigen-only kinematics it needs) is an installable package of its own.
-add_subdirectory(engine/kinematics)
 add_subdirectory(controllers)
 add_subdirectory(engine)
 add_subdirectory(app)

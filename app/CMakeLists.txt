@@ -105,8 +105,8 @@ endif()
 
 # What a run writes (trace.csv, summary.json).
 add_library(glissade_app_output
-  run_summary.cc
-  trace_writer.cc)
+  output/run_summary.cc
+  output/trace_writer.cc)
 target_include_directories(glissade_app_output PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(glissade_app_output PUBLIC glissade::engine nlohmann_json::nlohmann_json)
 
@@ -120,14 +120,19 @@ add_library(glissade_gui
   gui/keyboard_teleop.cc
   gui/panel.cc
   gui/panel_history.cc
-  gui/panel_snapshot.cc
-  gui/study_gui.cc)
+  gui/panel_snapshot.cc)
 target_include_directories(glissade_gui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(glissade_gui PUBLIC glissade_render glissade_app_input glissade_app_output
-                      glissade_imgui_gl3 glissade_study PkgConfig::SDL2 Threads::Threads)
+                      glissade_imgui_gl3 PkgConfig::SDL2 Threads::Threads)
+
+# The desktop app in study mode: the participant's and the experimenter's windows over the GUI's
+# pieces, driving a study session.
+add_library(glissade_study_gui study_gui/study_gui.cc)
+target_include_directories(glissade_study_gui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(glissade_study_gui PUBLIC glissade_gui glissade_study)
 
 # One machine's part of a sharded run (--shard K/N).
-add_library(glissade_shard shard.cc)
+add_library(glissade_shard stress/shard.cc)
 target_include_directories(glissade_shard PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(glissade_shard PUBLIC glissade::engine)
 
@@ -138,20 +143,20 @@ target_link_libraries(glissade_stress PUBLIC glissade::engine glissade_shard nlo
                       PRIVATE Threads::Threads)
 
 add_library(glissade_app_commands
-  analyze_command.cc
-  bench_command.cc
-  export_command.cc
-  frame_recorder.cc
-  inspect_command.cc
-  merge_command.cc
-  render_command.cc
-  replay_command.cc
-  run_command.cc
-  scan_command.cc
-  stress_command.cc
-  study_command.cc)
+  cli/analyze_command.cc
+  cli/bench_command.cc
+  cli/export_command.cc
+  cli/frame_recorder.cc
+  cli/inspect_command.cc
+  cli/merge_command.cc
+  cli/render_command.cc
+  cli/replay_command.cc
+  cli/run_command.cc
+  cli/scan_command.cc
+  cli/stress_command.cc
+  cli/study_command.cc)
 target_include_directories(glissade_app_commands PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(glissade_app_commands PUBLIC glissade::engine glissade_gui glissade_study
+target_link_libraries(glissade_app_commands PUBLIC glissade::engine glissade_gui glissade_study_gui glissade_study
                       glissade_stress
                       glissade_study_analysis nlohmann_json::nlohmann_json)
 
@@ -162,5 +167,5 @@ add_subdirectory(study)
 # The crash-safe record of a user study (SQLite) and its CSV export.
 add_subdirectory(record)
 
-add_executable(glissade main.cc)
+add_executable(glissade cli/main.cc)
 target_link_libraries(glissade PRIVATE glissade_app_commands CLI11::CLI11)

@@ -1,12 +1,19 @@
-# The velocity filters: plain Eigen in, plain Eigen out. No Bullet, no SDL, no allocation in the
-# tick. Installable on its own: find_package(glissade) gives glissade::controllers.
+# The whole algorithm: the limitations (obstacle distances, joint limits, singularities, zones,
+# braking) and the velocity filters, over the Eigen-only kinematics (kinematics/). Plain Eigen in,
+# plain Eigen out: no Bullet, no SDL, no allocation in the tick. Installable on its own:
+# find_package(glissade) gives glissade::controllers and glissade::kinematics.
+add_subdirectory(kinematics)
+
 add_library(glissade_controllers
   src/damped_inverse.cc
   src/filter_status.cc
+  src/geometry_distance.cc
   src/joint_velocity_solver.cc
   src/limitation.cc
+  src/limitation_builder.cc
   src/nnls.cc
   src/orthogonal_complement.cc
+  src/protection_zone.cc
   src/qp_filter.cc
   src/sliding_filter.cc
   src/stop_filter.cc
@@ -24,7 +31,7 @@ include(CMakePackageConfigHelpers)
 install(TARGETS glissade_controllers glissade_kinematics EXPORT glissadeTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
-install(DIRECTORY include/glissade ${PROJECT_SOURCE_DIR}/engine/kinematics/include/glissade
+install(DIRECTORY include/glissade ${CMAKE_CURRENT_SOURCE_DIR}/kinematics/include/glissade
   DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(EXPORT glissadeTargets NAMESPACE glissade::
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/glissade)

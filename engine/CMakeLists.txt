@@ -1,52 +1,63 @@
-# engine/: robot files, the Bullet world, limitations and the control tick.
+# engine/: everything between the files a user gives and the control tick, in five layers, each
+# a library that includes only the layers before it (and glissade::controllers):
+#   io        file formats and the bad-input error (YAML, CSV, meshes)
+#   geometry  the Bullet world with exact signed distances, convex parts, the arm's capsules
+#   scan      point clouds and scans turned into convex obstacles, and their cache
+#   scene     robot descriptions (YAML, URDF) and scenes
+#   sim       the physics, the tick with the Bullet world, the synthetic operator
+# glissade::engine is all five. tests/layering_test.py checks the includes.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
 find_package(yaml-cpp REQUIRED)
 find_package(urdfdom REQUIRED)
 pkg_check_modules(ASSIMP REQUIRED IMPORTED_TARGET assimp)
 pkg_check_modules(XXHASH REQUIRED IMPORTED_TARGET libxxhash)
-
-add_library(glissade_engine
-  src/bullet_hull.cc
-  src/bullet_shapes.cc
-  src/collision_world.cc
-  src/collision_points.cc
-  src/command_script.cc
-  src/convex_decomposition.cc
-  src/csv_row.cc
-  src/enclosing_capsule.cc
-  src/input_error.cc
-  src/limitation_builder.cc
-  src/mesh_file.cc
-  src/ply_mesh.cc
-  src/off_mesh.cc
-  src/physics_world.cc
-  src/ply_header.cc
-  src/point_cloud.cc
-  src/protection_zone.cc
-  src/robot_file.cc
-  src/scan_cache.cc
-  src/scan_pipeline.cc
-  src/scene.cc
-  src/signed_distance.cc
-  src/simulation.cc
-  src/synthetic_operator.cc
-  src/teleop_controller.cc
-  src/triangle_mesh.cc
-  src/urdf_robot.cc
-  src/yaml_reader.cc)
-add_library(glissade::engine ALIAS glissade_engine)
-target_include_directories(glissade_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
-  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-# Bullet stays private: app/ never sees a Bullet header
-target_link_libraries(glissade_engine
-  PUBLIC glissade::controllers glissade::kinematics yaml-cpp
-  PRIVATE PkgConfig::BULLET urdfdom::urdfdom_model)
-target_compile_definitions(glissade_engine PRIVATE
-  GLISSADE_SOURCE_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets")
-# scans: assimp reads meshes, CGAL (header-only) reads clouds, drops outliers, reconstructs and
-# decimates, Bullet's HACD splits, xxHash keys the scan cache
 find_package(CGAL REQUIRED)
 find_library(HACD_LIBRARY NAMES HACD-float64 REQUIRED)
-target_link_libraries(glissade_engine PRIVATE CGAL::CGAL ${HACD_LIBRARY} PkgConfig::ASSIMP
-                      PkgConfig::XXHASH)
+
+# glissade_engine_layer(NAME SOURCES src... PUBLIC lib... PRIVATE lib...): engine/NAME as the
+# library glissade_NAME (alias glissade::NAME), its public headers in NAME/include/glissade/NAME/.
+function(glissade_engine_layer name)
+  cmake_parse_arguments(L "" "" "SOURCES;PUBLIC;PRIVATE" ${ARGN})
+  list(TRANSFORM L_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/${name}/src/)
+  add_library(glissade_${name} ${L_SOURCES})
+  add_library(glissade::${name} ALIAS glissade_${name})
+  target_include_directories(glissade_${name}
+    PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/${name}/include
+    PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/${name}/src)
+  target_link_libraries(glissade_${name} PUBLIC ${L_PUBLIC} PRIVATE ${L_PRIVATE})
+endfunction()
+
+glissade_engine_layer(io
+  SOURCES command_script.cc csv_row.cc input_error.cc mesh_file.cc off_mesh.cc ply_header.cc
+          ply_mesh.cc yaml_reader.cc
+  PUBLIC glissade::kinematics yaml-cpp
+  PRIVATE PkgConfig::ASSIMP)
+
+# Bullet stays out of app/: only geometry and sim link it (bullet_shapes.h is for sim)
+glissade_engine_layer(geometry
+  SOURCES bullet_hull.cc bullet_shapes.cc collision_points.cc collision_world.cc
+          convex_decomposition.cc enclosing_capsule.cc signed_distance.cc triangle_mesh.cc
+  PUBLIC glissade::controllers glissade::io
+  PRIVATE PkgConfig::BULLET CGAL::CGAL ${HACD_LIBRARY})
+
+glissade_engine_layer(scan
+  SOURCES point_cloud.cc scan_cache.cc scan_pipeline.cc
+  PUBLIC glissade::geometry
+  PRIVATE CGAL::CGAL PkgConfig::XXHASH)
+
+glissade_engine_layer(scene
+  SOURCES robot_file.cc scene.cc scene_scans.cc urdf_robot.cc
+  PUBLIC glissade::scan
+  PRIVATE urdfdom::urdfdom_model)
+target_compile_definitions(glissade_scene PRIVATE
+  GLISSADE_SOURCE_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets")
+
+glissade_engine_layer(sim
+  SOURCES physics_world.cc simulation.cc synthetic_operator.cc teleop_controller.cc
+  PUBLIC glissade::scene
+  PRIVATE PkgConfig::BULLET)
+
+add_library(glissade_engine INTERFACE)
+add_library(glissade::engine ALIAS glissade_engine)
+target_link_libraries(glissade_engine INTERFACE glissade::sim)

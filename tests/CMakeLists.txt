@@ -35,10 +35,10 @@ file(GLOB controller_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/control
 glissade_test_program(controllers_tests SOURCES ${controller_tests}
   LIBS glissade::controllers glissade::engine)
 
-# engine/: engine-internal headers without Bullet types (physics_world.h) are tested directly
-file(GLOB engine_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/engine/*_test.cc)
+# engine/, a folder per layer (io, geometry, scan, scene, sim)
+file(GLOB engine_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/engine/*/*_test.cc)
 glissade_test_program(engine_tests SOURCES ${engine_tests} LIBS glissade::engine PCH_FROM controllers_tests)
-target_include_directories(engine_tests PRIVATE ${PROJECT_SOURCE_DIR}/engine/src)
+target_include_directories(engine_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/engine)
 
 # app/ (its own precompiled header: SDL's flags define _REENTRANT): the commands (through their functions, or by running the glissade binary they need
 # built), the input, the renderer and the GUI's pieces (headless EGL or OSMesa, and SDL's virtual
@@ -46,8 +46,7 @@ target_include_directories(engine_tests PRIVATE ${PROJECT_SOURCE_DIR}/engine/src
 # measures, the Stroop task), their record (schema, batches, a writer killed with SIGKILL, CSV
 # export), their analysis (the statistics compared case by case with scipy, Debian's
 # python3-scipy; the report; the SVG charts) and the adversarial safety sweep
-file(GLOB app_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/*_test.cc
-     ${CMAKE_CURRENT_SOURCE_DIR}/app/*/*_test.cc)
+file(GLOB app_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/*/*_test.cc)
 glissade_test_program(app_tests SOURCES ${app_tests}
   LIBS glissade_app_commands glissade_app_input glissade_analysis glissade_study_analysis glissade_study
        glissade_study_record glissade_stress nlohmann_json::nlohmann_json)
@@ -63,8 +62,12 @@ add_test(NAME controllers_package_find_package
           "${CMAKE_EXE_LINKER_FLAGS}")
 set_tests_properties(controllers_package_find_package PROPERTIES TIMEOUT 300)
 
-# the set-up scripts: deb-src entries derived from sample apt configurations (scripts/)
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
+# the layers' include arrows point one way (README.md, "Layout")
+add_test(NAME layering_test
+  COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/layering_test.py)
+
+# the set-up scripts: deb-src entries derived from sample apt configurations (scripts/)
 add_test(NAME deb_src_entries_test
   COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/scripts/deb_src_entries_test.py)
 

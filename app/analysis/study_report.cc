@@ -12,7 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "analysis/svg_chart.h"
-#include "glissade/engine/input_error.h"
+#include "glissade/io/input_error.h"
 
 namespace glissade::analysis {
 namespace {

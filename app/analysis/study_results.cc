@@ -10,7 +10,7 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include "glissade/engine/input_error.h"
+#include "glissade/io/input_error.h"
 #include "record/study_query.h"
 
 namespace glissade::analysis {

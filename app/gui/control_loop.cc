@@ -5,9 +5,9 @@
 #include <deque>
 #include <filesystem>
 
-#include "glissade/engine/input_error.h"
-#include "run_summary.h"
-#include "trace_writer.h"
+#include "glissade/io/input_error.h"
+#include "output/run_summary.h"
+#include "output/trace_writer.h"
 
 namespace glissade {
 namespace {

@@ -16,7 +16,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "glissade/engine/synthetic_operator.h"
+#include "glissade/sim/synthetic_operator.h"
 #include "gui/panel_history.h"
 #include "gui/panel_snapshot.h"
 #include "render/view_snapshot.h"

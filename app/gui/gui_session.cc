@@ -16,21 +16,21 @@
 #include "gui/imgui_sdl_backend.h"
 #include <yaml-cpp/yaml.h>
 
-#include "glissade/engine/input_error.h"
-#include "glissade/engine/robot_file.h"
+#include "glissade/io/input_error.h"
+#include "glissade/scene/robot_file.h"
+#include "glissade/scene/scene_scans.h"
 #include "gui/camera_input.h"
 #include "gui/control_loop.h"
-#include "gui/gl_window.h"
 #include "gui/gamepad_devices.h"
+#include "gui/gl_window.h"
 #include "gui/keyboard_teleop.h"
 #include "gui/panel.h"
 #include "input/pad_teleop.h"
 #include "input/virtual_gamepad_script.h"
-#include "study/trial_replay.h"
+#include "output/run_summary.h"
 #include "render/offscreen_framebuffer.h"
 #include "render/png_writer.h"
 #include "render/scene_renderer.h"
-#include "run_summary.h"
 
 namespace glissade {
 namespace {
@@ -53,7 +53,7 @@ void listScenes(std::vector<std::string>* names, std::vector<std::string>* robot
   std::sort(names->begin(), names->end());
   for (const std::string& name : *names) {
     try {
-      robots->push_back(loadScene(resolveScenePath(name)).robot.name);
+      robots->push_back(loadSceneWithScans(resolveScenePath(name)).robot.name);
     } catch (const std::exception&) {
       robots->push_back("?");
     }
@@ -103,26 +103,23 @@ double percentile(std::vector<double> v, double p) {
 struct GuiInputs {
   Scene scene;
   FilterMode mode = FilterMode::kTrTr;
-  std::optional<study::RecordedTrial> replay;  // a recorded trial to play back
+  std::optional<GuiReplay> replay;  // a recorded run to play back
   GamepadMapping mapping;
   std::optional<VirtualGamepadScript> script;
 };
 
-GuiInputs loadGuiInputs(const GuiOptions& options) {
+GuiInputs loadGuiInputs(const GuiOptions& options, std::optional<GuiReplay> replay) {
   GuiInputs in;
   if (!parseFilterMode(options.mode.c_str(), &in.mode)) {
     throw InputError("--mode: " + options.mode + ": expected off, stop, vsd, tr-tr, tt-rr or qp");
   }
-  if (!options.replay_db.empty()) {
-    // the trial's own scene, mode and dynamics, from its record
-    if (!isFile(options.replay_db)) {
-      throw InputError(options.replay_db, 0, "DB", options.replay_db, "a study database");
-    }
-    in.replay = study::loadRecordedTrial(options.replay_db, options.replay_trial);
-    in.scene = in.replay->setup.scene;
-    in.mode = in.replay->setup.options.mode;
+  if (replay) {
+    // the run's own scene, mode and dynamics
+    in.scene = replay->scene;
+    in.mode = replay->options.mode;
+    in.replay = std::move(replay);
   } else {
-    in.scene = loadScene(resolveScenePath(options.scene));
+    in.scene = loadSceneWithScans(resolveScenePath(options.scene));
   }
   in.mapping = options.mapping.empty()
                    ? loadGamepadMapping(assetDirectory() + "/input/default.yaml")
@@ -162,7 +159,7 @@ class GuiSession {
   ImGuiLayer imgui_;
   GamepadDevices devices_;
   std::optional<VirtualGamepadScript> script_;
-  std::optional<study::RecordedTrial> replay_;
+  std::optional<GuiReplay> replay_;
   GamepadMapping mapping_;
   std::unique_ptr<PadTeleop> teleop_;
   std::unique_ptr<ControlLoop> loop_;
@@ -216,7 +213,7 @@ void GuiSession::startScene(const Scene& scene, FilterMode mode) {
   }
   loop_.reset();
   SimulationOptions sim_options;
-  if (replay_) sim_options = replay_->setup.options;  // the recorded trial's, exactly
+  if (replay_) sim_options = replay_->options;  // the recorded run's, exactly
   sim_options.mode = mode;
   if (!replay_) sim_options.dynamics = options_.kinematic ? Dynamics::kKinematic : Dynamics::kMultiBody;
   const std::string trace = options_.out.empty() ? "" : options_.out + "/trace.csv";
@@ -351,7 +348,7 @@ void GuiSession::applyPanel() {
   if (r.scene >= 0 && r.scene < static_cast<int>(info_.scenes.size())) {
     // a scene that does not load is reported, and the current one stays
     try {
-      const Scene next = glissade::loadScene(resolveScenePath(info_.scenes[r.scene]));
+      const Scene next = glissade::loadSceneWithScans(resolveScenePath(info_.scenes[r.scene]));
       startScene(next, panel_.settings.mode);
     } catch (const InputError& e) {
       info_.banner = e.what();
@@ -485,7 +482,7 @@ int GuiSession::run() {
 
 }  // namespace
 
-int runGui(const GuiOptions& options) {
+int runGui(const GuiOptions& options, std::optional<GuiReplay> replay) {
   if (options.exit_after < 0 || !std::isfinite(options.exit_after)) {
     throw InputError("--exit-after: " + std::to_string(options.exit_after) +
                      ": expected a time >= 0 s");
@@ -495,7 +492,7 @@ int runGui(const GuiOptions& options) {
     throw InputError("--width/--height: " + std::to_string(options.width) + "x" +
                      std::to_string(options.height) + ": expected 320x240 to 8192x8192 px");
   }
-  GuiInputs inputs = loadGuiInputs(options);
+  GuiInputs inputs = loadGuiInputs(options, std::move(replay));
   GuiSession session(options, std::move(inputs));
   return session.run();
 }

@@ -3,7 +3,11 @@
 // own thread, and the gamepad (hot-plug), a 6-axis joystick or the keyboard as input.
 #pragma once
 
+#include <optional>
 #include <string>
+#include <vector>
+
+#include "glissade/sim/simulation.h"
 
 namespace glissade {
 
@@ -25,12 +29,19 @@ struct GuiOptions {
   bool vsync = true;                // sync to the display (and cap at 60 fps); false: uncapped
   int msaa = -1;                    // multisamples of the window; -1: 4, or none on a
                                     // software rasteriser (llvmpipe) where they cost 2.5x
-  std::string replay_db;            // play a recorded study trial back (glissade replay --gui)
-  long long replay_trial = 0;       // its id; its setup replaces scene, mode and dynamics
 };
 
-// Runs the app until the window closes or `exit_after` passes. Throws InputError for bad
-// arguments and std::runtime_error when SDL or OpenGL cannot start; returns the exit code.
-int runGui(const GuiOptions& options);
+// A recorded run to play back (glissade replay --gui): its scene, its simulation options
+// exactly, and the user's command at each tick.
+struct GuiReplay {
+  Scene scene;
+  SimulationOptions options;
+  std::vector<VectorT> commands;
+};
+
+// Runs the app until the window closes or `exit_after` passes; with `replay`, its scene,
+// options and commands replace the scene, mode and dynamics of `options`. Throws InputError for
+// bad arguments and std::runtime_error when SDL or OpenGL cannot start; returns the exit code.
+int runGui(const GuiOptions& options, std::optional<GuiReplay> replay = std::nullopt);
 
 }  // namespace glissade

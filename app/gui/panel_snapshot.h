@@ -3,7 +3,7 @@
 
 #include <vector>
 
-#include "glissade/engine/simulation.h"
+#include "glissade/sim/simulation.h"
 
 namespace glissade {
 

@@ -1,7 +1,7 @@
 #include "input/gamepad_mapping.h"
 
-#include "glissade/engine/input_error.h"
-#include "glissade/engine/yaml_reader.h"
+#include "glissade/io/input_error.h"
+#include "glissade/io/yaml_reader.h"
 
 namespace glissade {
 namespace {

@@ -4,8 +4,8 @@
 #include <limits>
 #include <fstream>
 
-#include "glissade/engine/csv_row.h"
-#include "glissade/engine/input_error.h"
+#include "glissade/io/csv_row.h"
+#include "glissade/io/input_error.h"
 
 namespace glissade {
 namespace {

@@ -6,7 +6,7 @@
 #include <Eigen/Core>
 #include <glad/gl.h>
 
-#include "glissade/engine/triangle_mesh.h"
+#include "glissade/geometry/triangle_mesh.h"
 
 namespace glissade {
 

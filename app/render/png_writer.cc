@@ -6,7 +6,7 @@
 #include <cstdio>
 #include <memory>
 
-#include "glissade/engine/input_error.h"
+#include "glissade/io/input_error.h"
 
 namespace glissade {
 

@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
-#include "glissade/engine/collision_world.h"
-#include "glissade/engine/triangle_mesh.h"
-#include "glissade/engine/mesh_file.h"
+#include "glissade/geometry/collision_world.h"
+#include "glissade/geometry/triangle_mesh.h"
+#include "glissade/io/mesh_file.h"
 #include "render/gpu_mesh.h"
 #include "render/shader_program.h"
 

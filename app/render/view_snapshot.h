@@ -8,7 +8,7 @@
 #include <Eigen/Geometry>
 
 #include "glissade/controllers/filter_status.h"
-#include "glissade/engine/simulation.h"
+#include "glissade/sim/simulation.h"
 
 namespace glissade {
 

@@ -4,7 +4,7 @@
 #include <fstream>
 #include <numeric>
 
-#include "glissade/engine/input_error.h"
+#include "glissade/io/input_error.h"
 
 namespace glissade {
 namespace {

@@ -10,10 +10,10 @@
 #include <random>
 #include <thread>
 
-#include "glissade/engine/collision_world.h"
-#include "glissade/engine/convex_decomposition.h"
-#include "glissade/engine/robot_file.h"
-#include "glissade/engine/triangle_mesh.h"
+#include "glissade/geometry/collision_world.h"
+#include "glissade/geometry/convex_decomposition.h"
+#include "glissade/geometry/triangle_mesh.h"
+#include "glissade/scene/robot_file.h"
 
 namespace glissade {
 namespace {

@@ -19,7 +19,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "glissade/engine/simulation.h"
+#include "glissade/sim/simulation.h"
 
 namespace glissade {
 

@@ -1,6 +1,6 @@
 #include "study/experimenter_script.h"
 
-#include "glissade/engine/yaml_reader.h"
+#include "glissade/io/yaml_reader.h"
 
 namespace glissade::study {
 

@@ -6,10 +6,11 @@
 #include <filesystem>
 #include <set>
 
-#include "glissade/engine/input_error.h"
-#include "glissade/engine/robot_file.h"
-#include "glissade/engine/scene.h"
-#include "glissade/engine/yaml_reader.h"
+#include "glissade/io/input_error.h"
+#include "glissade/io/yaml_reader.h"
+#include "glissade/scene/robot_file.h"
+#include "glissade/scene/scene.h"
+#include "glissade/scene/scene_scans.h"
 #include "study/stroop_palette.h"
 
 namespace glissade::study {
@@ -83,7 +84,7 @@ StudyTask readTask(const YamlField& f) {
   // load it once: a protocol must not name a scene that fails at the first trial
   Scene scene;
   try {
-    scene = loadScene(task.scene_path);
+    scene = loadSceneWithScans(task.scene_path);
   } catch (const std::exception& e) {
     scene_field.fail(std::string("a scene that loads (") + e.what() + ")");
   }

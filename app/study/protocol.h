@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "glissade/controllers/velocity_filter.h"
-#include "glissade/engine/teleop_controller.h"
+#include "glissade/sim/teleop_controller.h"
 
 namespace glissade::study {
 

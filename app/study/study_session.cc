@@ -8,7 +8,7 @@
 
 #include <xxhash.h>
 
-#include "glissade/engine/input_error.h"
+#include "glissade/io/input_error.h"
 #include "study/condition_order.h"
 
 namespace glissade::study {

@@ -8,7 +8,7 @@
 #include <random>
 #include <sstream>
 
-#include "glissade/engine/input_error.h"
+#include "glissade/io/input_error.h"
 #include "record/study_database.h"
 #include "study/study_session.h"
 #include "study/study_trial.h"

@@ -7,8 +7,8 @@
 #include <functional>
 #include <string>
 
-#include "glissade/engine/simulation.h"
-#include "glissade/engine/synthetic_operator.h"
+#include "glissade/sim/simulation.h"
+#include "glissade/sim/synthetic_operator.h"
 #include "study/protocol.h"
 
 namespace glissade::study {

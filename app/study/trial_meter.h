@@ -6,7 +6,7 @@
 
 #include <vector>
 
-#include "glissade/engine/simulation.h"
+#include "glissade/sim/simulation.h"
 
 namespace glissade::study {
 

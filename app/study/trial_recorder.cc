@@ -2,7 +2,8 @@
 
 #include <cstdio>
 
-#include "glissade/engine/input_error.h"
+#include "glissade/io/input_error.h"
+#include "glissade/scene/scene_scans.h"
 
 namespace glissade::study {
 namespace {
@@ -30,7 +31,7 @@ record::Sample sampleOf(const SimulationStep& s, std::int64_t tick, const char* 
 nlohmann::json setupToJson(const StudyPart& part, const StudyCondition& condition,
                            Dynamics dynamics) {
   // the condition over the scene's own settings, through the one place that applies it
-  const Scene scene = loadScene(part.task.scene_path);
+  const Scene scene = loadSceneWithScans(part.task.scene_path);
   TeleopConfig config;
   config.mode = condition.mode;
   config.limitations = scene.limitations;
@@ -52,7 +53,7 @@ nlohmann::json setupToJson(const StudyPart& part, const StudyCondition& conditio
 
 TrialSetup setupFromJson(const nlohmann::json& j) {
   TrialSetup setup;
-  setup.scene = loadScene(j.at("scene").get<std::string>());
+  setup.scene = loadSceneWithScans(j.at("scene").get<std::string>());
   const std::vector<int> targets = j.at("targets").get<std::vector<int>>();
   if (!targets.empty()) {
     std::vector<TaskTarget> chosen;

@@ -10,7 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "glissade/engine/simulation.h"
+#include "glissade/sim/simulation.h"
 #include "record/sample_writer.h"
 #include "record/study_database.h"
 #include "study/protocol.h"

@@ -4,7 +4,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "glissade/engine/input_error.h"
+#include "glissade/io/input_error.h"
 #include "record/study_database.h"
 #include "study/study_trial.h"
 

@@ -9,7 +9,7 @@
 
 #include <vector>
 
-#include "glissade/engine/simulation.h"
+#include "glissade/sim/simulation.h"
 #include "study/trial_recorder.h"
 
 namespace glissade::study {

@@ -8,7 +8,7 @@
 # (centre to centre, leaving 3.5 cm each side of the 3.5 cm wrist), 47 cm ahead of the base; the
 # sphere (radius 4 cm) ahead of and above the elbow, where reaching forward brings it; the start
 # pose, the target 8 cm past the corridor, and the constant command used by the tests
-# (tests/engine/simulation_test.cc), slightly off the corridor's axis so that the wrist meets a
+# (tests/engine/sim/simulation_test.cc), slightly off the corridor's axis so that the wrist meets a
 # cylinder and must slide along it.
 name: ch1-corridor
 description: 3-DOF Jaco between two cylinders, elbow guarded by a sphere (thesis Fig. 1.6)

@@ -3,8 +3,8 @@
 
 #include <random>
 
-#include "glissade/engine/robot_file.h"
-#include "glissade/engine/teleop_controller.h"
+#include "glissade/scene/robot_file.h"
+#include "glissade/sim/teleop_controller.h"
 
 namespace glissade {
 namespace {

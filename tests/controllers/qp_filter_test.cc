@@ -2,8 +2,8 @@
 // Closed-form cases, degenerate normal sets, statuses, a brute-force active-set reference and
 // a KKT certificate on seeded random problems. (The cross-check against ALGLIB's QP solver is
 // tests/extra/qp_alglib_test.cc.)
-#include "glissade/controllers/qp_filter.h"
 #include "controllers/qp_problems.h"
+#include "glissade/controllers/qp_filter.h"
 
 #include <gtest/gtest.h>
 

@@ -9,7 +9,7 @@
 
 #include <Eigen/Core>
 
-#include "glissade/engine/convex_decomposition.h"
+#include "glissade/geometry/convex_decomposition.h"
 
 namespace glissade {
 

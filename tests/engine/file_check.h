@@ -7,7 +7,7 @@
 #include <fstream>
 #include <string>
 
-#include "glissade/engine/input_error.h"
+#include "glissade/io/input_error.h"
 
 namespace glissade::testing {
 

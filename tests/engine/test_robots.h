@@ -4,8 +4,8 @@
 #include <random>
 #include <string>
 
-#include "glissade/engine/robot_file.h"
 #include "glissade/kinematics/kinematics.h"
+#include "glissade/scene/robot_file.h"
 
 namespace glissade::testing {
 

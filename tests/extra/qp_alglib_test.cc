@@ -12,8 +12,8 @@
 #include <random>
 #include <vector>
 
-#include "glissade/controllers/qp_filter.h"
 #include "controllers/qp_problems.h"
+#include "glissade/controllers/qp_filter.h"
 
 namespace glissade {
 namespace {

@@ -1,7 +1,7 @@
 // libFuzzer target: the CSV files the app reads: commands (run --input, t,vx,vy,vz[,wx,wy,wz])
 // for a 3-D and a 6-D robot, and the virtual gamepad's script (gui --virtual-gamepad).
 #include "fuzz_input.h"
-#include "glissade/engine/command_script.h"
+#include "glissade/io/command_script.h"
 #include "input/virtual_gamepad_script.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

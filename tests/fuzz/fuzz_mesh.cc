@@ -2,8 +2,8 @@
 // assimp) and point clouds (XYZ by CGAL, PLY by glissade). The first byte picks the format; the
 // rest is the file.
 #include "fuzz_input.h"
-#include "glissade/engine/mesh_file.h"
-#include "glissade/engine/point_cloud.h"
+#include "glissade/io/mesh_file.h"
+#include "glissade/scan/point_cloud.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   if (size < 1) return 0;

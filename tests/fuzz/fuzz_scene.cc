@@ -1,6 +1,6 @@
 // libFuzzer target: the scene reader (assets/scenes/*.yaml), robots by name from assets/.
 #include "fuzz_input.h"
-#include "glissade/engine/scene.h"
+#include "glissade/scene/scene.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string path = glissade::fuzz::writeInput(data, size, "scene.yaml");

@@ -26,9 +26,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "analyze_command.h"
 #include "app/test_files.h"
-#include "glissade/engine/input_error.h"
+#include "cli/analyze_command.h"
+#include "glissade/io/input_error.h"
 #include "record/study_database.h"
 #include "record/study_query.h"
 

@@ -13,8 +13,9 @@
 #include <thread>
 #include <vector>
 
-#include "glissade/engine/input_error.h"
-#include "glissade/engine/scene.h"
+#include "glissade/io/input_error.h"
+#include "glissade/scene/scene.h"
+#include "glissade/scene/scene_scans.h"
 #include "test_directory.h"
 
 namespace glissade {
@@ -28,7 +29,7 @@ constexpr double kPeriod = 0.002;  // ch3-zones runs at 500 Hz [s]
 using glissade::testing::freshTestDirectory;
 
 // The scene every test runs, integrated exactly (no Bullet dynamics) for determinism.
-Scene zones() { return loadScene(resolveScenePath("ch3-zones")); }
+Scene zones() { return loadSceneWithScans(resolveScenePath("ch3-zones")); }
 
 SimulationOptions kinematic(FilterMode mode = FilterMode::kTrTr) {
   SimulationOptions options;

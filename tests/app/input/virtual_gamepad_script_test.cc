@@ -7,7 +7,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "glissade/engine/input_error.h"
+#include "glissade/io/input_error.h"
 #include "test_directory.h"
 
 namespace glissade {

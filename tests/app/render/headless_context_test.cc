@@ -6,10 +6,11 @@
 
 #include <string>
 
-#include "frame_recorder.h"
-#include "glissade/engine/input_error.h"
-#include "glissade/engine/scene.h"
-#include "glissade/engine/simulation.h"
+#include "cli/frame_recorder.h"
+#include "glissade/io/input_error.h"
+#include "glissade/scene/scene.h"
+#include "glissade/scene/scene_scans.h"
+#include "glissade/sim/simulation.h"
 
 namespace glissade {
 namespace {
@@ -21,7 +22,7 @@ constexpr int kFrameHeight = 320;
 // the context is gone before it returns (one context at a time per process).
 std::vector<std::uint8_t> frame(const std::string& scene_name, HeadlessGl gl,
                                 std::string* backend) {
-  const Scene scene = loadScene(resolveScenePath(scene_name));
+  const Scene scene = loadSceneWithScans(resolveScenePath(scene_name));
   SimulationOptions options;
   options.dynamics = Dynamics::kKinematic;
   Simulation sim(scene, options);

@@ -9,7 +9,7 @@
 #include <random>
 #include <string>
 
-#include "glissade/engine/input_error.h"
+#include "glissade/io/input_error.h"
 #include "test_directory.h"
 
 namespace glissade {

@@ -9,8 +9,9 @@
 #include <memory>
 #include <set>
 
-#include "glissade/engine/collision_world.h"
-#include "glissade/engine/scene.h"
+#include "glissade/geometry/collision_world.h"
+#include "glissade/scene/scene.h"
+#include "glissade/scene/scene_scans.h"
 #include "render/headless_context.h"
 
 namespace glissade {
@@ -55,7 +56,7 @@ class SceneRendererTest : public ::testing::TestWithParam<std::string> {
 HeadlessContext* SceneRendererTest::context_ = nullptr;
 
 TEST_P(SceneRendererTest, ArmPixelsAreWhereTheProjectionSaysAndOnlyThere) {
-  const Scene scene = loadScene(resolveScenePath(GetParam()));
+  const Scene scene = loadSceneWithScans(resolveScenePath(GetParam()));
   RenderOptions plain;
   plain.shadows = false;  // the shadow lies outside the arm's outline
   RenderOptions no_arm = plain;
@@ -115,7 +116,7 @@ TEST_P(SceneRendererTest, ArmPixelsAreWhereTheProjectionSaysAndOnlyThere) {
 }
 
 TEST_P(SceneRendererTest, AnotherPoseGivesAnotherImage) {
-  Scene scene = loadScene(resolveScenePath(GetParam()));
+  Scene scene = loadSceneWithScans(resolveScenePath(GetParam()));
   const std::vector<std::uint8_t> a = render(*context_, scene, RenderOptions{});
   const std::vector<std::uint8_t> again = render(*context_, scene, RenderOptions{});
   EXPECT_EQ(a, again);  // deterministic

@@ -9,8 +9,8 @@
 #include <algorithm>
 #include <random>
 
-#include "glissade/engine/input_error.h"
-#include "shard.h"
+#include "glissade/io/input_error.h"
+#include "stress/shard.h"
 
 namespace glissade {
 namespace {

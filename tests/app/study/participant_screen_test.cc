@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "glissade/engine/robot_file.h"
+#include "glissade/scene/robot_file.h"
 
 namespace glissade::study {
 namespace {

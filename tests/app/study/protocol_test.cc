@@ -9,9 +9,9 @@
 #include <fstream>
 #include <sstream>
 
-#include "glissade/engine/input_error.h"
-#include "study/condition_order.h"
 #include "app/study/quick_trial_scene.h"
+#include "glissade/io/input_error.h"
+#include "study/condition_order.h"
 #include "test_directory.h"
 
 namespace glissade::study {

@@ -9,8 +9,9 @@
 #include <sstream>
 #include <string>
 
-#include "glissade/engine/scene.h"
 #include "glissade/kinematics/kinematics.h"
+#include "glissade/scene/scene.h"
+#include "glissade/scene/scene_scans.h"
 
 namespace glissade::study::testing {
 
@@ -21,7 +22,7 @@ inline void writeFile(const std::string& path, const std::string& text) {
 
 // Writes the scene to `path`; `assets` is the source tree's assets/ directory.
 inline void writeQuickTrialScene(const std::string& path, const std::string& assets) {
-  const Scene ch1 = loadScene(assets + "/scenes/ch1-waypoints.yaml");
+  const Scene ch1 = loadSceneWithScans(assets + "/scenes/ch1-waypoints.yaml");
   KinematicsData data(ch1.robot);
   forwardKinematics(ch1.robot, ch1.q_start, &data);
   const Eigen::Vector3d p = data.X_W_E.translation();

@@ -17,9 +17,9 @@
 #include <string>
 #include <vector>
 
-#include "app/test_files.h"
 #include "app/study/quick_trial_scene.h"
-#include "glissade/engine/input_error.h"
+#include "app/test_files.h"
+#include "glissade/io/input_error.h"
 #include "glissade/kinematics/kinematics.h"
 #include "study/condition_order.h"
 #include "study/study_trial.h"

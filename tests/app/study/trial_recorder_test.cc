@@ -14,8 +14,8 @@
 #include <string>
 #include <vector>
 
-#include "app/test_files.h"
 #include "app/study/quick_trial_scene.h"
+#include "app/test_files.h"
 #include "glissade/kinematics/kinematics.h"
 
 namespace glissade::study {

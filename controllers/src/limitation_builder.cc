@@ -1,0 +1,323 @@
+#include "glissade/controllers/limitation_builder.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <Eigen/SVD>
+
+namespace glissade {
+namespace {
+
+// Angle difference wrapped into [-pi, pi].
+double wrappedDifference(double a, double b) { return std::remainder(a - b, 2.0 * M_PI); }
+
+}  // namespace
+
+double smallestSingularValue(const RobotModel& robot, const VectorQ& q, KinematicsData* scratch) {
+  forwardKinematics(robot, q, scratch);
+  MatrixTQ J;
+  endEffectorJacobian(robot, *scratch, &J);
+  Eigen::JacobiSVD<MatrixTQ> svd(J);
+  return svd.singularValues()[svd.singularValues().size() - 1];
+}
+
+LimitationBuilder::LimitationBuilder(const RobotModel& robot, const LimitationOptions& options)
+    : robot_(robot), options_(options), scratch_(robot) {
+  // a bound on the reach: every joint offset and every capsule end, added up
+  for (int i = 0; i < robot.dof(); ++i) {
+    reach_ += robot.joints[i].X_parent_joint.translation().norm();
+    double link_extent = 0.0;
+    for (const CapsuleModel& c : robot.links[i].capsules) {
+      link_extent = std::max({link_extent, c.p_L_a.norm() + c.radius, c.p_L_b.norm() + c.radius});
+    }
+    reach_ += link_extent;
+  }
+  reach_ += robot.X_Ln_E.translation().norm();
+}
+
+double LimitationBuilder::automaticDistance(const Matrix6Q& J_WP) const {
+  // worst-case travel of the point when every joint runs at its speed limit
+  double speed = 0.0;
+  for (int j = 0; j < robot_.dof(); ++j) {
+    speed += J_WP.block<3, 1>(0, j).norm() * robot_.joints[j].qd_max;
+  }
+  return options_.automatic_floor + options_.automatic_factor * options_.period * speed;
+}
+
+double LimitationBuilder::automaticAngle(int joint) const {
+  return options_.automatic_floor +
+         options_.automatic_factor * options_.period * robot_.joints[joint].qd_max;
+}
+
+double LimitationBuilder::stoppingTime(const VectorQ& qd) const {
+  double time = 0.0;
+  for (int j = 0; j < robot_.dof(); ++j) {
+    const JointModel& joint = robot_.joints[j];
+    if (std::isfinite(joint.qdd_max)) {
+      time = std::max(time, (std::abs(qd[j]) + joint.qd_max) / joint.qdd_max);
+    }
+  }
+  return time;
+}
+
+double LimitationBuilder::cullDistance() const {
+  // obstacles are measured out to the clearance plus the largest activation distance
+  if (options_.activation == ActivationMode::kFixed) {
+    return options_.clearance + options_.activation_distance;
+  }
+  double speed = 0.0;
+  for (const JointModel& j : robot_.joints) speed += reach_ * j.qd_max;
+  return options_.clearance + options_.automatic_floor +
+         options_.automatic_factor * options_.period * speed;
+}
+
+void LimitationBuilder::cullDistances(const KinematicsData& kinematics, const VectorQ& qd,
+                                      ArmGeometry geometry, std::vector<double>* out) const {
+  const double at_rest = cullDistance();
+  const double stopping = stoppingTime(qd);
+  // the fastest point of a ball (centre p_W, radius r) or of a capsule (the hull of two balls)
+  // on link `link`: joint j turns it about an axis through X_W_L[j]'s origin
+  auto speed = [&](int link, const Eigen::Vector3d& p_W_a, const Eigen::Vector3d& p_W_b, double r) {
+    double v = 0.0;
+    for (int j = 0; j <= link; ++j) {
+      const Eigen::Vector3d& o = kinematics.X_W_L[j].translation();
+      v += std::abs(qd[j]) * (std::max((p_W_a - o).norm(), (p_W_b - o).norm()) + r);
+    }
+    return v;
+  };
+  std::size_t g = 0;
+  if (geometry == ArmGeometry::kCapsules) {
+    for (int i = 0; i < robot_.dof(); ++i) {
+      for (const CapsuleModel& c : robot_.links[i].capsules) {
+        const double v = stopping > 0.0 ? speed(i, kinematics.X_W_L[i] * c.p_L_a,
+                                                kinematics.X_W_L[i] * c.p_L_b, c.radius)
+                                        : 0.0;
+        (*out)[g++] = at_rest + v * stopping;
+      }
+    }
+  } else {
+    for (const CollisionPointModel& s : robot_.points) {
+      const Eigen::Vector3d p_W = kinematics.X_W_L[s.link] * s.p_L;
+      const double v = stopping > 0.0 ? speed(s.link, p_W, p_W, s.radius) : 0.0;
+      (*out)[g++] = at_rest + v * stopping;
+    }
+  }
+}
+
+void LimitationBuilder::addJointRow(int joint, double sign, double distance, double activation,
+                                    LimitationSource source, int index, const MatrixTQ& J,
+                                    const DampedInverse& inverse, LimitationSet* out) const {
+  // the constraint sign * qd_joint >= 0, moved to the end effector
+  Limitation l;
+  l.distance = distance;
+  l.activation_distance = activation;
+  l.source = source;
+  l.index = index;
+  bool ok = false;
+  if (options_.joint_limit_normal == JointLimitNormal::kThesis) {
+    // eq. 3.1: the end-effector velocity of the joint moving away, normalised
+    l.normal = sign * J.col(joint);
+    const double norm = l.normal.norm();
+    ok = norm > 1e-12;
+    if (ok) l.normal /= norm;
+  } else {
+    RowQ g = RowQ::Zero(robot_.dof());
+    g[joint] = sign;
+    ok = inverse.transfer(g, &l.normal);
+  }
+  if (ok) out->add(l);
+}
+
+void LimitationBuilder::addObstacles(const KinematicsData& kinematics, const DampedInverse& inverse,
+                                     const std::vector<GeometryDistance>& distances,
+                                     LimitationSet* out) const {
+  Matrix6Q J_WP;
+  for (const GeometryDistance& d : distances) {
+    pointJacobian(robot_, kinematics, d.link, d.p_W_arm, &J_WP);
+    // g = n^T J_p: the rate at which the distance grows; eq. 1.8 / 3.11 moves it to the EE
+    const RowQ g = d.n_W.transpose() * J_WP.topRows<3>();
+    const double activation = (options_.activation == ActivationMode::kFixed
+                                   ? options_.activation_distance
+                                   : automaticDistance(J_WP)) +
+                              braking(-g.dot(*qd_));
+    const double distance = d.distance - options_.clearance;
+    if (distance >= activation) continue;
+    Limitation l;
+    l.distance = distance;
+    l.activation_distance = activation;
+    l.source = LimitationSource::kObstacle;
+    l.index = d.geometry;
+    l.other = d.obstacle;
+    // a moving obstacle: the distance must not shrink, g qd >= n . v_obstacle, which at the end
+    // effector reads normal . v >= n . v_obstacle / |g J^+|
+    double scale = 0.0;
+    if (!inverse.transfer(g, &l.normal, &scale)) continue;
+    l.rate = d.n_W.dot(d.v_W_obstacle) / scale;
+    out->add(l);
+  }
+}
+
+void LimitationBuilder::addJointLimits(const KinematicsData& kinematics, const MatrixTQ& J,
+                                       const DampedInverse& inverse, LimitationSet* out) const {
+  for (int i = 0; i < robot_.dof(); ++i) {
+    const JointModel& joint = robot_.joints[i];
+    if (joint.continuous) continue;
+    const double activation = options_.activation == ActivationMode::kFixed
+                                  ? options_.activation_angle
+                                  : automaticAngle(i);
+    const double q = kinematics.q[i];
+    const double qd = (*qd_)[i];
+    const double to_upper = joint.q_max - q;
+    const double to_lower = q - joint.q_min;
+    const double upper_activation = activation + braking(qd);
+    const double lower_activation = activation + braking(-qd);
+    if (to_upper < upper_activation) {
+      addJointRow(i, -1.0, to_upper, upper_activation, LimitationSource::kJointLimit, i, J,
+                  inverse, out);
+    }
+    if (to_lower < lower_activation) {
+      addJointRow(i, +1.0, to_lower, lower_activation, LimitationSource::kJointLimit, i, J,
+                  inverse, out);
+    }
+  }
+}
+
+bool singularityPlaneOffset(const KinematicsData& kinematics, const SingularityModel& s,
+                            double* offset, Eigen::Vector3d* n_W) {
+  const int a = s.joint;
+  const Eigen::Vector3d z_a = kinematics.X_W_L[a].linear().col(2);
+  const Eigen::Vector3d z_b = kinematics.X_W_L[a + 1].linear().col(2);
+  *n_W = z_a.cross(z_b);
+  if (n_W->norm() < 1e-9) return false;
+  n_W->normalize();
+  const Eigen::Vector3d p_W = kinematics.X_W_L[s.link] * s.p_L;
+  *offset = n_W->dot(p_W - kinematics.X_W_L[a].translation());
+  return true;
+}
+
+double singularityDistance(const RobotModel& robot, const KinematicsData& kinematics, int k) {
+  const SingularityModel& s = robot.singularities[k];
+  if (s.kind == SingularityModel::Kind::kJointValue) {
+    double nearest = std::numeric_limits<double>::infinity();
+    for (double value : s.values) {
+      nearest = std::min(nearest, std::abs(wrappedDifference(kinematics.q[s.joint], value)));
+    }
+    return nearest - s.tolerance;
+  }
+  double offset = 0.0;
+  Eigen::Vector3d n_W;
+  if (!singularityPlaneOffset(kinematics, s, &offset, &n_W)) return -s.tolerance;
+  return std::abs(offset) - s.tolerance;
+}
+
+void LimitationBuilder::addSingularities(const KinematicsData& kinematics, const MatrixTQ& J,
+                                         const DampedInverse& inverse, LimitationSet* out) const {
+  Matrix6Q J_WP;
+  for (int k = 0; k < static_cast<int>(robot_.singularities.size()); ++k) {
+    const SingularityModel& s = robot_.singularities[k];
+    if (s.kind == SingularityModel::Kind::kJointValue) {
+      const double band = options_.activation == ActivationMode::kFixed
+                              ? options_.activation_angle
+                              : automaticAngle(s.joint);
+      for (double value : s.values) {
+        // eq. 3.2-3.4: keep the joint out of the band around the singular value
+        const double offset = wrappedDifference(kinematics.q[s.joint], value);
+        const double distance = std::abs(offset) - s.tolerance;
+        const double away = offset >= 0.0 ? 1.0 : -1.0;
+        const double activation = band + braking(-away * (*qd_)[s.joint]);
+        if (distance >= activation) continue;
+        addJointRow(s.joint, away, distance, activation, LimitationSource::kSingularity, k, J,
+                    inverse, out);
+      }
+      continue;
+    }
+    // the point's signed distance to the plane of the axes of joints a and a + 1
+    const int a = s.joint;
+    Eigen::Vector3d n_W;
+    double offset = 0.0;
+    if (!singularityPlaneOffset(kinematics, s, &offset, &n_W)) continue;
+    const Eigen::Vector3d p_W = kinematics.X_W_L[s.link] * s.p_L;
+    pointJacobian(robot_, kinematics, s.link, p_W, &J_WP);
+    // the plane moves rigidly with link a: joints up to a do not change the offset
+    RowQ g = (offset >= 0.0 ? 1.0 : -1.0) * n_W.transpose() * J_WP.topRows<3>();
+    g.head(a + 1).setZero();
+    const double activation = (options_.activation == ActivationMode::kFixed
+                                   ? options_.activation_distance
+                                   : automaticDistance(J_WP)) +
+                              braking(-g.dot(*qd_));
+    const double distance = std::abs(offset) - s.tolerance;
+    if (distance >= activation) continue;
+    Limitation l;
+    l.distance = distance;
+    l.activation_distance = activation;
+    l.source = LimitationSource::kSingularity;
+    l.index = k;
+    if (inverse.transfer(g, &l.normal)) out->add(l);
+  }
+}
+
+void LimitationBuilder::addConditioning(const KinematicsData& kinematics,
+                                        const DampedInverse& inverse, LimitationSet* out) {
+  const double sigma = inverse.sigmaMin();
+  const double distance = sigma - options_.sigma_min;
+  const double activation = options_.sigma_activation - options_.sigma_min;
+  if (distance >= activation) return;
+  // gradient of the smallest singular value by central differences
+  const int n = robot_.dof();
+  const double h = 1e-6;
+  RowQ g(n);
+  VectorQ q = kinematics.q;
+  for (int j = 0; j < n; ++j) {
+    q[j] = kinematics.q[j] + h;
+    const double up = smallestSingularValue(robot_, q, &scratch_);
+    q[j] = kinematics.q[j] - h;
+    const double down = smallestSingularValue(robot_, q, &scratch_);
+    q[j] = kinematics.q[j];
+    g[j] = (up - down) / (2.0 * h);
+  }
+  Limitation l;
+  l.distance = distance;
+  l.activation_distance = activation;
+  l.source = LimitationSource::kSingularity;
+  l.index = static_cast<int>(robot_.singularities.size());  // past the file's singularities
+  if (inverse.transfer(g, &l.normal)) out->add(l);
+}
+
+void LimitationBuilder::addZones(const KinematicsData& kinematics,
+                                 const std::vector<ProtectionZone>& zones,
+                                 LimitationSet* out) const {
+  const int dim = robot_.task_dim();
+  const Eigen::Vector3d p_W_E = kinematics.X_W_E.translation();
+  for (int z = 0; z < static_cast<int>(zones.size()); ++z) {
+    if (!zones[z].contains(p_W_E)) continue;
+    for (const Vector6d& n : zones[z].normals) {
+      Limitation l;
+      l.normal = n.head(dim);
+      const double norm = l.normal.norm();
+      if (norm < 1e-12) continue;
+      l.normal /= norm;
+      l.distance = 0.0;
+      l.activation_distance = options_.activation_distance;
+      l.source = LimitationSource::kZone;
+      l.index = z;
+      out->add(l);
+    }
+  }
+}
+
+void LimitationBuilder::build(const KinematicsData& kinematics, const VectorQ& qd,
+                              const MatrixTQ& J, const DampedInverse& inverse,
+                              const std::vector<GeometryDistance>& distances,
+                              const std::vector<ProtectionZone>& zones, LimitationSet* out) {
+  out->clear();
+  qd_ = &qd;
+  stopping_time_ = stoppingTime(qd);
+  if (options_.obstacles) addObstacles(kinematics, inverse, distances, out);
+  if (options_.joint_limits) addJointLimits(kinematics, J, inverse, out);
+  if (options_.singularities) addSingularities(kinematics, J, inverse, out);
+  if (options_.conditioning_limitation) addConditioning(kinematics, inverse, out);
+  if (options_.zones) addZones(kinematics, zones, out);
+}
+
+}  // namespace glissade

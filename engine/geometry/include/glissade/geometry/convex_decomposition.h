@@ -1,0 +1,69 @@
+// A scanned triangle mesh turned into a few convex obstacles that enclose it: the core of
+// `glissade scan` (the thesis's scan, segmentation into weakly convex pieces, convex hulls).
+#pragma once
+
+#include <array>
+#include <functional>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "glissade/io/triangle_soup.h"
+
+namespace glissade {
+
+// The knobs of decomposeConvex.
+struct DecompositionOptions {
+  int max_parts = 32;                // most convex parts returned (at least 1)
+  int max_hull_vertices = 64;        // most vertices per part (at least 4)
+  double concavity = 0.01;           // concavity allowed in a part, of the bounding diagonal [-]
+  int decimate_to_triangles = 2000;  // meshes above this many triangles are decimated first
+};
+
+// One convex obstacle: the convex hull of `points` grown by `margin` (the Minkowski sum with
+// a ball, as Bullet's collision margin makes it).
+struct ConvexPart {
+  std::vector<Eigen::Vector3d> points;  // hull vertices, at most max_hull_vertices [m]
+  double margin = 0.0;  // radius that makes the part enclose every input vertex assigned to it [m]
+};
+
+// What decomposeConvex did, for the user and for benchmarks.
+struct DecompositionReport {
+  int input_vertices = 0;
+  int input_triangles = 0;
+  int decimated_triangles = 0;   // triangles given to the decomposition
+  int parts = 0;                 // parts returned
+  int dropped_inside_parts = 0;  // parts dropped because another part enclosed them
+  int output_vertices = 0;       // hull vertices of all returned parts
+  double mesh_volume = 0.0;      // |volume| of the input by the divergence theorem [m^3]
+  double hull_volume = 0.0;      // sum of the returned hulls' volumes, overlaps counted twice,
+                                 // margins left out [m^3]
+  double max_outside_distance = 0.0;  // largest distance of an input vertex to the union of
+                                      // the hulls before margins [m]
+  double seconds_decimate = 0.0;      // wall time of the decimation [s]
+  double seconds_decompose = 0.0;     // wall time of HACD [s]
+  double seconds_reduce = 0.0;        // wall time of hull reduction, margins and dropping [s]
+};
+
+// Splits `mesh` into at most options.max_parts convex parts (HACD on the mesh, decimated with
+// edge collapses first when it has more than options.decimate_to_triangles triangles), each
+// reduced to at most options.max_hull_vertices vertices, with margins such that every input
+// vertex lies inside (hull ⊕ margin) of at least one part. Parts that lie inside another part
+// are dropped. `report`, when not null, is filled; `progress`, when set, is called with the
+// fraction done in [0, 1]. Throws InputError for an empty mesh, an index out of range or a
+// non-finite vertex.
+std::vector<ConvexPart> decomposeConvex(const TriangleSoup& mesh,
+                                        const DecompositionOptions& options,
+                                        DecompositionReport* report,
+                                        const std::function<void(double fraction)>& progress = {});
+
+// The volume enclosed by `mesh` by the divergence theorem, signed positive for triangles
+// counter-clockwise seen from outside [m^3]. Exact for a closed mesh; for one with holes (a
+// scan, a surface through a cloud) an estimate, taken about the vertices' centroid so that it
+// does not depend on where the mesh is.
+double meshVolume(const TriangleSoup& mesh);
+
+// The volume of the convex hull of `points` [m^3]; 0 for fewer than 4 points or a flat set.
+double convexHullVolume(const std::vector<Eigen::Vector3d>& points);
+
+}  // namespace glissade

@@ -1,0 +1,185 @@
+#include "glissade/geometry/collision_world.h"
+
+#include <BulletCollision/BroadphaseCollision/btDbvt.h>
+#include <BulletCollision/CollisionShapes/btCapsuleShape.h>
+#include <BulletCollision/CollisionShapes/btSphereShape.h>
+
+#include "glissade/geometry/bullet_shapes.h"
+#include "signed_distance.h"
+
+namespace glissade {
+namespace {
+
+// Pose of a capsule's own frame (origin at its centre, z along its axis) in its link frame.
+Eigen::Isometry3d capsuleFrame(const CapsuleModel& c) {
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.translation() = 0.5 * (c.p_L_a + c.p_L_b);
+  const Eigen::Vector3d axis = c.p_L_b - c.p_L_a;
+  if (axis.norm() > 1e-12) {
+    X.linear() = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), axis.normalized())
+                     .toRotationMatrix();
+  }
+  return X;
+}
+
+// Collects the obstacle indices of the leaves a query volume touches.
+struct LeafCollector : btDbvt::ICollide {
+  std::vector<int>* hits = nullptr;
+  void Process(const btDbvtNode* leaf) override {
+    hits->push_back(static_cast<int>(reinterpret_cast<std::intptr_t>(leaf->data)));
+  }
+};
+
+}  // namespace
+
+struct CollisionWorld::Impl {
+  const RobotModel& robot;
+  std::vector<std::unique_ptr<btConvexShape>> obstacle_shapes;
+  std::vector<btTransform> obstacle_poses;
+  std::vector<btDbvtNode*> leaves;
+  btDbvt tree;
+  btAlignedObjectArray<const btDbvtNode*> stack;
+  std::vector<int> hits;
+
+  std::vector<std::unique_ptr<btCapsuleShapeZ>> capsule_shapes;
+  std::vector<Eigen::Isometry3d> X_L_capsule;
+  std::vector<btTransform> capsule_poses;
+  std::vector<std::unique_ptr<btSphereShape>> point_shapes;
+  std::vector<btTransform> point_poses;
+
+  explicit Impl(const RobotModel& r) : robot(r) {}
+  ~Impl() {
+    for (btDbvtNode* leaf : leaves) tree.remove(leaf);
+  }
+
+  btDbvtVolume obstacleVolume(int i) const {
+    btVector3 lo, hi;
+    obstacle_shapes[i]->getAabb(obstacle_poses[i], lo, hi);
+    return btDbvtVolume::FromMM(lo, hi);
+  }
+
+  const btConvexShape& armShape(ArmGeometry g, int index) const {
+    if (g == ArmGeometry::kCapsules) return *capsule_shapes[index];
+    return *point_shapes[index];
+  }
+  const btTransform& armPose(ArmGeometry g, int index) const {
+    return g == ArmGeometry::kCapsules ? capsule_poses[index] : point_poses[index];
+  }
+};
+
+CollisionWorld::CollisionWorld(const RobotModel& robot, std::vector<ObstacleModel> obstacles)
+    : obstacles_(std::move(obstacles)),
+      v_W_obstacles_(obstacles_.size(), Eigen::Vector3d::Zero()),
+      w_W_obstacles_(obstacles_.size(), Eigen::Vector3d::Zero()),
+      capsules_(armCapsules(robot)),
+      impl_(std::make_unique<Impl>(robot)) {
+  for (std::size_t i = 0; i < obstacles_.size(); ++i) {
+    impl_->obstacle_shapes.push_back(makeObstacleShape(obstacles_[i]));
+    impl_->obstacle_poses.push_back(toBt(obstacles_[i].X_W_O));
+    impl_->leaves.push_back(impl_->tree.insert(impl_->obstacleVolume(static_cast<int>(i)),
+                                               reinterpret_cast<void*>(static_cast<std::intptr_t>(i))));
+  }
+  for (const ArmCapsule& c : capsules_) {
+    const double length = (c.capsule.p_L_b - c.capsule.p_L_a).norm();
+    impl_->capsule_shapes.push_back(std::make_unique<btCapsuleShapeZ>(c.capsule.radius, length));
+    impl_->X_L_capsule.push_back(capsuleFrame(c.capsule));
+  }
+  impl_->capsule_poses.resize(capsules_.size());
+  for (const CollisionPointModel& p : robot.points) {
+    impl_->point_shapes.push_back(std::make_unique<btSphereShape>(p.radius));
+  }
+  impl_->point_poses.resize(robot.points.size());
+  impl_->hits.reserve(obstacles_.size());
+  impl_->stack.reserve(128);
+}
+
+CollisionWorld::~CollisionWorld() = default;
+
+void CollisionWorld::setArmPose(const KinematicsData& kinematics) {
+  for (std::size_t i = 0; i < capsules_.size(); ++i) {
+    impl_->capsule_poses[i] = toBt(kinematics.X_W_L[capsules_[i].link] * impl_->X_L_capsule[i]);
+  }
+  const auto& points = impl_->robot.points;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    impl_->point_poses[i] = btTransform(btMatrix3x3::getIdentity(),
+                                        toBt(kinematics.X_W_L[points[i].link] * points[i].p_L));
+  }
+}
+
+void CollisionWorld::setObstaclePose(int i, const Eigen::Isometry3d& X_W_O) {
+  obstacles_[i].X_W_O = X_W_O;
+  impl_->obstacle_poses[i] = toBt(X_W_O);
+  btDbvtVolume volume = impl_->obstacleVolume(i);
+  impl_->tree.update(impl_->leaves[i], volume);
+}
+
+void CollisionWorld::setObstacleVelocity(int i, const Eigen::Vector3d& v_W,
+                                         const Eigen::Vector3d& w_W) {
+  v_W_obstacles_[i] = v_W;
+  w_W_obstacles_[i] = w_W;
+}
+
+GeometryDistance CollisionWorld::distance(ArmGeometry geometry, int index, int obstacle) const {
+  const ShapeDistance d =
+      signedDistance(impl_->armShape(geometry, index), impl_->armPose(geometry, index),
+                     *impl_->obstacle_shapes[obstacle], impl_->obstacle_poses[obstacle]);
+  GeometryDistance out;
+  out.link = geometry == ArmGeometry::kCapsules ? capsules_[index].link
+                                                 : impl_->robot.points[index].link;
+  out.geometry = index;
+  out.obstacle = obstacle;
+  out.distance = d.valid ? d.distance : 1e9;
+  out.p_W_arm = toEigen(d.p_W_a);
+  out.p_W_obstacle = toEigen(d.p_W_b);
+  out.n_W = toEigen(d.n_W_ba);
+  // a moving obstacle: the velocity of its witness point
+  out.v_W_obstacle = v_W_obstacles_[obstacle] +
+                     w_W_obstacles_[obstacle].cross(out.p_W_obstacle - obstacles_[obstacle].X_W_O.translation());
+  return out;
+}
+
+void CollisionWorld::queryDistances(ArmGeometry geometry, double cull_distance,
+                                    bool protected_only, std::vector<GeometryDistance>* out) {
+  query(geometry, [cull_distance](int) { return cull_distance; }, protected_only, out);
+}
+
+void CollisionWorld::queryDistances(ArmGeometry geometry, const std::vector<double>& cull_distances,
+                                    bool protected_only, std::vector<GeometryDistance>* out) {
+  query(geometry, [&cull_distances](int g) { return cull_distances[g]; }, protected_only, out);
+}
+
+template <typename Cull>
+void CollisionWorld::query(ArmGeometry geometry, Cull cull, bool protected_only,
+                           std::vector<GeometryDistance>* out) {
+  out->clear();
+  const int count = geometry == ArmGeometry::kCapsules ? static_cast<int>(capsules_.size())
+                                                       : static_cast<int>(impl_->robot.points.size());
+  LeafCollector collector;
+  collector.hits = &impl_->hits;
+  for (int g = 0; g < count; ++g) {
+    const double reach = cull(g);
+    const btVector3 grow(reach, reach, reach);
+    btVector3 lo, hi;
+    impl_->armShape(geometry, g).getAabb(impl_->armPose(geometry, g), lo, hi);
+    const btDbvtVolume volume = btDbvtVolume::FromMM(lo - grow, hi + grow);
+    impl_->hits.clear();
+    impl_->tree.collideTVNoStackAlloc(impl_->tree.m_root, volume, impl_->stack, collector);
+    for (int o : impl_->hits) {
+      if (protected_only && !obstacles_[o].is_protected) continue;
+      out->push_back(distance(geometry, g, o));
+    }
+  }
+}
+
+const char* toString(ObstacleShape shape) {
+  switch (shape) {
+    case ObstacleShape::kBox: return "box";
+    case ObstacleShape::kSphere: return "sphere";
+    case ObstacleShape::kCylinder: return "cylinder";
+    case ObstacleShape::kCapsule: return "capsule";
+    case ObstacleShape::kHull: return "hull";
+  }
+  return "unknown";
+}
+
+}  // namespace glissade

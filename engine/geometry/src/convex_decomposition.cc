@@ -1,0 +1,532 @@
+#include "glissade/geometry/convex_decomposition.h"
+
+#include "bullet_hull.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstddef>
+#include <limits>
+#include <numeric>
+#include <string>
+#include <unordered_map>
+#include <utility>
+
+#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
+#include <CGAL/Simple_cartesian.h>
+#include <CGAL/Surface_mesh.h>
+// CGAL 6 renamed the edge-count stop predicate (the old name is deprecated there)
+#if __has_include(<CGAL/Surface_mesh_simplification/Policies/Edge_collapse/Edge_count_stop_predicate.h>)
+#include <CGAL/Surface_mesh_simplification/Policies/Edge_collapse/Edge_count_stop_predicate.h>
+#define GLISSADE_CGAL_EDGE_COUNT_STOP Edge_count_stop_predicate
+#else
+#include <CGAL/Surface_mesh_simplification/Policies/Edge_collapse/Count_stop_predicate.h>
+#define GLISSADE_CGAL_EDGE_COUNT_STOP Count_stop_predicate
+#endif
+#include <CGAL/Surface_mesh_simplification/edge_collapse.h>
+#include <Eigen/Geometry>
+#include <HACD/hacdHACD.h>
+
+#include "glissade/io/input_error.h"
+
+namespace glissade {
+namespace {
+
+using Eigen::Vector3d;
+using Clock = std::chrono::steady_clock;
+
+double secondsSince(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+// A convex polytope as triangles (fans of Bullet's hull facets) with their outward planes.
+struct Polytope {
+  std::vector<Vector3d> vertices;             // the exact input points on the hull
+  std::vector<std::array<int, 3>> triangles;  // indices into `vertices`
+  std::vector<Vector3d> normals;              // outward unit normal of each triangle
+  std::vector<double> offsets;                // normal . x = offset on each triangle's plane
+  Vector3d centre = Vector3d::Zero();         // mean of the vertices
+  double radius = 0.0;                        // bounding sphere about `centre` [m]
+  double volume = 0.0;                        // [m^3]
+};
+
+// The convex hull of `points` with Bullet; its vertices are the exact input points.
+Polytope computeHull(const std::vector<Vector3d>& points) {
+  Polytope hull;
+  if (points.empty()) return hull;
+  const BulletHull bullet = bulletHull(points);
+  for (int i : bullet.input_index) hull.vertices.push_back(points[i]);
+  if (hull.vertices.empty()) hull.vertices = points;  // Bullet gives nothing for 1-2 points
+  for (const std::vector<int>& loop : bullet.faces) {
+    // fan the facet into triangles
+    for (std::size_t i = 1; i + 1 < loop.size(); ++i) {
+      hull.triangles.push_back({loop[0], loop[i], loop[i + 1]});
+    }
+  }
+  for (const auto& t : hull.triangles) {
+    const Vector3d& a = hull.vertices[t[0]];
+    const Vector3d& b = hull.vertices[t[1]];
+    const Vector3d& c = hull.vertices[t[2]];
+    const Vector3d n = (b - a).cross(c - a);
+    hull.volume += a.dot(b.cross(c)) / 6.0;
+    const Vector3d unit = n.norm() > 0.0 ? Vector3d(n.normalized()) : Vector3d::Zero();
+    hull.normals.push_back(unit);
+    hull.offsets.push_back(unit.dot(a));
+  }
+  hull.volume = std::max(0.0, hull.volume);
+  for (const Vector3d& p : hull.vertices) hull.centre += p;
+  hull.centre /= static_cast<double>(hull.vertices.size());
+  for (const Vector3d& p : hull.vertices) hull.radius = std::max(hull.radius, (p - hull.centre).norm());
+  return hull;
+}
+
+// The closest point to p on the triangle abc (Ericson, Real-Time Collision Detection 5.1.5).
+Vector3d closestOnTriangle(const Vector3d& p, const Vector3d& a, const Vector3d& b,
+                           const Vector3d& c) {
+  const Vector3d ab = b - a, ac = c - a, ap = p - a;
+  const double d1 = ab.dot(ap), d2 = ac.dot(ap);
+  if (d1 <= 0.0 && d2 <= 0.0) return a;
+  const Vector3d bp = p - b;
+  const double d3 = ab.dot(bp), d4 = ac.dot(bp);
+  if (d3 >= 0.0 && d4 <= d3) return b;
+  const double vc = d1 * d4 - d3 * d2;
+  if (vc <= 0.0 && d1 >= 0.0 && d3 <= 0.0) return a + d1 / (d1 - d3) * ab;
+  const Vector3d cp = p - c;
+  const double d5 = ab.dot(cp), d6 = ac.dot(cp);
+  if (d6 >= 0.0 && d5 <= d6) return c;
+  const double vb = d5 * d2 - d1 * d6;
+  if (vb <= 0.0 && d2 >= 0.0 && d6 <= 0.0) return a + d2 / (d2 - d6) * ac;
+  const double va = d3 * d6 - d5 * d4;
+  if (va <= 0.0 && d4 - d3 >= 0.0 && d5 - d6 >= 0.0) {
+    return b + (d4 - d3) / ((d4 - d3) + (d5 - d6)) * (c - b);
+  }
+  const double denom = va + vb + vc;
+  if (denom <= 0.0) {
+    // a degenerate triangle: the nearest of its edges
+    Vector3d best = a;
+    for (const auto& [s, t] : {std::pair{a, b}, std::pair{b, c}, std::pair{c, a}}) {
+      const Vector3d st = t - s;
+      const double len2 = st.squaredNorm();
+      const double u = len2 > 0.0 ? std::clamp((p - s).dot(st) / len2, 0.0, 1.0) : 0.0;
+      const Vector3d q = s + u * st;
+      if ((p - q).squaredNorm() < (p - best).squaredNorm()) best = q;
+    }
+    return best;
+  }
+  return a + ab * (vb / denom) + ac * (vc / denom);
+}
+
+// The closest point to p on the segment st.
+Vector3d closestOnSegment(const Vector3d& p, const Vector3d& s, const Vector3d& t) {
+  const Vector3d st = t - s;
+  const double len2 = st.squaredNorm();
+  const double u = len2 > 0.0 ? std::clamp((p - s).dot(st) / len2, 0.0, 1.0) : 0.0;
+  return s + u * st;
+}
+
+// The exact Euclidean distance from p to the polytope: 0 inside all facet planes, else the
+// distance to its nearest boundary triangle (segments for a hull without facets) [m].
+double distanceToPolytope(const Vector3d& p, const Polytope& hull) {
+  bool inside = hull.volume > 0.0;
+  for (std::size_t t = 0; t < hull.triangles.size() && inside; ++t) {
+    if (hull.normals[t].dot(p) > hull.offsets[t]) inside = false;
+  }
+  if (inside) return 0.0;
+  double best2 = std::numeric_limits<double>::infinity();
+  for (const auto& t : hull.triangles) {
+    const Vector3d q =
+        closestOnTriangle(p, hull.vertices[t[0]], hull.vertices[t[1]], hull.vertices[t[2]]);
+    best2 = std::min(best2, (p - q).squaredNorm());
+  }
+  if (hull.triangles.empty()) {
+    for (std::size_t i = 0; i < hull.vertices.size(); ++i) {
+      for (std::size_t j = i; j < hull.vertices.size(); ++j) {
+        const Vector3d q = closestOnSegment(p, hull.vertices[i], hull.vertices[j]);
+        best2 = std::min(best2, (p - q).squaredNorm());
+      }
+    }
+  }
+  return std::sqrt(best2);
+}
+
+// The largest signed distance of p outside the polytope's facet planes [m].
+double planeExcess(const Vector3d& p, const Polytope& hull) {
+  double excess = -std::numeric_limits<double>::infinity();
+  for (std::size_t t = 0; t < hull.triangles.size(); ++t) {
+    excess = std::max(excess, hull.normals[t].dot(p) - hull.offsets[t]);
+  }
+  return excess;
+}
+
+// Reduces the hull of `points` to at most `max_vertices` of its vertices, greedily: from a
+// spanning tetrahedron, repeatedly add the vertex farthest outside the current hull.
+Polytope reduceHull(const std::vector<Vector3d>& points, int max_vertices) {
+  Polytope full = computeHull(points);
+  if (static_cast<int>(full.vertices.size()) <= max_vertices || full.volume <= 0.0) return full;
+  const std::vector<Vector3d>& candidates = full.vertices;
+  const int n = static_cast<int>(candidates.size());
+  std::vector<bool> chosen(n, false);
+  std::vector<Vector3d> subset;
+  auto choose = [&](int i) {
+    chosen[i] = true;
+    subset.push_back(candidates[i]);
+  };
+  // the spanning tetrahedron: the extreme pair along x, then the farthest from their line,
+  // then the farthest from their plane
+  auto argmax = [&](const std::function<double(const Vector3d&)>& score) {
+    int best = -1;
+    double best_score = -1.0;
+    for (int i = 0; i < n; ++i) {
+      if (chosen[i]) continue;
+      const double s = score(candidates[i]);
+      if (s > best_score) best_score = s, best = i;
+    }
+    return best;
+  };
+  choose(argmax([&](const Vector3d& p) { return (p - full.centre).norm(); }));
+  choose(argmax([&](const Vector3d& p) { return (p - subset[0]).norm(); }));
+  const Vector3d axis = (subset[1] - subset[0]).normalized();
+  choose(argmax([&](const Vector3d& p) { return (p - subset[0]).cross(axis).norm(); }));
+  const Vector3d normal = (subset[1] - subset[0]).cross(subset[2] - subset[0]).normalized();
+  choose(argmax([&](const Vector3d& p) { return std::abs((p - subset[0]).dot(normal)); }));
+  Polytope reduced = computeHull(subset);
+  while (static_cast<int>(subset.size()) < max_vertices) {
+    // the candidate farthest outside the current hull's planes
+    int best = -1;
+    double best_excess = 0.0;
+    for (int i = 0; i < n; ++i) {
+      if (chosen[i]) continue;
+      const double excess = planeExcess(candidates[i], reduced);
+      if (excess > best_excess) best_excess = excess, best = i;
+    }
+    if (best < 0) break;
+    choose(best);
+    reduced = computeHull(subset);
+  }
+  return reduced;
+}
+
+// Decimates `mesh` with CGAL's edge collapses down to about `target` triangles. Returns false,
+// leaving `out` alone, when the soup is not a polygon mesh CGAL accepts.
+bool decimateWithCgal(const TriangleSoup& mesh, int target, TriangleSoup* out) {
+  using Kernel = CGAL::Simple_cartesian<double>;
+  using SurfaceMesh = CGAL::Surface_mesh<Kernel::Point_3>;
+  namespace PMP = CGAL::Polygon_mesh_processing;
+  namespace SMS = CGAL::Surface_mesh_simplification;
+
+  std::vector<Kernel::Point_3> points;
+  points.reserve(mesh.vertices.size());
+  for (const Vector3d& v : mesh.vertices) points.emplace_back(v.x(), v.y(), v.z());
+  std::vector<std::array<std::size_t, 3>> polygons;
+  polygons.reserve(mesh.triangles.size());
+  for (const auto& t : mesh.triangles) {
+    if (t[0] == t[1] || t[1] == t[2] || t[2] == t[0]) continue;
+    polygons.push_back({static_cast<std::size_t>(t[0]), static_cast<std::size_t>(t[1]),
+                        static_cast<std::size_t>(t[2])});
+  }
+  if (!PMP::is_polygon_soup_a_polygon_mesh(polygons)) return false;
+  SurfaceMesh surface;
+  PMP::polygon_soup_to_polygon_mesh(points, polygons, surface);
+  if (!CGAL::is_triangle_mesh(surface)) return false;
+
+  // the stop predicate counts edges: a closed triangle mesh has 3/2 edges per triangle
+  SMS::GLISSADE_CGAL_EDGE_COUNT_STOP<SurfaceMesh> stop(static_cast<std::size_t>(target) * 3 / 2);
+  SMS::edge_collapse(surface, stop);
+  surface.collect_garbage();
+
+  TriangleSoup result;
+  for (const auto v : surface.vertices()) {
+    const Kernel::Point_3& p = surface.point(v);
+    result.vertices.emplace_back(p.x(), p.y(), p.z());
+  }
+  for (const auto f : surface.faces()) {
+    std::array<int, 3> t{};
+    int k = 0;
+    for (const auto v : CGAL::vertices_around_face(surface.halfedge(f), surface)) {
+      if (k < 3) t[k] = static_cast<int>(v.idx());
+      ++k;
+    }
+    if (k == 3) result.triangles.push_back(t);
+  }
+  *out = std::move(result);
+  return true;
+}
+
+// Decimates `mesh` by vertex clustering: vertices in one cell of a grid sized for about
+// `target` triangles merge into their mean, and triangles that collapse are dropped.
+TriangleSoup decimateByClustering(const TriangleSoup& mesh, int target) {
+  double area = 0.0;
+  Eigen::AlignedBox3d box;
+  for (const Vector3d& v : mesh.vertices) box.extend(v);
+  for (const auto& t : mesh.triangles) {
+    const Vector3d& a = mesh.vertices[t[0]];
+    area += 0.5 * (mesh.vertices[t[1]] - a).cross(mesh.vertices[t[2]] - a).norm();
+  }
+  // a surface meshed at spacing h has about 2 area / h^2 triangles
+  double cell = std::sqrt(2.0 * area / std::max(1, target));
+  if (!(cell > 0.0)) cell = std::max(box.diagonal().norm(), 1e-9);
+  // the cell of every vertex, and one merged vertex per cell
+  std::unordered_map<long long, int> cell_vertex;
+  std::vector<Vector3d> sums;
+  std::vector<int> counts;
+  std::vector<int> remap(mesh.vertices.size());
+  for (std::size_t i = 0; i < mesh.vertices.size(); ++i) {
+    const Eigen::Vector3d g = ((mesh.vertices[i] - box.min()) / cell).array().floor();
+    const long long key = (static_cast<long long>(g.x()) * 2097152LL + static_cast<long long>(g.y())) *
+                              2097152LL + static_cast<long long>(g.z());
+    auto [it, inserted] = cell_vertex.try_emplace(key, static_cast<int>(sums.size()));
+    if (inserted) {
+      sums.push_back(Vector3d::Zero());
+      counts.push_back(0);
+    }
+    sums[it->second] += mesh.vertices[i];
+    ++counts[it->second];
+    remap[i] = it->second;
+  }
+  TriangleSoup result;
+  for (std::size_t c = 0; c < sums.size(); ++c) result.vertices.push_back(sums[c] / counts[c]);
+  for (const auto& t : mesh.triangles) {
+    const std::array<int, 3> r{remap[t[0]], remap[t[1]], remap[t[2]]};
+    if (r[0] != r[1] && r[1] != r[2] && r[2] != r[0]) result.triangles.push_back(r);
+  }
+  return result;
+}
+
+// HACD reports its progress through a plain function pointer, without user data: the running
+// decomposition's reporter is kept per thread.
+thread_local const std::function<void(double)>* hacd_progress = nullptr;
+
+bool reportHacdProgress(const char* /*message*/, double percent, double /*concavity*/,
+                        std::size_t /*clusters*/) {
+  if (hacd_progress != nullptr && *hacd_progress) (*hacd_progress)(std::clamp(percent / 100.0, 0.0, 1.0));
+  return true;
+}
+
+// Runs HACD on `mesh` and returns, for every cluster, the mesh vertices of its triangles.
+// `progress` is told the fraction of HACD's graph simplification done.
+std::vector<std::vector<Vector3d>> clusterWithHacd(const TriangleSoup& mesh,
+                                                   const DecompositionOptions& options,
+                                                   const std::function<void(double)>& progress) {
+  // HACD normalises a copy of the points to a bounding diagonal of 2 * scale
+  std::vector<HACD::Vec3<HACD::Real>> points;
+  points.reserve(mesh.vertices.size());
+  for (const Vector3d& v : mesh.vertices) points.emplace_back(v.x(), v.y(), v.z());
+  std::vector<HACD::Vec3<long>> triangles;
+  triangles.reserve(mesh.triangles.size());
+  for (const auto& t : mesh.triangles) triangles.emplace_back(t[0], t[1], t[2]);
+
+  auto run = [&](std::size_t min_clusters, double concavity, double connect_distance) {
+    std::vector<HACD::Vec3<HACD::Real>> copy = points;  // HACD rescales its input in place
+    HACD::HACD hacd;
+    hacd.SetPoints(copy.data());
+    hacd.SetNPoints(copy.size());
+    hacd.SetTriangles(triangles.data());
+    hacd.SetNTriangles(triangles.size());
+    hacd.SetNClusters(min_clusters);
+    hacd.SetConcavity(concavity);
+    hacd.SetConnectDist(connect_distance);
+    hacd.SetAddExtraDistPoints(true);
+    hacd.SetAddFacesPoints(false);
+    hacd.SetNVerticesPerCH(static_cast<std::size_t>(options.max_hull_vertices));
+    hacd.SetCallBack(&reportHacdProgress);
+    std::vector<std::vector<Vector3d>> clusters;
+    hacd_progress = &progress;
+    const bool computed = hacd.Compute(false, false);
+    hacd_progress = nullptr;
+    if (!computed) return clusters;
+    // the vertices of every cluster's triangles, each once; a vertex on the border of
+    // clusters goes to each of them
+    clusters.resize(hacd.GetNClusters());
+    const long* partition = hacd.GetPartition();
+    std::vector<std::vector<int>> members(clusters.size());
+    for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
+      const long c = partition[t];
+      if (c < 0 || c >= static_cast<long>(clusters.size())) continue;
+      for (int v : mesh.triangles[t]) members[c].push_back(v);
+    }
+    for (std::size_t c = 0; c < clusters.size(); ++c) {
+      std::sort(members[c].begin(), members[c].end());
+      members[c].erase(std::unique(members[c].begin(), members[c].end()), members[c].end());
+      for (int v : members[c]) clusters[c].push_back(mesh.vertices[v]);
+    }
+    clusters.erase(std::remove_if(clusters.begin(), clusters.end(),
+                                  [](const auto& c) { return c.empty(); }),
+                   clusters.end());
+    return clusters;
+  };
+
+  constexpr double kScale = 1000.0;  // HACD's default scale factor
+  const double normalised_concavity = options.concavity * 2.0 * kScale;
+  // the fewest clusters within the concavity allowed
+  std::vector<std::vector<Vector3d>> clusters = run(1, normalised_concavity, 30.0);
+  if (static_cast<int>(clusters.size()) > options.max_parts) {
+    // too many: merge down to max_parts whatever the concavity, joining separate components
+    clusters = run(static_cast<std::size_t>(options.max_parts),
+                   std::numeric_limits<double>::max(), 4.0 * kScale);
+  }
+  return clusters;
+}
+
+void validate(const TriangleSoup& mesh, const DecompositionOptions& options) {
+  if (mesh.vertices.empty() || mesh.triangles.empty()) {
+    throw InputError("convex decomposition: the mesh has no triangles");
+  }
+  for (std::size_t i = 0; i < mesh.vertices.size(); ++i) {
+    if (!mesh.vertices[i].allFinite()) {
+      throw InputError("convex decomposition: vertex " + std::to_string(i) +
+                       " is not finite; expected finite coordinates");
+    }
+  }
+  const int n = static_cast<int>(mesh.vertices.size());
+  for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
+    for (int v : mesh.triangles[t]) {
+      if (v < 0 || v >= n) {
+        throw InputError("convex decomposition: triangle " + std::to_string(t) + ": index " +
+                         std::to_string(v) + ": expected an index in [0, " +
+                         std::to_string(n) + ")");
+      }
+    }
+  }
+  if (options.max_parts < 1 || options.max_hull_vertices < 4 || !(options.concavity >= 0.0)) {
+    throw InputError("convex decomposition: options: max_parts " +
+                     std::to_string(options.max_parts) + ", max_hull_vertices " +
+                     std::to_string(options.max_hull_vertices) + ", concavity " +
+                     std::to_string(options.concavity) +
+                     ": expected max_parts >= 1, max_hull_vertices >= 4, concavity >= 0");
+  }
+}
+
+}  // namespace
+
+double meshVolume(const TriangleSoup& mesh) {
+  // tetrahedra from the vertices' centroid: the same as from the origin for a closed mesh, and
+  // for a mesh with holes (a scan) it does not change when the mesh is moved
+  Vector3d o = Vector3d::Zero();
+  for (const Vector3d& v : mesh.vertices) o += v;
+  if (!mesh.vertices.empty()) o /= static_cast<double>(mesh.vertices.size());
+  double volume = 0.0;
+  for (const auto& t : mesh.triangles) {
+    const Vector3d a = mesh.vertices[t[0]] - o, b = mesh.vertices[t[1]] - o, c = mesh.vertices[t[2]] - o;
+    volume += a.dot(b.cross(c)) / 6.0;
+  }
+  return volume;
+}
+
+double convexHullVolume(const std::vector<Vector3d>& points) {
+  if (points.size() < 4) return 0.0;
+  return computeHull(points).volume;
+}
+
+std::vector<ConvexPart> decomposeConvex(const TriangleSoup& mesh,
+                                        const DecompositionOptions& options,
+                                        DecompositionReport* report,
+                                        const std::function<void(double fraction)>& progress) {
+  validate(mesh, options);
+  // the fraction told never goes back (HACD may run a second time, to merge)
+  double told = 0.0;
+  auto tell = [&](double fraction) {
+    told = std::max(told, fraction);
+    if (progress) progress(told);
+  };
+  DecompositionReport r;
+  r.input_vertices = static_cast<int>(mesh.vertices.size());
+  r.input_triangles = static_cast<int>(mesh.triangles.size());
+  r.mesh_volume = std::abs(meshVolume(mesh));
+  tell(0.0);
+
+  // decimate a large mesh, by edge collapses where CGAL takes it, else by clustering
+  auto start = Clock::now();
+  TriangleSoup decimated;
+  const TriangleSoup* input = &mesh;
+  if (r.input_triangles > options.decimate_to_triangles) {
+    if (!decimateWithCgal(mesh, options.decimate_to_triangles, &decimated)) {
+      decimated = decimateByClustering(mesh, options.decimate_to_triangles);
+    }
+    if (!decimated.triangles.empty()) input = &decimated;
+  }
+  r.decimated_triangles = static_cast<int>(input->triangles.size());
+  r.seconds_decimate = secondsSince(start);
+  tell(0.1);
+
+  // convex clusters of the decimated mesh
+  start = Clock::now();
+  std::vector<std::vector<Vector3d>> clusters =
+      clusterWithHacd(*input, options, [&](double hacd_fraction) { tell(0.1 + 0.5 * hacd_fraction); });
+  if (clusters.empty()) clusters.push_back(input->vertices);  // HACD failed: one hull of all
+  r.seconds_decompose = secondsSince(start);
+  tell(0.6);
+
+  // every cluster's hull, reduced to max_hull_vertices
+  start = Clock::now();
+  std::vector<Polytope> hulls;
+  for (const auto& cluster : clusters) {
+    Polytope hull = reduceHull(cluster, options.max_hull_vertices);
+    if (!hull.vertices.empty()) hulls.push_back(std::move(hull));
+  }
+  tell(0.7);
+
+  // every original vertex to its nearest hull; a part's margin is its farthest vertex
+  std::vector<double> margins(hulls.size(), 0.0);
+  std::vector<std::pair<double, int>> order(hulls.size());
+  for (std::size_t i = 0; i < mesh.vertices.size(); ++i) {
+    const Vector3d& p = mesh.vertices[i];
+    // bounding spheres give lower bounds: visit the hulls nearest first, stop when none can win
+    for (std::size_t h = 0; h < hulls.size(); ++h) {
+      order[h] = {std::max(0.0, (p - hulls[h].centre).norm() - hulls[h].radius),
+                  static_cast<int>(h)};
+    }
+    std::sort(order.begin(), order.end());
+    double best = std::numeric_limits<double>::infinity();
+    int best_hull = 0;
+    for (const auto& [lower_bound, h] : order) {
+      if (lower_bound >= best) break;
+      const double d = distanceToPolytope(p, hulls[h]);
+      if (d < best) best = d, best_hull = h;
+      if (best == 0.0) break;
+    }
+    margins[best_hull] = std::max(margins[best_hull], best);
+    r.max_outside_distance = std::max(r.max_outside_distance, best);
+    if (i % 4096 == 0) tell(0.7 + 0.25 * static_cast<double>(i) / mesh.vertices.size());
+  }
+
+  // drop a part when another kept part encloses it with its margin: the points it covers are
+  // then covered by the other, as A ⊂ B ⊕ (mB - mA) gives A ⊕ mA ⊂ B ⊕ mB
+  Eigen::AlignedBox3d box;
+  for (const Vector3d& v : mesh.vertices) box.extend(v);
+  const double tolerance = 1e-9 * box.diagonal().norm();
+  std::vector<int> by_volume(hulls.size());
+  std::iota(by_volume.begin(), by_volume.end(), 0);
+  std::sort(by_volume.begin(), by_volume.end(),
+            [&](int a, int b) { return hulls[a].volume < hulls[b].volume; });
+  std::vector<bool> dropped(hulls.size(), false);
+  for (int a : by_volume) {
+    for (std::size_t b = 0; b < hulls.size() && !dropped[a]; ++b) {
+      if (static_cast<int>(b) == a || dropped[b]) continue;
+      const double allowed = margins[b] - margins[a] + tolerance;
+      if (allowed < 0.0) continue;
+      const bool inside = std::all_of(hulls[a].vertices.begin(), hulls[a].vertices.end(),
+                                      [&](const Vector3d& v) {
+                                        return distanceToPolytope(v, hulls[b]) <= allowed;
+                                      });
+      if (inside) dropped[a] = true;
+    }
+  }
+
+  std::vector<ConvexPart> parts;
+  for (std::size_t h = 0; h < hulls.size(); ++h) {
+    if (dropped[h]) {
+      ++r.dropped_inside_parts;
+      continue;
+    }
+    parts.push_back({hulls[h].vertices, margins[h]});
+    r.output_vertices += static_cast<int>(hulls[h].vertices.size());
+    r.hull_volume += hulls[h].volume;
+  }
+  r.parts = static_cast<int>(parts.size());
+  r.seconds_reduce = secondsSince(start);
+  tell(1.0);
+  if (report) *report = r;
+  return parts;
+}
+
+}  // namespace glissade

@@ -1,0 +1,18 @@
+// The triangle mesh every mesh reader returns and the scan pipeline and decomposition take.
+#pragma once
+
+#include <array>
+#include <vector>
+
+#include <Eigen/Core>
+
+namespace glissade {
+
+// A triangle mesh as a scanner or a mesh file gives it: shared vertices and index triples.
+// It need not be closed, oriented nor manifold.
+struct TriangleSoup {
+  std::vector<Eigen::Vector3d> vertices;      // vertex positions [m]
+  std::vector<std::array<int, 3>> triangles;  // three indices into `vertices` per triangle
+};
+
+}  // namespace glissade

@@ -1,0 +1,191 @@
+#include "glissade/geometry/convex_decomposition.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include <Eigen/Geometry>
+#include <gtest/gtest.h>
+
+#include "enclosure_check.h"
+#include "glissade/io/input_error.h"
+
+namespace glissade {
+namespace {
+
+using Eigen::Vector3d;
+
+// The box [lo, hi] as 12 triangles, counter-clockwise seen from outside.
+TriangleSoup boxSoup(const Vector3d& lo, const Vector3d& hi, TriangleSoup soup = {}) {
+  const int base = static_cast<int>(soup.vertices.size());
+  for (int i = 0; i < 8; ++i) {
+    soup.vertices.emplace_back(i & 1 ? hi.x() : lo.x(), i & 2 ? hi.y() : lo.y(),
+                               i & 4 ? hi.z() : lo.z());
+  }
+  const int quads[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4},
+                           {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
+  for (const auto& q : quads) {
+    soup.triangles.push_back({base + q[0], base + q[1], base + q[2]});
+    soup.triangles.push_back({base + q[0], base + q[2], base + q[3]});
+  }
+  return soup;
+}
+
+// Reads a triangulated OFF file; returns an empty soup when it cannot.
+TriangleSoup readOff(const std::string& path) {
+  TriangleSoup soup;
+  std::ifstream in(path);
+  std::string magic;
+  int nv = 0, nf = 0, ne = 0;
+  if (!(in >> magic >> nv >> nf >> ne) || magic != "OFF") return {};
+  for (int i = 0; i < nv; ++i) {
+    Vector3d p;
+    in >> p.x() >> p.y() >> p.z();
+    soup.vertices.push_back(p);
+  }
+  for (int f = 0; f < nf; ++f) {
+    int n = 0;
+    in >> n;
+    std::vector<int> idx(n);
+    for (int& i : idx) in >> i;
+    for (int k = 1; k + 1 < n; ++k) soup.triangles.push_back({idx[0], idx[k], idx[k + 1]});
+  }
+  if (!in) return {};
+  return soup;
+}
+
+// The Stanford bunny shipped in CGAL's data, extracted into the test's temporary directory.
+TriangleSoup loadBunny() {
+  const std::string dir = ::testing::TempDir() + "/glissade_bunny";
+  const std::string command = "mkdir -p '" + dir + "' && tar xzf /usr/share/doc/libcgal-dev/data.tar.gz -C '" +
+                              dir + "' data/meshes/bunny00.off";
+  if (std::system(command.c_str()) != 0) return {};
+  return readOff(dir + "/data/meshes/bunny00.off");
+}
+
+double diagonal(const TriangleSoup& soup) {
+  Eigen::AlignedBox3d box;
+  for (const Vector3d& v : soup.vertices) box.extend(v);
+  return box.diagonal().norm();
+}
+
+TEST(ConvexDecompositionTest, BunnyIsEnclosedByFewSmallConvexParts) {
+  const TriangleSoup bunny = loadBunny();
+  ASSERT_GT(bunny.triangles.size(), 10000u) << "could not read CGAL's bunny00.off";
+  const DecompositionOptions options;
+  DecompositionReport report;
+  std::vector<double> fractions;
+  const auto start = std::chrono::steady_clock::now();
+  const std::vector<ConvexPart> parts =
+      decomposeConvex(bunny, options, &report, [&](double f) { fractions.push_back(f); });
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+  // sizes
+  ASSERT_FALSE(parts.empty());
+  EXPECT_LE(static_cast<int>(parts.size()), options.max_parts);
+  double max_margin = 0.0;
+  int vertices = 0;
+  for (const ConvexPart& part : parts) {
+    EXPECT_LE(static_cast<int>(part.points.size()), options.max_hull_vertices);
+    EXPECT_GE(part.margin, 0.0);
+    max_margin = std::max(max_margin, part.margin);
+    vertices += static_cast<int>(part.points.size());
+  }
+  const double diag = diagonal(bunny);
+  EXPECT_LT(max_margin, 0.02 * diag);
+  EXPECT_EQ(report.parts, static_cast<int>(parts.size()));
+  EXPECT_EQ(report.output_vertices, vertices);
+  EXPECT_EQ(report.input_vertices, static_cast<int>(bunny.vertices.size()));
+  EXPECT_LE(report.decimated_triangles, options.decimate_to_triangles + 2);
+  EXPECT_LE(report.max_outside_distance, max_margin + 1e-12);
+  EXPECT_GE(report.hull_volume, 0.95 * report.mesh_volume);
+  EXPECT_GT(report.mesh_volume, 0.0);
+  ASSERT_FALSE(fractions.empty());
+  EXPECT_EQ(fractions.front(), 0.0);
+  EXPECT_EQ(fractions.back(), 1.0);
+  EXPECT_TRUE(std::is_sorted(fractions.begin(), fractions.end()));
+
+  // every input vertex inside some part's hull grown by its margin, checked independently
+  std::vector<SupportCheck> checks;
+  for (const ConvexPart& part : parts) checks.emplace_back(part);
+  const double tolerance = 1e-9 * diag;
+  int uncovered = 0;
+  for (const Vector3d& p : bunny.vertices) {
+    if (!someCovers(checks, p, tolerance)) ++uncovered;
+  }
+  EXPECT_EQ(uncovered, 0);
+
+  // the check can fail: a point beyond the top of the bunny by more than any margin
+  Vector3d top = bunny.vertices[0];
+  for (const Vector3d& p : bunny.vertices) {
+    if (p.z() > top.z()) top = p;
+  }
+  EXPECT_FALSE(someCovers(checks, top + Vector3d(0, 0, max_margin + 0.01 * diag), tolerance));
+
+  std::printf(
+      "bunny: %d vertices, %d triangles -> %d decimated, %d parts (%d dropped inside), "
+      "%d hull vertices, max margin %.3g m (%.3g%% of the diagonal), hull/mesh volume %.3f; "
+      "decimate %.2f s, decompose %.2f s, reduce %.2f s, total %.2f s\n",
+      report.input_vertices, report.input_triangles, report.decimated_triangles, report.parts,
+      report.dropped_inside_parts, report.output_vertices, max_margin, 100.0 * max_margin / diag,
+      report.hull_volume / report.mesh_volume, report.seconds_decimate, report.seconds_decompose,
+      report.seconds_reduce, seconds);
+}
+
+TEST(ConvexDecompositionTest, CubeGivesOnePartEqualToTheCube) {
+  const TriangleSoup cube = boxSoup(Vector3d(0, 0, 0), Vector3d(1, 2, 3));
+  DecompositionReport report;
+  const std::vector<ConvexPart> parts = decomposeConvex(cube, {}, &report);
+  ASSERT_EQ(parts.size(), 1u);
+  EXPECT_EQ(parts[0].points.size(), 8u);
+  for (const Vector3d& corner : cube.vertices) {
+    const bool found = std::any_of(parts[0].points.begin(), parts[0].points.end(),
+                                   [&](const Vector3d& p) { return (p - corner).norm() < 1e-12; });
+    EXPECT_TRUE(found) << corner.transpose();
+  }
+  EXPECT_LT(parts[0].margin, 1e-12);
+  EXPECT_NEAR(report.mesh_volume, 6.0, 1e-12);
+  EXPECT_NEAR(report.hull_volume, 6.0, 1e-9);
+  EXPECT_NEAR(convexHullVolume(parts[0].points), 6.0, 1e-9);
+  EXPECT_EQ(report.dropped_inside_parts, 0);
+}
+
+TEST(ConvexDecompositionTest, TwoDisjointBoxesGiveTwoParts) {
+  const TriangleSoup boxes =
+      boxSoup(Vector3d(3, 0, 0), Vector3d(4, 1, 1), boxSoup(Vector3d(0, 0, 0), Vector3d(1, 1, 1)));
+  DecompositionReport report;
+  const std::vector<ConvexPart> parts = decomposeConvex(boxes, {}, &report);
+  ASSERT_EQ(parts.size(), 2u);
+  for (const ConvexPart& part : parts) {
+    EXPECT_EQ(part.points.size(), 8u);
+    EXPECT_LT(part.margin, 1e-12);
+    EXPECT_NEAR(convexHullVolume(part.points), 1.0, 1e-9);
+  }
+  EXPECT_NEAR(report.hull_volume, 2.0, 1e-9);
+}
+
+TEST(ConvexDecompositionTest, BoxInsideABoxIsDropped) {
+  const TriangleSoup nested = boxSoup(Vector3d(4, 4, 4), Vector3d(6, 6, 6),
+                                      boxSoup(Vector3d(0, 0, 0), Vector3d(10, 10, 10)));
+  DecompositionReport report;
+  const std::vector<ConvexPart> parts = decomposeConvex(nested, {}, &report);
+  ASSERT_EQ(parts.size(), 1u);
+  EXPECT_EQ(report.dropped_inside_parts, 1);
+  EXPECT_NEAR(convexHullVolume(parts[0].points), 1000.0, 1e-6);
+}
+
+TEST(ConvexDecompositionTest, RejectsAnIndexOutOfRange) {
+  TriangleSoup soup = boxSoup(Vector3d(0, 0, 0), Vector3d(1, 1, 1));
+  soup.triangles[3][1] = 42;
+  EXPECT_THROW(decomposeConvex(soup, {}, nullptr), InputError);
+  EXPECT_THROW(decomposeConvex(TriangleSoup{}, {}, nullptr), InputError);
+}
+
+}  // namespace
+}  // namespace glissade
