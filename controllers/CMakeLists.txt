@@ -7,6 +7,7 @@ add_subdirectory(kinematics)
 add_library(glissade_controllers
   src/damped_inverse.cc
   src/filter_status.cc
+  src/control_tick.cc
   src/geometry_distance.cc
   src/joint_velocity_solver.cc
   src/limitation.cc

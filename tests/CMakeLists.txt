@@ -58,10 +58,14 @@ add_dependencies(app_tests glissade)  # the binary the command tests run
 
 add_subdirectory(extra)
 
-# the controllers package, installed and used from a project of its own
+# the controllers package, installed and used from a project of its own: the README's 1 kHz
+# example, then the same loop tick for tick over trials of the simulator's tick (record_trial)
+add_executable(record_trial package/record_trial.cc)
+target_link_libraries(record_trial PRIVATE glissade::engine)
+target_include_directories(record_trial PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/package)
 add_test(NAME controllers_package_find_package
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/package/run_package_test.sh ${PROJECT_BINARY_DIR}
-          "${CMAKE_EXE_LINKER_FLAGS}")
+          $<TARGET_FILE:record_trial> "${CMAKE_EXE_LINKER_FLAGS}")
 set_tests_properties(controllers_package_find_package PROPERTIES TIMEOUT 300)
 
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
@@ -79,3 +83,4 @@ add_test(NAME deb_src_entries_test
 add_test(NAME slurm_shards_test
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm_shards_test.sh $<TARGET_FILE:glissade> ${PROJECT_SOURCE_DIR})
 set_tests_properties(slurm_shards_test PROPERTIES LABELS slurm TIMEOUT 900 RUN_SERIAL ON)
+

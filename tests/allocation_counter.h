@@ -18,4 +18,16 @@ long mallocs();
 // Whether mallocs() counts: glibc without a sanitizer.
 bool countsMalloc();
 
+// A window in which heap allocations are counted: news() is the operator new calls and the
+// mallocs (where counted) since the window opened, from every thread.
+class AllocationWindow {
+ public:
+  AllocationWindow() : new_before_(allocations()), malloc_before_(mallocs()) {}
+  long news() const { return allocations() - new_before_ + mallocs() - malloc_before_; }
+
+ private:
+  long new_before_;
+  long malloc_before_;
+};
+
 }  // namespace glissade::testing

@@ -13,6 +13,10 @@ void DampedInverse::compute(const MatrixTQ& J) {
   const auto& s = svd.singularValues();
   const int r = static_cast<int>(s.size());
   sigma_min_ = r > 0 ? s[r - 1] : 0.0;
+  if (r > 0) {
+    u_min_ = svd.matrixU().col(r - 1);
+    v_min_ = svd.matrixV().col(r - 1);
+  }
   condition_number_ = sigma_min_ > 0.0 ? s[0] / sigma_min_
                                        : std::numeric_limits<double>::infinity();
   // adaptive damping: zero away from singularities, lambda_max at a singular configuration

@@ -22,8 +22,35 @@ double smallestSingularValue(const RobotModel& robot, const VectorQ& q, Kinemati
   return svd.singularValues()[svd.singularValues().size() - 1];
 }
 
+RowQ smallestSingularValueGradient(const RobotModel& robot, const KinematicsData& kinematics,
+                                   const DampedInverse& inverse) {
+  const int n = robot.dof();
+  const bool twist = robot.task_space == TaskSpace::kTwist;
+  Matrix6Q J6;  // the end effector's full Jacobian: the rotation rows are needed even for a
+                // translation task
+  pointJacobian(robot, kinematics, n - 1, kinematics.X_W_E.translation(), &J6);
+  const VectorT& u = inverse.uMin();
+  const VectorQ& v = inverse.vMin();
+  // with w_j = sum_{i < j} v_i Jw_i and s_j = sum_{i >= j} v_i J_i:
+  //   (dJ/dq_j) v = [a_j x s_j,lin + w_j x Jv_j ; a_j x s_j,ang],  a_j = Jw_j
+  Eigen::Matrix<double, 6, 1> suffix = J6 * v;  // s_0
+  Eigen::Vector3d w = Eigen::Vector3d::Zero();
+  RowQ g(n);
+  for (int j = 0; j < n; ++j) {
+    const Eigen::Vector3d a = J6.block<3, 1>(3, j);
+    const Eigen::Vector3d Jv = J6.block<3, 1>(0, j);
+    const Eigen::Vector3d d_lin = a.cross(suffix.head<3>()) + w.cross(Jv);
+    double dsigma = u.head<3>().dot(d_lin);
+    if (twist) dsigma += u.tail<3>().dot(a.cross(suffix.tail<3>()));
+    g[j] = dsigma;
+    suffix -= v[j] * J6.col(j);
+    w += v[j] * a;
+  }
+  return g;
+}
+
 LimitationBuilder::LimitationBuilder(const RobotModel& robot, const LimitationOptions& options)
-    : robot_(robot), options_(options), scratch_(robot) {
+    : robot_(robot), options_(options) {
   // a bound on the reach: every joint offset and every capsule end, added up
   for (int i = 0; i < robot.dof(); ++i) {
     reach_ += robot.joints[i].X_parent_joint.translation().norm();
@@ -48,6 +75,16 @@ double LimitationBuilder::automaticDistance(const Matrix6Q& J_WP) const {
 double LimitationBuilder::automaticAngle(int joint) const {
   return options_.automatic_floor +
          options_.automatic_factor * options_.period * robot_.joints[joint].qd_max;
+}
+
+double LimitationBuilder::pointActivation(const Matrix6Q& J_WP) const {
+  return options_.activation == ActivationMode::kFixed ? options_.activation_distance
+                                                       : automaticDistance(J_WP);
+}
+
+double LimitationBuilder::jointActivation(int joint) const {
+  return options_.activation == ActivationMode::kFixed ? options_.activation_angle
+                                                       : automaticAngle(joint);
 }
 
 double LimitationBuilder::stoppingTime(const VectorQ& qd) const {
@@ -137,10 +174,7 @@ void LimitationBuilder::addObstacles(const KinematicsData& kinematics, const Dam
     pointJacobian(robot_, kinematics, d.link, d.p_W_arm, &J_WP);
     // g = n^T J_p: the rate at which the distance grows; eq. 1.8 / 3.11 moves it to the EE
     const RowQ g = d.n_W.transpose() * J_WP.topRows<3>();
-    const double activation = (options_.activation == ActivationMode::kFixed
-                                   ? options_.activation_distance
-                                   : automaticDistance(J_WP)) +
-                              braking(-g.dot(*qd_));
+    const double activation = pointActivation(J_WP) + braking(-g.dot(*qd_));
     const double distance = d.distance - options_.clearance;
     if (distance >= activation) continue;
     Limitation l;
@@ -163,9 +197,7 @@ void LimitationBuilder::addJointLimits(const KinematicsData& kinematics, const M
   for (int i = 0; i < robot_.dof(); ++i) {
     const JointModel& joint = robot_.joints[i];
     if (joint.continuous) continue;
-    const double activation = options_.activation == ActivationMode::kFixed
-                                  ? options_.activation_angle
-                                  : automaticAngle(i);
+    const double activation = jointActivation(i);
     const double q = kinematics.q[i];
     const double qd = (*qd_)[i];
     const double to_upper = joint.q_max - q;
@@ -217,9 +249,7 @@ void LimitationBuilder::addSingularities(const KinematicsData& kinematics, const
   for (int k = 0; k < static_cast<int>(robot_.singularities.size()); ++k) {
     const SingularityModel& s = robot_.singularities[k];
     if (s.kind == SingularityModel::Kind::kJointValue) {
-      const double band = options_.activation == ActivationMode::kFixed
-                              ? options_.activation_angle
-                              : automaticAngle(s.joint);
+      const double band = jointActivation(s.joint);
       for (double value : s.values) {
         // eq. 3.2-3.4: keep the joint out of the band around the singular value
         const double offset = wrappedDifference(kinematics.q[s.joint], value);
@@ -242,10 +272,7 @@ void LimitationBuilder::addSingularities(const KinematicsData& kinematics, const
     // the plane moves rigidly with link a: joints up to a do not change the offset
     RowQ g = (offset >= 0.0 ? 1.0 : -1.0) * n_W.transpose() * J_WP.topRows<3>();
     g.head(a + 1).setZero();
-    const double activation = (options_.activation == ActivationMode::kFixed
-                                   ? options_.activation_distance
-                                   : automaticDistance(J_WP)) +
-                              braking(-g.dot(*qd_));
+    const double activation = pointActivation(J_WP) + braking(-g.dot(*qd_));
     const double distance = std::abs(offset) - s.tolerance;
     if (distance >= activation) continue;
     Limitation l;
@@ -263,19 +290,7 @@ void LimitationBuilder::addConditioning(const KinematicsData& kinematics,
   const double distance = sigma - options_.sigma_min;
   const double activation = options_.sigma_activation - options_.sigma_min;
   if (distance >= activation) return;
-  // gradient of the smallest singular value by central differences
-  const int n = robot_.dof();
-  const double h = 1e-6;
-  RowQ g(n);
-  VectorQ q = kinematics.q;
-  for (int j = 0; j < n; ++j) {
-    q[j] = kinematics.q[j] + h;
-    const double up = smallestSingularValue(robot_, q, &scratch_);
-    q[j] = kinematics.q[j] - h;
-    const double down = smallestSingularValue(robot_, q, &scratch_);
-    q[j] = kinematics.q[j];
-    g[j] = (up - down) / (2.0 * h);
-  }
+  const RowQ g = smallestSingularValueGradient(robot_, kinematics, inverse);
   Limitation l;
   l.distance = distance;
   l.activation_distance = activation;

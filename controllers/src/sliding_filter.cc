@@ -1,7 +1,5 @@
 #include "glissade/controllers/sliding_filter.h"
 
-#include <Eigen/QR>
-
 #include "glissade/controllers/orthogonal_complement.h"
 
 namespace glissade {
@@ -31,15 +29,6 @@ struct SubspaceProjection {
   }
 };
 
-FilterStatus classify(const VectorT& v_user, const VectorT& v_out, int active, double ratio) {
-  if (active == 0) return FilterStatus::kFree;
-  const double in = v_user.norm();
-  const double out = v_out.norm();
-  if (out <= 1e-12 * std::max(1.0, in)) return FilterStatus::kBlocked;
-  if (out < ratio * in) return FilterStatus::kStuck;
-  return FilterStatus::kSliding;
-}
-
 }  // namespace
 
 VectorT projectOnComplement(const double* normals, int dim, int count, const VectorT& v) {
@@ -57,19 +46,16 @@ bool correctForRates(const LimitationSet& set, const int* indices, int count, Ve
   for (int a = 0; a < count; ++a) moving = moving || set[indices[a]].rate != 0.0;
   if (!moving) return false;
   // minimum-norm delta with N^T (v + delta) = rates, N the normals as columns
-  using Rows = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor,
-                             kMaxLimitations, kMaxTaskDim>;
-  using Gaps = Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, kMaxLimitations, 1>;
   const int dim = static_cast<int>(v->size());
-  Rows Nt(count, dim);
-  Gaps gap(count);
+  double normals[kMaxTaskDim * kMaxLimitations];
+  double gaps[kMaxLimitations];
   for (int a = 0; a < count; ++a) {
     const Limitation& l = set[indices[a]];
-    Nt.row(a) = l.normal.transpose();
-    gap[a] = l.rate - l.normal.dot(*v);
+    Eigen::Map<Eigen::VectorXd>(normals + static_cast<std::ptrdiff_t>(a) * dim, dim) = l.normal;
+    gaps[a] = l.rate - l.normal.dot(*v);
   }
-  Eigen::CompleteOrthogonalDecomposition<Rows> cod(Nt);
-  const VectorT delta = cod.solve(gap);
+  VectorT delta;
+  minimumNormCorrection(normals, dim, count, gaps, &delta);
   if (!delta.allFinite()) return false;
   *v += delta;
   return true;
@@ -81,10 +67,7 @@ SlidingFilter::SlidingFilter(int task_dim, SlidingVariant variant, SlidingParame
 FilterStatus SlidingFilter::update(const FilterInput& input, FilterOutput* output) const {
   const LimitationSet& set = *input.limitations;
   const VectorT& v_user = input.v_user;
-  // tolerances scale with the speeds at play: the command's and the moving limitations' rates
-  double scale = v_user.norm();
-  for (int i = 0; i < set.count; ++i) scale = std::max(scale, std::abs(set[i].rate));
-  const double tol = params_.tolerance * std::max(1e-12, scale);
+  const double tol = commandTolerance(input, params_.tolerance);
   output->v_filtered = v_user;
   output->active_count = 0;
   output->iterations = 0;
@@ -130,15 +113,9 @@ FilterStatus SlidingFilter::update(const FilterInput& input, FilterOutput* outpu
     // moving obstacles: meet their rates on the active limitations
     correctForRates(set, output->active.data(), output->active_count, &v);
   }
-  // guard: a numerically stubborn case is answered by holding still, never by moving in
-  for (int i = 0; i < set.count; ++i) {
-    if (movesInto(set[i], v, 1e3 * tol)) {
-      v.setZero();
-      break;
-    }
-  }
+  holdStillIfMovingInto(set, tol, &v);
   output->v_filtered = v;
-  output->status = classify(v_user, v, output->active_count, params_.stuck_ratio);
+  output->status = classifyOutput(v_user, v, output->active_count, params_.stuck_ratio);
   return output->status;
 }
 

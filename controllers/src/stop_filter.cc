@@ -4,7 +4,7 @@ namespace glissade {
 
 FilterStatus StopFilter::update(const FilterInput& input, FilterOutput* output) const {
   const LimitationSet& set = *input.limitations;
-  const double tol = tolerance_ * std::max(1e-12, input.v_user.norm());
+  const double tol = commandTolerance(input, tolerance_);
   output->active_count = 0;
   output->iterations = 1;
   for (int i = 0; i < set.count; ++i) {

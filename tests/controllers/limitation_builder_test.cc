@@ -466,6 +466,40 @@ TEST(LimitationBuilder, ClearanceLargerThanTheActivationDistanceStillActs) {
   EXPECT_GT(inside, 0);
 }
 
+// The analytic gradient of the smallest singular value against central differences of it, on
+// random configurations of the 6-joint UR5 and the 3-joint translation-only Jaco.
+TEST(LimitationBuilder, SmallestSingularValueGradientMatchesCentralDifferences) {
+  for (const char* name : {"ur5", "jaco3"}) {
+    const RobotModel robot = loadAssetRobot(name);
+    std::mt19937 rng(31);
+    KinematicsData data(robot);
+    MatrixTQ J;
+    DampedInverse inverse;
+    int compared = 0;
+    for (int trial = 0; trial < 300; ++trial) {
+      const VectorQ q = randomConfiguration(robot, &rng);
+      forwardKinematics(robot, q, &data);
+      endEffectorJacobian(robot, data, &J);
+      inverse.compute(J);
+      // a repeated smallest singular value has no gradient; keep the simple ones
+      const Eigen::JacobiSVD<MatrixTQ> svd(J);
+      const auto& s = svd.singularValues();
+      if (s.size() > 1 && s[s.size() - 2] - s[s.size() - 1] < 1e-3) continue;
+      const RowQ g = smallestSingularValueGradient(robot, data, inverse);
+      const double h = 1e-6;
+      for (int j = 0; j < robot.dof(); ++j) {
+        VectorQ up = q, down = q;
+        up[j] += h;
+        down[j] -= h;
+        const double numeric = (sigmaMin(robot, up) - sigmaMin(robot, down)) / (2 * h);
+        ASSERT_NEAR(g[j], numeric, 1e-6 * std::max(1.0, std::abs(numeric))) << name << " trial " << trial << " joint " << j;
+      }
+      ++compared;
+    }
+    EXPECT_GT(compared, 200) << name;
+  }
+}
+
 TEST(LimitationBuilder, ConditioningLimitationRefusesLosingRank) {
   // the automatic singularity margin, with the file's bands off: near theta5 = 0 the
   // smallest singular value must not decrease to first order

@@ -1,6 +1,8 @@
 // The control tick of glissade::controllers never allocates: every filter mode (with static and
-// moving limitations), the damped inverse, the limitation transfer, the joint velocity solver
-// and the kinematics, as the installed library has them. Every operator new and every malloc
+// moving limitations), the damped inverse, the limitation transfer, the joint velocity solver,
+// the kinematics, the limitation builder and the whole tick (ControlTick), as the installed
+// library has them. (The tick with glissade's Bullet world over a recorded trial:
+// tests/engine/sim/teleop_controller_test.cc.) Every operator new and every malloc
 // (Eigen's own allocator among them) inside a window is counted (allocation_counter.h).
 #include <gtest/gtest.h>
 
@@ -11,6 +13,7 @@
 #include <new>
 #include <random>
 
+#include "glissade/controllers/control_tick.h"
 #include "glissade/controllers/joint_velocity_solver.h"
 #include "glissade/controllers/nnls.h"
 #include "glissade/controllers/qp_filter.h"
@@ -23,18 +26,7 @@
 namespace glissade {
 namespace {
 
-// A window in which heap allocations are counted: operator new's and malloc's (news() is their
-// sum; malloc is counted only where glibc's is not a sanitizer's).
-class NoAllocation {
- public:
-  NoAllocation() : new_before_(testing::allocations()), malloc_before_(testing::mallocs()) {}
-  long news() const { return testing::allocations() - new_before_ + testing::mallocs() - malloc_before_; }
-
- private:
-  long new_before_;
-  long malloc_before_;
-};
-
+using NoAllocation = testing::AllocationWindow;
 using testing::randomVector;
 
 TEST(NoAllocation, TheCheckIsLive) {
@@ -222,6 +214,84 @@ TEST(NoAllocation, TheWholeControllerTickDoesNotAllocate) {
     if (out->status != FilterStatus::kFree) ++shaped;
   }
   EXPECT_GT(shaped, 1000);  // the limitations did shape the commands inside the window
+}
+
+// The whole algorithm of a tick, LimitationBuilder included: obstacle distances (static and
+// moving), joint limits, both kinds of singularity, the conditioning margin, zones, braking,
+// in every mode, fixed and automatic activation.
+TEST(NoAllocation, ControlTickDoesNotAllocate) {
+  RobotModel robot = sixJointArm();
+  for (int i = 0; i < 6; ++i) {
+    robot.joints[i].q_min = -1.5;
+    robot.joints[i].q_max = 1.5;
+    robot.joints[i].qdd_max = 20.0;  // braking on
+    robot.links[i].capsules.push_back({Eigen::Vector3d::Zero(), Eigen::Vector3d(0.05, 0, 0.1), 0.04});
+  }
+  SingularityModel wrist;
+  wrist.kind = SingularityModel::Kind::kJointValue;
+  wrist.joint = 4;
+  wrist.values = {0.0};
+  wrist.tolerance = 0.05;
+  SingularityModel shoulder;
+  shoulder.kind = SingularityModel::Kind::kPointPlane;
+  shoulder.joint = 0;
+  shoulder.link = 4;
+  shoulder.tolerance = 0.03;
+  robot.singularities = {wrist, shoulder};
+  ProtectionZone zone;
+  zone.half_extents = Eigen::Vector3d::Constant(2.0);
+  Vector6d n = Vector6d::Zero();
+  n[3] = 1.0;
+  zone.normals = {n, -n};
+  const std::vector<ArmCapsule> capsules = armCapsules(robot);
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> angle(-1.6, 1.6);
+  int shaped = 0, sources[4] = {};
+  for (const ActivationMode activation : {ActivationMode::kFixed, ActivationMode::kAutomatic}) {
+    TeleopConfig config;
+    config.limitations.activation = activation;
+    config.limitations.activation_angle = 0.3;
+    config.limitations.conditioning_limitation = true;
+    config.limitations.sigma_activation = 0.2;
+    auto tick = std::make_unique<ControlTick>(robot, std::vector<ProtectionZone>{zone}, config);
+    std::vector<GeometryDistance> distances;
+    distances.reserve(capsules.size() * 4);
+    const FilterMode modes[6] = {FilterMode::kOff, FilterMode::kStop, FilterMode::kVsd,
+                                 FilterMode::kTrTr, FilterMode::kTtRr, FilterMode::kQp};
+    for (int trial = 0; trial < 1500; ++trial) {
+      VectorQ q(6), qd(6);
+      for (int i = 0; i < 6; ++i) q[i] = angle(rng), qd[i] = 0.3 * angle(rng);
+      // distances as a perception pipeline gives them: a few near each capsule
+      distances.clear();
+      for (std::size_t c = 0; c < capsules.size(); ++c) {
+        GeometryDistance d;
+        d.link = capsules[c].link;
+        d.geometry = static_cast<int>(c);
+        d.obstacle = static_cast<int>(c % 3);
+        d.distance = 0.02 * angle(rng);
+        d.n_W = randomVector(rng, 3).normalized();
+        d.p_W_arm = randomVector(rng, 3);
+        d.p_W_obstacle = d.p_W_arm - d.distance * d.n_W;
+        if (trial % 4 == 0) d.v_W_obstacle = 0.05 * randomVector(rng, 3);
+        distances.push_back(d);
+      }
+      tick->setMode(modes[trial % 6]);
+      const VectorT v = 0.1 * randomVector(rng, 6);
+      long news = 0;
+      {
+        NoAllocation window;
+        tick->cullDistances(q, qd);
+        tick->tick(q, qd, v, distances);
+        news = window.news();
+      }
+      ASSERT_EQ(news, 0) << "trial " << trial;
+      ASSERT_TRUE(tick->result().qd.allFinite());
+      if (tick->result().filter.status != FilterStatus::kFree) ++shaped;
+      for (int k = 0; k < tick->limitations().count; ++k) ++sources[static_cast<int>(tick->limitations()[k].source)];
+    }
+  }
+  EXPECT_GT(shaped, 1000);
+  for (int s = 0; s < 4; ++s) EXPECT_GT(sources[s], 0) << toString(static_cast<LimitationSource>(s));
 }
 
 }  // namespace

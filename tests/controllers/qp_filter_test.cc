@@ -172,6 +172,35 @@ TEST(QpFilter, SingleLimitationRemovesTheNormalComponent) {
   }
 }
 
+// A solve that reaches the iteration cap is not reported as the optimum: the filter answers with
+// the TR-TR projection, admissible, and its status is that output's.
+TEST(QpFilter, ACappedSolveAnswersWithTheSlidingProjection) {
+  std::mt19937 rng(12);
+  int capped = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    const int dim = trial % 2 ? 6 : 3;
+    std::vector<VectorT> normals;
+    for (int i = 0; i < 4 + trial % 8; ++i) normals.push_back(randomUnit(rng, dim));
+    const VectorT u = randomVector(rng, dim);
+    const auto set = makeSet(normals);
+    const FilterInput in{u, set.get()};
+    FilterOutput exact, capped_output, sliding;
+    QpFilter(dim).update(in, &exact);
+    QpFilter(dim, 0.05, 1e-9, 2).update(in, &capped_output);  // two rounds of Lawson-Hanson
+    const FilterStatus status = SlidingFilter(dim, SlidingVariant::kTrTr).update(in, &sliding);
+    if (exact.iterations < 2) {
+      // converged within the cap: the same answer as without it
+      ASSERT_EQ(capped_output.v_filtered, exact.v_filtered) << "trial " << trial;
+      continue;
+    }
+    ++capped;
+    ASSERT_EQ(capped_output.v_filtered, sliding.v_filtered) << "trial " << trial;
+    ASSERT_EQ(capped_output.status, status);
+    for (const VectorT& n : normals) ASSERT_GE(n.dot(capped_output.v_filtered), -1e-9 * u.norm());
+  }
+  EXPECT_GT(capped, 50);  // the cap was reached often enough to mean something
+}
+
 TEST(QpFilter, OrthantIsClampedComponentwise) {
   // normals e_1 .. e_d: the cone is the positive orthant, the projection max(u, 0)
   std::mt19937 rng(3);

@@ -7,7 +7,11 @@
 #include <limits>
 #include <random>
 
+#include "allocation_counter.h"
 #include "engine/test_robots.h"
+#include "glissade/scene/scene_scans.h"
+#include "glissade/sim/simulation.h"
+#include "glissade/sim/synthetic_operator.h"
 
 namespace glissade {
 namespace {
@@ -267,6 +271,66 @@ TEST(TeleopController, CullingEachPieceByItsBrakingTravelLosesNoLimitation) {
       EXPECT_GT(widened, 10) << name;
     }
   }
+}
+
+// The tick with its Bullet world never allocates after warm-up, over recorded trials: the
+// synthetic operator drives the simulator (dynamics on) through the thesis's scenes, the one with
+// a moving forearm among them, in every mode; the recorded states and commands are then replayed
+// through a fresh world and controller, each tick (obstacle poses, distance queries, limitations,
+// filter, joint velocities) inside a window that counts every operator new and malloc.
+TEST(TeleopController, TicksOfRecordedTrialsDoNotAllocate) {
+  struct Recorded {
+    VectorQ q, qd;
+    VectorT v_user;
+    double t;
+  };
+  const FilterMode modes[] = {FilterMode::kStop, FilterMode::kVsd, FilterMode::kTrTr, FilterMode::kTtRr, FilterMode::kQp};
+  int limited = 0, queried = 0;
+  for (const char* name : {"ch3-zones", "ch3-forearm", "ch1-corridor"}) {
+    const Scene scene = loadSceneWithScans(resolveScenePath(name));
+    for (const FilterMode mode : modes) {
+      // record
+      SimulationOptions options;
+      options.mode = mode;
+      Simulation sim(scene, options);
+      SyntheticOperator op(scene, OperatorParameters{}, 3);
+      std::vector<Recorded> trial;
+      for (int k = 0; k < 1500; ++k) {
+        const VectorT v = op.command(sim.time(), sim.last().X_W_E, sim.last().target);
+        trial.push_back({sim.last().q, sim.last().qd, v, sim.time()});
+        sim.step(v);
+      }
+      // replay
+      CollisionWorld world(scene.robot, scene.obstacles);
+      TeleopConfig config;
+      config.mode = mode;
+      config.period = scene.period();
+      config.limitations = scene.limitations;
+      TeleopController controller(scene.robot, &world, scene.zones, config);
+      const int warm_up = 50;
+      for (std::size_t k = 0; k < trial.size(); ++k) {
+        const Recorded& r = trial[k];
+        long news = 0;
+        {
+          testing::AllocationWindow window;
+          for (const ObstaclePath& path : scene.paths) {
+            world.setObstaclePose(path.obstacle, path.poseAt(r.t));
+            world.setObstacleVelocity(path.obstacle, path.velocityAt(r.t), path.angularVelocityAt(r.t));
+          }
+          controller.tick(r.q, r.qd, r.v_user);
+          news = window.news();
+        }
+        if (static_cast<int>(k) >= warm_up) {
+          ASSERT_EQ(news, 0) << name << " " << toString(mode) << " tick " << k;
+        }
+        limited += controller.limitations().count > 0 ? 1 : 0;
+        queried += controller.distances().empty() ? 0 : 1;
+      }
+    }
+  }
+  // the windows covered ticks with limitations and with distances to obstacles
+  EXPECT_GT(limited, 1000);
+  EXPECT_GT(queried, 1000);
 }
 
 }  // namespace

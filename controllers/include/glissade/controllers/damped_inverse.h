@@ -25,8 +25,11 @@ class DampedInverse {
   const MatrixQT& inverse() const { return J_pinv_; }
   // Largest over smallest singular value (infinity when singular).
   double conditionNumber() const { return condition_number_; }
-  // Smallest singular value.
+  // Smallest singular value, and its unit left (task space) and right (joint space) singular
+  // vectors: J v_min = sigma_min u_min.
   double sigmaMin() const { return sigma_min_; }
+  const VectorT& uMin() const { return u_min_; }
+  const VectorQ& vMin() const { return v_min_; }
   // The damping used in the last compute() (0 away from singularities).
   double lambda() const { return lambda_; }
 
@@ -41,6 +44,8 @@ class DampedInverse {
   MatrixQT J_pinv_;
   double condition_number_ = 1.0;
   double sigma_min_ = 0.0;
+  VectorT u_min_;
+  VectorQ v_min_;
   double lambda_ = 0.0;
 };
 

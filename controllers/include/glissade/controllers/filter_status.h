@@ -21,6 +21,11 @@ enum class FilterStatus : std::uint8_t {
 // Returns "free", "sliding", "blocked", "stuck", "invalid_command" or "invalid_state".
 const char* toString(FilterStatus status);
 
+// The status of a filter's output v_out for command v_user with `active` limitations shaping it:
+// free with none, blocked when v_out vanishes (below 1e-12 of the command), stuck when under
+// `stuck_ratio` of the command's speed, sliding otherwise.
+FilterStatus classifyOutput(const VectorT& v_user, const VectorT& v_out, int active, double stuck_ratio);
+
 // The result of one filter update.
 struct FilterOutput {
   VectorT v_filtered;      // the admissible command, task space [m/s, rad/s]

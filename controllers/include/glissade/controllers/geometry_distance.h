@@ -3,6 +3,7 @@
 // FCL, a depth camera). Plain structs: the limitation builder reads nothing else of the world.
 #pragma once
 
+#include <limits>
 #include <vector>
 
 #include <Eigen/Core>
@@ -10,6 +11,9 @@
 #include "glissade/kinematics/robot_model.h"
 
 namespace glissade {
+
+// The distance to nothing: no obstacle near, or none at all [m].
+inline constexpr double kNoDistance = std::numeric_limits<double>::infinity();
 
 // Which geometry of the arm the distances are measured from.
 enum class ArmGeometry {

@@ -40,7 +40,8 @@ struct LimitationOptions {
   bool zones = true;
   JointLimitNormal joint_limit_normal = JointLimitNormal::kExact;
   // The automatic singularity margin (thesis future work 1): a limitation on the decrease of
-  // the Jacobian's smallest singular value once it falls below `sigma_activation`.
+  // the Jacobian's smallest singular value once it falls below `sigma_activation` (its
+  // gradient analytic, from the damped inverse's SVD: smallestSingularValueGradient).
   bool conditioning_limitation = false;
   double sigma_activation = 0.05;  // [m or -]
   double sigma_min = 0.02;         // the value treated as the limit itself [m or -]
@@ -92,6 +93,10 @@ class LimitationBuilder {
  private:
   // The activation distance grows by the travel while braking from approach rate `rate`.
   double braking(double rate) const { return rate > 0.0 ? rate * stopping_time_ : 0.0; }
+  // The activation distance of a point with Jacobian J_WP, and of joint `joint`, before
+  // braking: the fixed ones or the automatic ones, as the options say [m, rad].
+  double pointActivation(const Matrix6Q& J_WP) const;
+  double jointActivation(int joint) const;
   void addJointRow(int joint, double sign, double distance, double activation,
                    LimitationSource source, int index, const MatrixTQ& J,
                    const DampedInverse& inverse, LimitationSet* out) const;
@@ -111,7 +116,6 @@ class LimitationBuilder {
   double reach_ = 0.0;             // bound on any arm point's distance from the base [m]
   const VectorQ* qd_ = nullptr;    // the joint velocities of the tick being built
   double stopping_time_ = 0.0;     // stoppingTime(*qd_) [s]
-  KinematicsData scratch_;         // for the conditioning gradient
 };
 
 // The signed distance of configuration `kinematics` to singularity k of `robot`, beyond its
@@ -126,5 +130,13 @@ bool singularityPlaneOffset(const KinematicsData& kinematics, const SingularityM
 
 // Smallest singular value of the end-effector Jacobian at q.
 double smallestSingularValue(const RobotModel& robot, const VectorQ& q, KinematicsData* scratch);
+
+// The gradient d sigma_min / dq at `kinematics.q` of the end-effector Jacobian's smallest
+// singular value, from `inverse` (computed at the same q): u^T (dJ/dq_j) v with u, v its
+// singular vectors, dJ/dq_j in closed form (column i turns about joint j's axis for j <= i; for
+// j > i only the end effector moves). Exact where sigma_min is a simple singular value; no
+// kinematics evaluated, no allocation.
+RowQ smallestSingularValueGradient(const RobotModel& robot, const KinematicsData& kinematics,
+                                   const DampedInverse& inverse);
 
 }  // namespace glissade

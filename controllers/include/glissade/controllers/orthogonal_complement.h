@@ -17,4 +17,12 @@ using SlidingBasis = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen
 int orthogonalComplement(const double* normals, int dim, int count, SlidingBasis* basis,
                          double tolerance = 1e-9);
 
+// The same Gram-Schmidt on the normals alone, for the smallest delta in their span with
+// normal_a . delta = gaps[a]: q_1..q_r orthonormalise the independent normals in order, so that
+// normal_p = sum_{b <= p} R_bp q_b, and delta = sum_b y_b q_b with R^T y = gaps solved by forward
+// substitution. A normal within `tolerance` of the span of those before it adds no equation
+// (its gap is met as far as that span allows). Returns the rank r.
+int minimumNormCorrection(const double* normals, int dim, int count, const double* gaps,
+                          VectorT* delta, double tolerance = 1e-9);
+
 }  // namespace glissade

@@ -14,10 +14,13 @@ namespace glissade {
 // can over-constrain (it projects on the complement of every active normal), this keeps every
 // admissible component of the command. With moving limitations (a nonzero rate) the admissible
 // set is no longer a cone; the filter then answers with the TR-TR projection and its rate
-// correction, which meets every rate but is not the exact optimum.
+// correction, which meets every rate but is not the exact optimum. So it does when
+// Lawson-Hanson has not converged within `max_iterations` (its multipliers are then not the
+// optimum's): the status says what the output is, never "sliding" for a capped solve.
 class QpFilter {
  public:
-  explicit QpFilter(int task_dim, double stuck_ratio = 0.05, double tolerance = 1e-9);
+  explicit QpFilter(int task_dim, double stuck_ratio = 0.05, double tolerance = 1e-9,
+                    int max_iterations = 200);
 
   FilterStatus update(const FilterInput& input, FilterOutput* output) const;
 
@@ -25,7 +28,8 @@ class QpFilter {
   int task_dim_;
   double stuck_ratio_;
   double tolerance_;
-  SlidingFilter moving_;  // for sets with moving limitations
+  int max_iterations_;
+  SlidingFilter moving_;  // for sets with moving limitations, and capped solves
 };
 
 }  // namespace glissade
