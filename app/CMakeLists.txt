@@ -118,6 +118,7 @@ add_library(glissade_gui
   gui/gl_window.cc
   gui/gui_session.cc
   gui/keyboard_teleop.cc
+  gui/pad_lock_step.cc
   gui/panel.cc
   gui/panel_history.cc
   gui/panel_snapshot.cc)
@@ -127,7 +128,12 @@ target_link_libraries(glissade_gui PUBLIC glissade_render glissade_app_input gli
 
 # The desktop app in study mode: the participant's and the experimenter's windows over the GUI's
 # pieces, driving a study session.
-add_library(glissade_study_gui study_gui/study_gui.cc)
+add_library(glissade_study_gui
+  study_gui/automatic_experimenter.cc
+  study_gui/back_buffer_png.cc
+  study_gui/experimenter_window.cc
+  study_gui/participant_window.cc
+  study_gui/study_gui.cc)
 target_include_directories(glissade_study_gui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(glissade_study_gui PUBLIC glissade_gui glissade_study)
 

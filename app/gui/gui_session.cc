@@ -24,6 +24,7 @@
 #include "gui/gamepad_devices.h"
 #include "gui/gl_window.h"
 #include "gui/keyboard_teleop.h"
+#include "gui/pad_lock_step.h"
 #include "gui/panel.h"
 #include "input/pad_teleop.h"
 #include "input/virtual_gamepad_script.h"
@@ -105,7 +106,7 @@ struct GuiInputs {
   FilterMode mode = FilterMode::kTrTr;
   std::optional<GuiReplay> replay;  // a recorded run to play back
   GamepadMapping mapping;
-  std::optional<VirtualGamepadScript> script;
+  std::optional<PadLockStep> lock_step;  // --virtual-gamepad's script, the loop in lock-step
 };
 
 GuiInputs loadGuiInputs(const GuiOptions& options, std::optional<GuiReplay> replay) {
@@ -128,7 +129,9 @@ GuiInputs loadGuiInputs(const GuiOptions& options, std::optional<GuiReplay> repl
     if (options.synthetic_operator) {
       throw InputError("--operator: expected either --operator or --virtual-gamepad, not both");
     }
-    in.script = VirtualGamepadScript::load(options.virtual_gamepad);
+    // the app ends with the loop: no row is applied after it
+    in.lock_step.emplace(VirtualGamepadScript::load(options.virtual_gamepad),
+                         PadLockStep::WhenFinished::kSkipRow);
   }
   if (!options.controller_db.empty() && !isFile(options.controller_db)) {
     throw InputError(options.controller_db, 0, "--controller-db", options.controller_db,
@@ -158,7 +161,7 @@ class GuiSession {
   std::unique_ptr<GlWindow> window_;
   ImGuiLayer imgui_;
   GamepadDevices devices_;
-  std::optional<VirtualGamepadScript> script_;
+  std::optional<PadLockStep> lock_step_;  // --virtual-gamepad: the loop in lock-step with it
   std::optional<GuiReplay> replay_;
   GamepadMapping mapping_;
   std::unique_ptr<PadTeleop> teleop_;
@@ -174,8 +177,6 @@ class GuiSession {
   ControlStats stats_;
   bool quit_ = false;
   bool paused_ = false;
-  double horizon_ = 0.0;     // lock-step: how far the loop may run [s]
-  bool script_due_ = false;  // the script was applied this frame
   bool pad_was_connected_ = false;
   long mode_switches_ = 0;
   std::vector<double> frame_ms_;
@@ -188,7 +189,7 @@ GuiSession::GuiSession(const GuiOptions& options, GuiInputs inputs)
     : options_(options),
       window_(openWindow(options.width, options.height, options.vsync, options.msaa)),
       imgui_(*window_),
-      script_(std::move(inputs.script)),
+      lock_step_(std::move(inputs.lock_step)),
       replay_(std::move(inputs.replay)),
       mapping_(inputs.mapping) {
   if (!options.controller_db.empty() &&
@@ -219,8 +220,8 @@ void GuiSession::startScene(const Scene& scene, FilterMode mode) {
   const std::string trace = options_.out.empty() ? "" : options_.out + "/trace.csv";
   // a scripted pad runs in lock-step with the loop: each row takes effect at its own tick
   loop_ = std::make_unique<ControlLoop>(scene, sim_options, trace, options_.exit_after,
-                                        script_.has_value());
-  horizon_ = 0.0;
+                                        lock_step_.has_value());
+  if (lock_step_) lock_step_->restart();
   if (options_.synthetic_operator) loop_->driveWithOperator(options_.seed);
   if (replay_) loop_->driveWithCommands(replay_->commands);
   renderer_ = std::make_unique<SceneRenderer>(loop_->scene());
@@ -254,15 +255,8 @@ void GuiSession::startScene(const Scene& scene, FilterMode mode) {
 void GuiSession::handleEvents() {
   // the virtual pad first, once the loop stands at its horizon: its new values arrive through
   // this frame's event pump and drive the ticks from there on
-  script_due_ = false;
-  if (script_) {
-    loop_->waitForHorizon(std::chrono::milliseconds(50));
-    loop_->read(&view_, nullptr, nullptr, &stats_);
-    script_due_ = view_.t + 0.5 * loop_->scene().period() >= horizon_;
-  }
-  if (script_due_) {
-    const double t = view_.t + 0.5 * loop_->scene().period();
-    devices_.followVirtual(script_->at(t));
+  if (lock_step_ && lock_step_->reachHorizon(loop_.get(), &view_, &stats_)) {
+    lock_step_->applyRow(&devices_);
   }
 
   const ImGuiIO& io = ImGui::GetIO();
@@ -299,14 +293,13 @@ void GuiSession::updateInput() {
   GamepadState state;
   if (pad) {
     state = devices_.padState();
-  } else if (!ImGui::GetIO().WantCaptureKeyboard && !script_) {
+  } else if (!ImGui::GetIO().WantCaptureKeyboard && !lock_step_) {
     state = keyboardPadState(SDL_GetKeyboardState(nullptr));
   }
   const SixAxisState six = devices_.sixAxisState();
   // the keyboard stood in while the pad was away: let the teleop see the pad arrive, so that a
   // button held while plugging it in does not fire
-  if (pad && !pad_was_connected_) teleop_->update(GamepadState{}, six);
-  const PadCommand& command = teleop_->update(state, six);
+  const PadCommand& command = updateWithReplug(teleop_.get(), state, six, pad && !pad_was_connected_);
   loop_->setCommand(command.V_W_user);  // zero when halted: the next tick holds still
 
   // the buttons' actions
@@ -337,10 +330,7 @@ void GuiSession::updateInput() {
 void GuiSession::advanceHorizon() {
   // lock-step: with the command and settings in place, the loop may run on to the script's
   // next row, or a frame's worth
-  if (!script_due_) return;
-  const double t = view_.t + 0.5 * loop_->scene().period();
-  horizon_ = std::min(view_.t + 1.0 / 60.0, script_->nextRowAfter(t));
-  loop_->setHorizon(horizon_);
+  if (lock_step_) lock_step_->advanceHorizon(loop_.get());
 }
 
 void GuiSession::applyPanel() {
@@ -444,8 +434,8 @@ void GuiSession::writeOutputs() {
   if (options_.out.empty()) return;
   nlohmann::json summary = loop_->summary();
   summary["input"] = options_.synthetic_operator ? "operator"
-                     : script_ ? "virtual-gamepad " + options_.virtual_gamepad
-                               : (pad_was_connected_ ? "gamepad" : "keyboard");
+                     : lock_step_ ? "virtual-gamepad " + options_.virtual_gamepad
+                                  : (pad_was_connected_ ? "gamepad" : "keyboard");
   summary["dynamics"] = options_.kinematic ? "kinematic" : "multibody";
   summary["mode_switches"] = mode_switches_;
   summary["invalid_axis_values"] = info_.invalid_axis_values;

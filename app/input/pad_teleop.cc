@@ -160,4 +160,10 @@ const PadCommand& PadTeleop::update(const GamepadState& pad, const SixAxisState&
   return c;
 }
 
+const PadCommand& updateWithReplug(PadTeleop* teleop, const GamepadState& pad,
+                                   const SixAxisState& six, bool pad_arrived) {
+  if (pad_arrived) teleop->update(GamepadState{}, six);
+  return teleop->update(pad, six);
+}
+
 }  // namespace glissade

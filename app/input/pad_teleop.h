@@ -76,4 +76,10 @@ class PadTeleop {
   bool pad_seen_ = false;  // the pad was connected at the previous update
 };
 
+// The command of a tick at which the pad may have just been plugged in, or back in
+// (`pad_arrived`): the teleop first sees one neutral state, so that what stood in for the pad
+// (the keyboard) or a button held while plugging it in does not fire as a press; then `pad`.
+const PadCommand& updateWithReplug(PadTeleop* teleop, const GamepadState& pad,
+                                   const SixAxisState& six, bool pad_arrived);
+
 }  // namespace glissade

@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <chrono>
-#include <cmath>
 #include <cstdio>
 #include <deque>
 #include <fstream>
@@ -15,7 +14,6 @@
 #include <thread>
 
 #include <imgui.h>
-#include <imgui_impl_opengl3.h>
 #include "gui/imgui_sdl_backend.h"
 
 #include "glissade/io/input_error.h"
@@ -24,20 +22,21 @@
 #include "gui/control_loop.h"
 #include "gui/gamepad_devices.h"
 #include "gui/gl_window.h"
-#include "gui/panel.h"
+#include "gui/pad_lock_step.h"
 #include "input/pad_teleop.h"
 #include "input/virtual_gamepad_script.h"
 #include "output/run_summary.h"
 #include "record/record_error.h"
 #include "record/study_database.h"
-#include "render/offscreen_framebuffer.h"
-#include "render/png_writer.h"
 #include "render/scene_renderer.h"
 #include "study/experimenter_script.h"
 #include "study/participant_screen.h"
 #include "study/protocol.h"
 #include "study/study_session.h"
 #include "study/trial_recorder.h"
+#include "study_gui/automatic_experimenter.h"
+#include "study_gui/experimenter_window.h"
+#include "study_gui/participant_window.h"
 
 namespace glissade {
 namespace {
@@ -78,16 +77,6 @@ int stroopKey(SDL_Scancode code) {
   return -1;
 }
 
-void savePng(const std::string& path, int width, int height) {
-  glFinish();
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
-  glReadBuffer(GL_BACK);
-  std::vector<std::uint8_t> rgba;
-  readFramebuffer(width, height, &rgba);
-  writePng(path, width, height, rgba);
-}
-
-
 record::StudyDatabaseOptions databaseOptions(const StudyGuiOptions& options) {
   record::StudyDatabaseOptions o;
   o.max_pages = options.db_max_pages;
@@ -107,26 +96,15 @@ std::unique_ptr<study::StudySession> startSession(const StudyGuiOptions& options
   return std::make_unique<study::StudySession>(db, protocol, readText(options.protocol), s);
 }
 
-// The script's actions, checked against the session's plan: a key names a colour of the
-// Stroop task its trial has.
-std::vector<study::ExperimenterAction> loadScript(const std::string& path,
-                                                  const study::StudySession& session) {
-  std::vector<study::ExperimenterAction> actions = study::loadExperimenterScript(path);
-  for (const study::ExperimenterAction& a : actions) {
-    if (a.kind != study::ExperimenterActionKind::kKey) continue;
-    const study::StudyPart* part = nullptr;
-    for (const SessionStep& s : session.steps()) {
-      if (s.kind == SessionStepKind::kTrial && s.ordinal == a.trial) part = &session.protocol().parts[s.part];
-    }
-    const auto& stroop = part != nullptr ? part->stroop : std::nullopt;
-    if (!stroop || std::find(stroop->colours.begin(), stroop->colours.end(), a.colour) == stroop->colours.end()) {
-      throw InputError(a.file, a.line, "colour", a.colour,
-                       "a colour of the Stroop task of trial " + std::to_string(a.trial) + "'s part");
-    }
-  }
-  return actions;
+// --virtual-gamepad's script, the loop in lock-step with it; the pad follows the script to a
+// trial's end (its last rows recorded at their ticks).
+std::optional<PadLockStep> padLockStep(const StudyGuiOptions& options) {
+  if (options.virtual_gamepad.empty()) return std::nullopt;
+  return PadLockStep(VirtualGamepadScript::load(options.virtual_gamepad), PadLockStep::WhenFinished::kApplyRow);
 }
 
+// The session's driver: its steps, each practice's and trial's control loop, the record of the
+// trials, both windows each frame and what is asked in them.
 class StudyGui {
  public:
   explicit StudyGui(const StudyGuiOptions& options);
@@ -147,28 +125,28 @@ class StudyGui {
   // --virtual-gamepad: once the command is set, the loop may run to the script's next row.
   void advanceHorizon();
   std::unique_ptr<ControlLoop> makeLoop(double stop_at);
-  bool automatic() const { return options_.synthetic_operator || pad_script_.has_value(); }
-  void automaticExperimenter();
+  bool automatic() const { return options_.synthetic_operator || lock_step_.has_value(); }
   void playScript();
-  void drawParticipant();
-  void drawExperimenter();
+  // Both windows' frames; what was asked in them is carried out after both are drawn.
+  void drawWindows();
+  // --screens: whether the step's screens are due with `screen` (once it shows what it is for).
+  bool screensDue(const study::ParticipantScreen& screen) const;
+  void carryOut(const ParticipantInput& participant, const ExperimenterRequests& experimenter);
   void leave();
   void log(const std::string& line);
   std::string screenPath(const char* view) const;
-  // A button's action, run after the frame is drawn (so that an error never leaves a frame
-  // half built).
-  void later(std::function<void()> action) { actions_.push_back(std::move(action)); }
   // Runs `work`; a failing record is reported in the experimenter's window and stops the loop.
   void guarded(const std::function<void()>& work);
   double wallNow() const { return std::chrono::duration<double>(Clock::now() - start_).count(); }
+  double inStep() const { return std::chrono::duration<double>(Clock::now() - step_started_).count(); }
   const study::StroopTask* stroopTask() const;
 
   StudyGuiOptions options_;
   study::StudyProtocol protocol_;
   record::StudyDatabase db_;
   std::unique_ptr<study::StudySession> session_;  // before any window opens: a bad id fails fast
-  std::vector<study::ExperimenterAction> script_;  // --experimenter-script, checked as early
-  std::optional<VirtualGamepadScript> pad_script_;  // --virtual-gamepad, checked as early
+  ExperimenterScriptPlayer script_;               // --experimenter-script, checked as early
+  std::optional<PadLockStep> lock_step_;          // --virtual-gamepad, checked as early
   GamepadMapping mapping_;
 
   SdlLibrary sdl_;
@@ -178,6 +156,7 @@ class StudyGui {
   ImGuiLayer experimenter_ui_;
   GamepadDevices devices_;
   std::unique_ptr<PadTeleop> teleop_;
+  AutomaticExperimenter automatic_;
 
   int prepared_step_ = -1;  // the session's step the loop was set up for
   study::TrialSetup setup_;
@@ -189,29 +168,20 @@ class StudyGui {
   ControlStats stats_;
   std::vector<SimulationStep> ticks_;
   std::vector<int> answers_;  // the questionnaire being answered, 0: not yet
+  ExperimenterWindowState experimenter_state_;
 
   bool quit_ = false;
   bool paused_ = false;
   bool pad_was_connected_ = false;
-  double horizon_ = 0.0;   // --virtual-gamepad: the loop runs up to this simulated time [s]
-  bool pad_due_ = false;   // the script's row was applied this frame
   bool a_was_held_ = true;  // A must be released before it continues
   std::string recording_error_;  // the record failed: shown until the app quits
-  char reason_[256] = "";
   std::deque<std::string> log_;
   int trials_recorded_ = 0;
   Clock::time_point start_ = Clock::now();
   Clock::time_point step_started_ = Clock::now();
   Clock::time_point next_frame_ = Clock::now();
   Clock::time_point failed_at_{};  // when the record failed
-  double auto_answer_at_ = -1.0;  // the automatic experimenter's next Stroop answer [s]
-  int auto_word_ = -1;
-  std::vector<bool> fired_;                         // the script's actions done
-  Clock::time_point resume_at_{};                   // a scripted pause ends
-  bool script_paused_ = false;
-  std::vector<std::function<void()>> actions_;  // the buttons' actions of this frame
-  int screens_step_ = -1;     // the last step whose screens were saved (--screens)
-  bool screens_due_ = false;  // this frame's
+  int screens_step_ = -1;  // the last step whose screens were saved (--screens)
 };
 
 StudyGui::StudyGui(const StudyGuiOptions& options)
@@ -220,18 +190,17 @@ StudyGui::StudyGui(const StudyGuiOptions& options)
       db_(options.db, databaseOptions(options)),
       session_(startSession(options, protocol_, db_)),
       script_(options.experimenter_script.empty()
-                  ? std::vector<study::ExperimenterAction>{}
-                  : loadScript(options.experimenter_script, *session_)),
-      pad_script_(options.virtual_gamepad.empty()
-                      ? std::nullopt
-                      : std::optional<VirtualGamepadScript>(VirtualGamepadScript::load(options.virtual_gamepad))),
+                  ? ExperimenterScriptPlayer({})
+                  : ExperimenterScriptPlayer::load(options.experimenter_script, *session_)),
+      lock_step_(padLockStep(options)),
       mapping_(options.mapping.empty() ? loadGamepadMapping(assetDirectory() + "/input/default.yaml")
                                        : loadGamepadMapping(options.mapping)),
       participant_window_(openWindow(options.width, options.height, options.vsync, options.msaa)),
       experimenter_window_(std::make_unique<GlWindow>("glissade: experimenter", 560, 720,
                                                       *participant_window_)),
       participant_ui_(*participant_window_),
-      experimenter_ui_(*experimenter_window_) {
+      experimenter_ui_(*experimenter_window_),
+      automatic_(script_.empty()) {
   SDL_SetWindowTitle(participant_window_->window, "glissade");
   if (!options.controller_db.empty() &&
       SDL_GameControllerAddMappingsFromFile(options.controller_db.c_str()) < 0) {
@@ -241,7 +210,6 @@ StudyGui::StudyGui(const StudyGuiOptions& options)
   log(std::string(session_->resumed() ? "resumed" : "started") + " session " +
       std::to_string(session_->sessionId()) + " of " + options.participant + " (order row " +
       std::to_string(session_->orderRow()) + ")");
-  fired_.assign(script_.size(), false);
   teleop_ = std::make_unique<PadTeleop>(mapping_);
   devices_.openPresent();
 }
@@ -275,9 +243,8 @@ void StudyGui::prepareStep() {
   loop_.reset();
   trial_.reset();
   paused_ = false;
-  reason_[0] = '\0';
-  auto_word_ = -1;
-  auto_answer_at_ = -1.0;
+  experimenter_state_ = ExperimenterWindowState{};
+  automatic_.restart();
   const SessionStep& step = session_->step();
   if (step.kind == SessionStepKind::kPractice || step.kind == SessionStepKind::kTrial) {
     const nlohmann::json setup_json = session_->setupJson();
@@ -311,28 +278,19 @@ void StudyGui::prepareStep() {
 }
 
 std::unique_ptr<ControlLoop> StudyGui::makeLoop(double stop_at) {
-  horizon_ = 0.0;
-  return std::make_unique<ControlLoop>(setup_.scene, setup_.options, "", stop_at, pad_script_.has_value());
+  if (lock_step_) lock_step_->restart();
+  return std::make_unique<ControlLoop>(setup_.scene, setup_.options, "", stop_at, lock_step_.has_value());
 }
 
 void StudyGui::applyPadScript() {
-  pad_due_ = false;
-  if (!pad_script_ || !loop_) return;
-  loop_->waitForHorizon(std::chrono::milliseconds(50));
-  loop_->read(&view_, nullptr, nullptr, &stats_);
-  const double half_tick = 0.5 * loop_->scene().period();
-  if (view_.t + half_tick < horizon_ && !stats_.finished) return;
-  pad_due_ = true;
+  if (!lock_step_ || !loop_ || !lock_step_->reachHorizon(loop_.get(), &view_, &stats_)) return;
   // what ran up to here is recorded first, so that an unplug is stamped at its own tick
   if (trial_ && !trial_->done()) recordKeptTicks();
-  devices_.followVirtual(pad_script_->at(view_.t + half_tick));
+  lock_step_->applyRow(&devices_);
 }
 
 void StudyGui::advanceHorizon() {
-  if (!pad_due_ || !loop_) return;
-  const double t = view_.t + 0.5 * loop_->scene().period();
-  horizon_ = std::min(view_.t + 1.0 / 60.0, pad_script_->nextRowAfter(t));
-  loop_->setHorizon(horizon_);
+  if (lock_step_ && loop_) lock_step_->advanceHorizon(loop_.get());
 }
 
 void StudyGui::recordKeptTicks() {
@@ -415,8 +373,7 @@ void StudyGui::updateInput() {
   const bool pad = devices_.padConnected();
   const GamepadState state = pad ? devices_.padState() : GamepadState{};
   const SixAxisState six = devices_.sixAxisState();
-  if (pad && !pad_was_connected_) teleop_->update(GamepadState{}, six);
-  const PadCommand& command = teleop_->update(state, six);
+  const PadCommand& command = updateWithReplug(teleop_.get(), state, six, pad && !pad_was_connected_);
   // the pad's own actions (mode, reset, pause) are not the participant's to use in a study
   if (loop_) loop_->setCommand(command.V_W_user);
   if (pad_was_connected_ && !pad) log("gamepad unplugged: the arm is halted");
@@ -506,45 +463,13 @@ void StudyGui::repeatTrial(const std::string& reason) {
   log("trial " + std::to_string(old) + " repeated as " + std::to_string(trial_->id()) + ": " + reason);
 }
 
-void StudyGui::automaticExperimenter() {
-  // with the synthetic operator: read, answer and rate as a stated model would
-  if (!automatic()) return;
-  const double in_step = std::chrono::duration<double>(Clock::now() - step_started_).count();
-  const SessionStep& step = session_->step();
-  if (step.kind == SessionStepKind::kInstructions && in_step > 0.5) session_->next();
-  if (step.kind == SessionStepKind::kQuestionnaire && in_step > 0.5) {
-    // the scale's middle for every item
-    session_->submitAnswers(std::vector<int>(answers_.size(), (protocol_.questionnaire->scale_points + 1) / 2));
-  }
-  if (script_.empty() && trial_ && trial_->stroop() && trial_->stroop()->current()) {
-    // the ink, 0.6 s after the word is shown (or half its time on the screen)
-    const study::StroopWord& w = *trial_->stroop()->current();
-    if (w.number != auto_word_) {
-      auto_word_ = w.number;
-      auto_answer_at_ = trial_->time() + std::min(0.6, 0.5 * trial_->stroop()->task().interval_s);
-    }
-    if (auto_answer_at_ >= 0.0 && trial_->time() >= auto_answer_at_) {
-      trial_->stroopAnswer(w.ink);
-      auto_answer_at_ = -1.0;
-    }
-  }
-}
-
 void StudyGui::playScript() {
-  if (script_paused_ && Clock::now() >= resume_at_) {
-    script_paused_ = false;
-    setPaused(false);
-  }
-  for (std::size_t i = 0; i < script_.size(); ++i) {
-    if (!trial_ || script_paused_) return;
-    const study::ExperimenterAction& a = script_[i];
-    if (fired_[i] || a.trial != session_->step().ordinal || trial_->time() < a.t - 1e-9) continue;
-    fired_[i] = true;
+  const ExperimenterScriptPlayer::Due due = script_.play(trial_.get(), session_->step().ordinal);
+  if (due.resume) setPaused(false);
+  for (const study::ExperimenterAction& a : due.actions) {
     switch (a.kind) {
       case study::ExperimenterActionKind::kPause:
         setPaused(true);
-        script_paused_ = true;
-        resume_at_ = Clock::now() + std::chrono::microseconds(static_cast<long>(a.for_s * 1e6));
         break;
       case study::ExperimenterActionKind::kKey: {
         const auto& colours = stroopTask()->colours;
@@ -555,21 +480,22 @@ void StudyGui::playScript() {
       }
       case study::ExperimenterActionKind::kAbort:
         finishTrial("aborted by the experimenter: " + a.reason);
-        return;
+        break;
       case study::ExperimenterActionKind::kRepeat:
         repeatTrial(a.reason);
-        return;
+        break;
     }
   }
 }
 
-void StudyGui::drawParticipant() {
-  participant_window_->makeCurrent();
-  participant_ui_.makeCurrent();
-  int width = 0, height = 0;
-  SDL_GL_GetDrawableSize(participant_window_->window, &width, &height);
-  if (width < 16 || height < 16) return;
-  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+bool StudyGui::screensDue(const study::ParticipantScreen& screen) const {
+  if (options_.screens.empty() || screens_step_ == session_->stepIndex()) return false;
+  return trial_ ? trial_->time() > 0.3 && (!trial_->stroop() || screen.stroop)
+                : inStep() > 0.3 || session_->finished();
+}
+
+void StudyGui::drawWindows() {
+  // the participant's: the step's screen, the arm while a loop runs
   if (loop_) loop_->read(&view_, nullptr, nullptr, nullptr);
   study::ParticipantContext context;
   context.trial = trial_.get();
@@ -577,239 +503,71 @@ void StudyGui::drawParticipant() {
   context.pad_connected = devices_.padConnected() || options_.synthetic_operator;
   if (loop_ && !trial_) context.practice_left = session_->step().duration - view_.t;
   const study::ParticipantScreen screen = study::participantScreen(*session_, context);
-  if (screen.scene && renderer_) {
-    // what the participant sees of the arm: no algorithm's cues (limitation normals,
-    // command arrows, distance lines)
-    RenderOptions view;
-    view.distance_lines = false;
-    view.limitation_normals = false;
-    view.command_arrows = false;
-    renderer_->draw(view_, camera_, width, height, 0, view);
-  } else {
-    glViewport(0, 0, width, height);
-    glClearColor(0.16f, 0.17f, 0.19f, 1.0f);
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  }
-
-  ImGui_ImplOpenGL3_NewFrame();
-  ImGui_ImplSDL2_NewFrame();
-  ImGui::NewFrame();
-  const ImGuiIO& io = ImGui::GetIO();
-  const ImGuiWindowFlags bare = ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove |
-                                ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_AlwaysAutoResize;
-  const bool full = !screen.scene;  // a screen of text: centred, larger
-  ImGui::SetNextWindowPos(full ? ImVec2(io.DisplaySize.x * 0.5f, io.DisplaySize.y * 0.3f)
-                               : ImVec2(io.DisplaySize.x * 0.5f, 12.0f),
-                          ImGuiCond_Always, ImVec2(0.5f, full ? 0.5f : 0.0f));
-  ImGui::SetNextWindowBgAlpha(0.75f);
-  ImGui::Begin("##participant", nullptr, bare);
-  ImGui::SetWindowFontScale(2.0f);
-  ImGui::TextUnformatted(screen.heading.c_str());
-  ImGui::SetWindowFontScale(1.5f);
-  if (!screen.status.empty()) ImGui::TextUnformatted(screen.status.c_str());
-  if (!screen.text.empty()) {
-    ImGui::PushTextWrapPos(std::min(io.DisplaySize.x * 0.8f, 900.0f));
-    ImGui::TextUnformatted(screen.text.c_str());
-    ImGui::PopTextWrapPos();
-  }
-  if (!screen.prompt.empty()) {
-    ImGui::Spacing();
-    ImGui::TextDisabled("%s", screen.prompt.c_str());
-  }
-  ImGui::End();
-
-  if (screen.stroop) {
-    // the word in its ink, on a ground it shows against
-    const study::StroopInk& ink = screen.stroop->ink;
-    const bool light_ink = ink.r + ink.g + ink.b > 1.7f;  // yellow, pink, white
-    ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x * 0.5f, io.DisplaySize.y * 0.22f),
-                            ImGuiCond_Always, ImVec2(0.5f, 0.5f));
-    ImGui::PushStyleColor(ImGuiCol_WindowBg, light_ink ? ImVec4(0.15f, 0.15f, 0.15f, 1.0f)
-                                                       : ImVec4(0.88f, 0.88f, 0.88f, 1.0f));
-    ImGui::Begin("##stroop", nullptr, bare);
-    ImGui::SetWindowFontScale(5.0f);
-    ImGui::TextColored(ImVec4(ink.r, ink.g, ink.b, 1.0f), "%s", screen.stroop->word.c_str());
-    ImGui::End();
-    ImGui::PopStyleColor();
-  }
-
-  if (session_->step().kind == SessionStepKind::kQuestionnaire) {
-    const study::Questionnaire& q = *protocol_.questionnaire;
-    ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x * 0.5f, io.DisplaySize.y * 0.55f),
-                            ImGuiCond_Always, ImVec2(0.5f, 0.5f));
-    ImGui::Begin("##questionnaire", nullptr, bare);
-    ImGui::SetWindowFontScale(1.4f);
-    for (std::size_t i = 0; i < q.items.size(); ++i) {
-      ImGui::PushID(static_cast<int>(i));
-      ImGui::PushTextWrapPos(std::min(io.DisplaySize.x * 0.8f, 900.0f));
-      ImGui::Text("%zu. %s", i + 1, q.items[i].text.c_str());
-      ImGui::PopTextWrapPos();
-      if (!q.anchors.empty()) ImGui::TextDisabled("%s", q.anchors.front().c_str());
-      for (int v = 1; v <= q.scale_points; ++v) {
-        ImGui::SameLine();
-        ImGui::RadioButton(std::to_string(v).c_str(), &answers_[i], v);
-      }
-      if (q.anchors.size() >= 2) {
-        ImGui::SameLine();
-        ImGui::TextDisabled("%s", q.anchors.back().c_str());
-      }
-      ImGui::Separator();
-      ImGui::PopID();
-    }
-    const bool complete = std::all_of(answers_.begin(), answers_.end(), [](int v) { return v > 0; });
-    ImGui::BeginDisabled(!complete);
-    const bool submit = ImGui::Button("Submit");
-    ImGui::EndDisabled();
-    ImGui::End();
-    if (submit) {
-      later([this] {
-        session_->submitAnswers(answers_);
-        log("questionnaire answered");
-      });
-    }
-  }
-  ImGui::Render();
-  glViewport(0, 0, width, height);
-  ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
-  if (quit_ && !options_.screenshot.empty()) savePng(options_.screenshot, width, height);
+  const bool screens = screensDue(screen);
+  ParticipantFrame p;
+  p.screen = &screen;
+  p.renderer = renderer_.get();
+  p.view = &view_;
+  p.camera = &camera_;
+  if (session_->step().kind == SessionStepKind::kQuestionnaire) p.questionnaire = &*protocol_.questionnaire;
+  if (quit_) p.screenshot = options_.screenshot;
+  if (screens) p.screen_png = screenPath("participant");
+  const ParticipantInput participant = drawParticipantWindow(*participant_window_, participant_ui_, p, &answers_);
   // each step's screens, once it shows what it is for
-  screens_due_ = false;
-  if (!options_.screens.empty() && screens_step_ != session_->stepIndex()) {
-    const double in_step = std::chrono::duration<double>(Clock::now() - step_started_).count();
-    const bool shown = trial_ ? trial_->time() > 0.3 && (!trial_->stroop() || screen.stroop)
-                              : in_step > 0.3 || session_->finished();
-    if (shown) {
-      screens_due_ = true;
-      screens_step_ = session_->stepIndex();
-      savePng(screenPath("participant"), width, height);
-    }
-  }
-  SDL_GL_SwapWindow(participant_window_->window);
+  const bool screens_taken = screens && participant.drawn;
+  if (screens_taken) screens_step_ = session_->stepIndex();
+
+  // the experimenter's
+  ExperimenterFrame e;
+  e.session = session_.get();
+  e.trial = trial_.get();
+  e.study = protocol_.name;
+  e.participant = options_.participant;
+  e.database = db_.path();
+  e.recording_error = recording_error_;
+  e.running = loop_ != nullptr;
+  e.paused = paused_;
+  if (loop_) e.control_rate = loop_->scene().control_rate;
+  e.stats = stats_;
+  e.answers = &answers_;
+  e.input = options_.synthetic_operator ? "synthetic operator"
+            : devices_.padConnected()   ? devices_.padName()
+                                        : "no gamepad (the arm is halted)";
+  e.trials_recorded = trials_recorded_;
+  e.log = &log_;
+  if (quit_) e.screenshot = options_.experimenter_screenshot;
+  if (screens_taken) e.screen_png = screenPath("experimenter");
+  const ExperimenterRequests experimenter =
+      drawExperimenterWindow(*experimenter_window_, experimenter_ui_, e, &experimenter_state_);
+  carryOut(participant, experimenter);
 }
 
-void StudyGui::drawExperimenter() {
-  experimenter_window_->makeCurrent();
-  experimenter_ui_.makeCurrent();
-  int width = 0, height = 0;
-  SDL_GL_GetDrawableSize(experimenter_window_->window, &width, &height);
-  if (width < 16 || height < 16) return;
-  glBindFramebuffer(GL_FRAMEBUFFER, 0);
-  glViewport(0, 0, width, height);
-  glClearColor(0.10f, 0.10f, 0.11f, 1.0f);
-  glClear(GL_COLOR_BUFFER_BIT);
-
-  ImGui_ImplOpenGL3_NewFrame();
-  ImGui_ImplSDL2_NewFrame();
-  ImGui::NewFrame();
-  const ImGuiIO& io = ImGui::GetIO();
-  ImGui::SetNextWindowPos(ImVec2(0, 0));
-  ImGui::SetNextWindowSize(io.DisplaySize);
-  ImGui::Begin("Experimenter", nullptr,
-               ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings);
-  ImGui::Text("Study %s, participant %s", protocol_.name.c_str(), options_.participant.c_str());
-  ImGui::TextDisabled("session %lld in %s, order row %d%s", static_cast<long long>(session_->sessionId()),
-                      db_.path().c_str(), session_->orderRow(), session_->resumed() ? ", resumed" : "");
-  if (!recording_error_.empty()) {
-    ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.35f, 0.3f, 1.0f));
-    ImGui::TextWrapped("Recording failed: %s. The trial stays incomplete in the record and what was "
-                       "committed is kept. Free the disk or fix the file, then run the same command "
-                       "again to resume.", recording_error_.c_str());
-    ImGui::PopStyleColor();
+void StudyGui::carryOut(const ParticipantInput& participant, const ExperimenterRequests& experimenter) {
+  // after the frame, each on its own (so that an error never leaves a frame half built)
+  if (participant.submitted) {
+    guarded([&] {
+      session_->submitAnswers(*participant.submitted);
+      log("questionnaire answered");
+    });
   }
-  ImGui::Separator();
-
-  // progress: every step, the current one marked, with what the participant does not see
-  const SessionStep& step = session_->step();
-  ImGui::Text("Step %d of %d: %s", session_->stepIndex() + 1, session_->stepCount(), study::toString(step.kind));
-  if (const study::StudyCondition* c = session_->condition()) {
-    ImGui::Text("Part %s, condition %s: mode %s, shown as \"%s\"", session_->part()->name.c_str(),
-                c->name.c_str(), modeLabel(c->mode),
-                study::participantConditionName(*session_->part(), *c).c_str());
-  }
-  ImGui::ProgressBar(static_cast<float>(session_->stepIndex()) / std::max(1, session_->stepCount() - 1));
-
-  if (trial_) {
-    const study::TrialMeasures& m = trial_->measures();
-    ImGui::Text("Trial %lld%s: %s", static_cast<long long>(trial_->id()), step.practice ? " (practice)" : "",
-                m.started ? "clock running" : "waiting for the first command");
-    ImGui::Text("time %.1f s, targets %zu of %zu, contacts %d, activations %d, stuck %.1f s",
-                m.started ? trial_->time() - m.t_start : 0.0, m.target_times.size(),
-                trial_->targets().size(), m.contacts + m.contacts_unprotected, m.activations,
-                m.stuck_time);
-    if (const auto& stroop = trial_->stroop()) {
-      const study::StroopTally& t = stroop->tally();
-      ImGui::Text("Stroop: %d shown, %d correct, %d wrong, %d omitted; %d mistakes", t.shown, t.correct,
-                  t.wrong, t.omitted, t.mistakes);
-      if (stroop->current()) {
-        const auto& colours = stroop->task().colours;
-        ImGui::Text("on screen: %s in %s ink", colours[stroop->current()->word].c_str(),
-                    colours[stroop->current()->ink].c_str());
-      }
-      std::string keys = "keys:";
-      for (std::size_t k = 0; k < stroop->task().colours.size() && k < 9; ++k) {
-        keys += "  " + std::to_string(k + 1) + " " + stroop->task().colours[k];
-      }
-      ImGui::TextUnformatted(keys.c_str());
-    }
-  }
-  ImGui::Separator();
-
-  // the experimenter's controls
-  if (loop_ && recording_error_.empty()) {
-    if (ImGui::Button(paused_ ? "Resume (P)" : "Pause (P)")) later([this] { setPaused(!paused_); });
-  }
-  if (step.kind == SessionStepKind::kInstructions && ImGui::Button("Continue")) {
-    later([this] { session_->next(); });
-  }
-  if (step.kind == SessionStepKind::kPractice && ImGui::Button("End practice")) {
-    later([this] {
+  if (experimenter.toggle_pause) guarded([&] { setPaused(!paused_); });
+  if (experimenter.next_step) guarded([&] { session_->next(); });
+  if (experimenter.end_practice) {
+    guarded([&] {
       loop_->stop();
       session_->next();
     });
   }
-  if (trial_ && recording_error_.empty()) {
-    ImGui::InputText("reason", reason_, sizeof reason_);
-    const bool has_reason = reason_[0] != '\0';
-    ImGui::BeginDisabled(!has_reason);
-    const std::string reason = reason_;
-    if (ImGui::Button("Abort trial")) {
-      later([this, reason] { finishTrial("aborted by the experimenter: " + reason); });
-    }
-    ImGui::SameLine();
-    if (ImGui::Button("Repeat trial")) later([this, reason] { repeatTrial(reason); });
-    ImGui::EndDisabled();
-    if (!has_reason) ImGui::TextDisabled("type a reason to abort or repeat the trial");
+  if (experimenter.abort_trial) {
+    guarded([&] { finishTrial("aborted by the experimenter: " + experimenter.reason); });
   }
-  if (step.kind == SessionStepKind::kQuestionnaire) {
-    const int done = static_cast<int>(std::count_if(answers_.begin(), answers_.end(), [](int v) { return v > 0; }));
-    ImGui::Text("questionnaire: %d of %zu items answered", done, answers_.size());
-  }
-  if (!session_->finished() && !trial_ && recording_error_.empty() && ImGui::Button("Abort the session")) {
-    later([this] {
+  if (experimenter.repeat_trial) guarded([&] { repeatTrial(experimenter.reason); });
+  if (experimenter.abort_session) {
+    guarded([&] {
       session_->abort();
       log("session aborted");
     });
   }
-  ImGui::Separator();
-  ImGui::Text("input: %s", options_.synthetic_operator ? "synthetic operator"
-                           : devices_.padConnected()   ? devices_.padName().c_str()
-                                                       : "no gamepad (the arm is halted)");
-  if (loop_) {
-    ImGui::TextDisabled("control %.0f Hz of %.0f, %ld overruns, %ld ticks held for the record",
-                        stats_.achieved_rate, loop_->scene().control_rate, stats_.overruns,
-                        stats_.held_unrecorded);
-  }
-  ImGui::Text("%d trials recorded this run", trials_recorded_);
-  ImGui::Separator();
-  for (const std::string& line : log_) ImGui::TextUnformatted(line.c_str());
-  ImGui::End();
-  ImGui::Render();
-  ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
-  if (quit_ && !options_.experimenter_screenshot.empty()) {
-    savePng(options_.experimenter_screenshot, width, height);
-  }
-  if (screens_due_) savePng(screenPath("experimenter"), width, height);
-  SDL_GL_SwapWindow(experimenter_window_->window);
 }
 
 void StudyGui::leave() {
@@ -835,7 +593,7 @@ nlohmann::json StudyGui::run() {
       handleEvents();
       updateInput();
       advanceHorizon();
-      automaticExperimenter();
+      if (automatic()) automatic_.act(session_.get(), trial_.get(), answers_.size(), inStep());
       playScript();
       recordTicks();
       prepareStep();
@@ -848,11 +606,7 @@ nlohmann::json StudyGui::run() {
       quit_ = true;
     }
     if (quit_) last_frame = true;
-    drawParticipant();
-    drawExperimenter();
-    std::vector<std::function<void()>> actions;
-    actions.swap(actions_);
-    for (const auto& action : actions) guarded(action);
+    drawWindows();
     if (last_frame) break;
     if (options_.vsync) {
       next_frame_ += std::chrono::microseconds(16667);
