@@ -12,6 +12,9 @@ target_link_libraries(glissade_analysis PRIVATE Boost::headers)
 # yaml-cpp (the protocol text stored with each session).
 find_package(nlohmann_json REQUIRED)
 add_library(glissade_study_analysis STATIC
+  report_figures.cc
+  report_json.cc
+  report_markdown.cc
   study_report.cc
   study_results.cc
   svg_chart.cc)

@@ -20,7 +20,7 @@
 //   alternative "less" (a faster than b). Effect sizes are those of statistics.h. A test with
 //   fewer than kMinTestParticipants participants (per sample for Mann-Whitney), or one
 //   statistics.h refuses (every difference zero, all ties), is listed as skipped with the reason.
-// Figures (SVG, svg_chart.h): per part the mean time per condition with SD error bars
+// Figures (SVG, svg_chart.h; report_figures.h): per part the mean time per condition with SD error bars
 // (Table 3.2), the relative times (Fig. 3.8, one bar per participant and other condition, their
 // mean last, the reference as a dashed line at 0 %), one figure per pair of conditions with
 // each participant's two times side by side and their means with SD error bars (Fig. 3.10;
@@ -125,6 +125,14 @@ struct StudyReport {
   std::vector<PartReport> parts;
 };
 
+// The rule by which trials become values, as the report states it.
+inline constexpr const char* kCountingRule =
+    "Only recorded trials (not practice) in state `completed` count. A repeated trial is "
+    "replaced by its repetition (the repeated run is left out). An aborted or interrupted trial "
+    "is a missing value, not a time: a participant without a completed trial of a condition "
+    "has no value for it and drops out of the paired tests of that condition. Several completed "
+    "trials of one condition (repetitions) count as their mean.";
+
 // Name of an alternative as scipy spells it: "two-sided", "less", "greater".
 const char* toString(Alternative alternative);
 
@@ -136,17 +144,11 @@ StudyReport analyzeStudy(const std::string& db_path);
 // Computes the report of results already read.
 StudyReport analyzeResults(const StudyResults& results);
 
-// The report as Markdown, the figures embedded by their file names.
-std::string reportMarkdown(const StudyReport& report);
-
-// The report's numbers as stats.json holds them, at full precision (text of a JSON document).
-std::string reportJson(const StudyReport& report);
-
 // The files writeStudyReport writes, relative to its directory: report.md, stats.json and the
 // figures.
 std::vector<std::string> reportFiles(const StudyReport& report);
 
-// Writes DIR/report.md, DIR/stats.json and DIR/fig-*.svg, creating `out_dir` if needed; files
+// Writes DIR/report.md (report_markdown.h), DIR/stats.json (report_json.h) and DIR/fig-*.svg, creating `out_dir` if needed; files
 // of an earlier report there are overwritten. Throws InputError naming the directory or file
 // when it cannot be created or written.
 void writeStudyReport(const StudyReport& report, const std::string& out_dir);

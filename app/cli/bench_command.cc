@@ -15,6 +15,7 @@
 #include "glissade/scene/scene_scans.h"
 #include "glissade/sim/simulation.h"
 #include "glissade/sim/synthetic_operator.h"
+#include "output/trace_writer.h"
 
 namespace glissade {
 namespace {
@@ -216,17 +217,28 @@ nlohmann::json bench(const BenchOptions& options) {
   }
   out["far_obstacles_ratio"] = ratio;
 
-  // the headless simulation with dynamics, operator-driven, no output files
+  // the headless simulation with dynamics, operator-driven, as `glissade run` makes it: without
+  // output files, and with its trace.csv written
   const Scene scene = loadSceneWithScans(resolveScenePath("ch3-zones"));
-  Simulation sim(scene, SimulationOptions{});
-  SyntheticOperator person(scene, OperatorParameters{}, options.seed);
-  const auto t0 = Clock::now();
-  while (sim.time() < options.duration) {
-    const SimulationStep& s = sim.last();
-    sim.step(person.command(s.t, s.X_W_E, s.target));
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("glissade-bench-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  for (const bool traced : {false, true}) {
+    Simulation sim(scene, SimulationOptions{});
+    SyntheticOperator person(scene, OperatorParameters{}, options.seed);
+    std::unique_ptr<TraceWriter> trace;
+    if (traced) trace = std::make_unique<TraceWriter>((dir / "trace.csv").string(), scene.robot);
+    const auto t0 = Clock::now();
+    while (sim.time() < options.duration) {
+      const SimulationStep& s = sim.last();
+      const SimulationStep& next = sim.step(person.command(s.t, s.X_W_E, s.target));
+      if (trace) trace->write(next, sim.controller().mode());
+    }
+    trace.reset();  // flushed and closed: its cost is counted
+    const double wall = std::chrono::duration<double>(Clock::now() - t0).count();
+    out[traced ? "realtime_factor_traced" : "realtime_factor"] = sim.time() / wall;
   }
-  const double wall = std::chrono::duration<double>(Clock::now() - t0).count();
-  out["realtime_factor"] = sim.time() / wall;
+  std::filesystem::remove_all(dir);
   if (options.render) out["headless_png"] = renderTimes(options);
   return out;
 }
@@ -236,7 +248,7 @@ std::string benchTable(const nlohmann::json& r) {
   char line[160];
   s << "machine: " << r["machine"].get<std::string>() << "\n";
   std::snprintf(line, sizeof line, "%-22s %10s %10s   %s\n", "control tick", "p50 [us]", "p99 [us]",
-                "target p50 <= 30, p99 <= 100");
+                "target ch3-zones p50 <= 5, p99 <= 20");
   s << line;
   for (const auto& [name, v] : r["tick_us"].items()) {
     std::snprintf(line, sizeof line, "%-22s %10.1f %10.1f\n", name.c_str(), v["p50"].get<double>(),
@@ -246,8 +258,10 @@ std::string benchTable(const nlohmann::json& r) {
   std::snprintf(line, sizeof line, "100 far obstacles: %.2fx (target <= 1.2x)\n",
                 r["far_obstacles_ratio"].get<double>());
   s << line;
-  std::snprintf(line, sizeof line, "headless real-time factor with dynamics: %.1fx (target >= 50x)\n",
-                r["realtime_factor"].get<double>());
+  std::snprintf(line, sizeof line,
+                "headless real-time factor with dynamics: %.1fx, with trace.csv written %.1fx "
+                "(target >= 100x)\n",
+                r["realtime_factor"].get<double>(), r["realtime_factor_traced"].get<double>());
   s << line;
   if (r.contains("headless_png")) {
     const nlohmann::json& p = r["headless_png"];

@@ -20,9 +20,10 @@ struct BenchOptions {
 
 // Measures, on ch3-zones and ch1-waypoints driven by the synthetic operator, the control tick
 // (limitations + filter + joint velocities, every limitation kind on) p50 / p99, the same with
-// 100 far obstacles added, and the real-time factor of the headless simulation with dynamics.
-// Returns {"tick_us": {SCENE: {"p50", "p99"}, ...}, "far_obstacles_ratio", "realtime_factor",
-// "machine"}, and with `render`, "headless_png": {"frame_ms_p50", ...}.
+// 100 far obstacles added, and the real-time factor of the headless simulation with dynamics,
+// without and with its trace.csv written. Returns {"tick_us": {SCENE: {"p50", "p99"}, ...},
+// "far_obstacles_ratio", "realtime_factor", "realtime_factor_traced", "machine"}, and with
+// `render`, "headless_png": {"frame_ms_p50", ...}.
 nlohmann::json bench(const BenchOptions& options);
 
 // The same as a table for the terminal.

@@ -236,7 +236,12 @@ void ControlLoop::tick() {
     return;
   }
   const SimulationStep& step = sim_->step(V_W_user.head(task_dim));
-  if (trace_) trace_->write(step, sim_->controller().mode());
+  if (trace_) {
+    // formatted and written by writeTrace(), once the main thread may take the lock again
+    trace_step_ = step;
+    trace_mode_ = sim_->controller().mode();
+    trace_due_ = true;
+  }
   if (!kept_.empty()) {
     kept_[(kept_first_ + kept_count_) % kept_.size()] = step;
     ++kept_count_;
@@ -246,6 +251,12 @@ void ControlLoop::tick() {
   // the panel's rate, and every single step while paused
   if (sim_->ticks() % decimation == 0 || paused_) publish();
   ++stats_.ticks;
+}
+
+void ControlLoop::writeTrace() {
+  if (!trace_due_) return;
+  trace_due_ = false;
+  trace_->write(trace_step_, trace_mode_);
 }
 
 void ControlLoop::run() {
@@ -309,6 +320,7 @@ void ControlLoop::loop() {
     const Clock::time_point start = Clock::now();
     const bool late = start > next + period;
     tick();
+    writeTrace();
     recent.push_back(start);
     while (!recent.empty() && start - recent.front() > std::chrono::seconds(1)) recent.pop_front();
     {

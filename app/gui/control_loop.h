@@ -118,6 +118,8 @@ class ControlLoop {
   void run();
   void loop();
   void tick();
+  // Writes the row of the tick just run to the trace, outside the lock.
+  void writeTrace();
   void publish();
 
   Scene scene_;
@@ -125,7 +127,10 @@ class ControlLoop {
   std::string trace_path_;
   double stop_at_;
   std::unique_ptr<Simulation> sim_;
-  std::unique_ptr<TraceWriter> trace_;
+  std::unique_ptr<TraceWriter> trace_;  // the control thread's only, once started
+  SimulationStep trace_step_;            // the tick to trace once the lock is released
+  FilterMode trace_mode_ = FilterMode::kOff;
+  bool trace_due_ = false;
   std::unique_ptr<SyntheticOperator> operator_;
   unsigned operator_seed_ = 0;
   std::vector<VectorT> commands_;  // recorded commands to replay (driveWithCommands)

@@ -346,6 +346,7 @@ void GuiSession::applyPanel() {
   }
   if (r.reset) {
     loop_->reset();
+    if (lock_step_) lock_step_->restart();  // the script starts again with the attempt
     teleop_->reset();
     history_.clear();
   }

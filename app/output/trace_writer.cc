@@ -1,8 +1,28 @@
 #include "output/trace_writer.h"
 
+#include <charconv>
+
 #include "glissade/io/input_error.h"
 
 namespace glissade {
+namespace {
+
+// Appends ",x" to `row` in the shortest form that reads back as exactly x (std::to_chars).
+void appendNumber(std::string* row, double x) {
+  char buffer[32];
+  buffer[0] = ',';
+  const std::to_chars_result r = std::to_chars(buffer + 1, buffer + sizeof buffer, x);
+  row->append(buffer, r.ptr);
+}
+
+void appendInteger(std::string* row, int x) {
+  char buffer[16];
+  buffer[0] = ',';
+  const std::to_chars_result r = std::to_chars(buffer + 1, buffer + sizeof buffer, x);
+  row->append(buffer, r.ptr);
+}
+
+}  // namespace
 
 TraceWriter::TraceWriter(const std::string& path, const RobotModel& robot) : path_(path) {
   file_ = std::fopen(path.c_str(), "w");
@@ -15,6 +35,7 @@ TraceWriter::TraceWriter(const std::string& path, const RobotModel& robot) : pat
   for (int i = 0; i < robot.task_dim(); ++i) std::fprintf(file_, ",exec_%s", twist[i]);
   std::fprintf(file_, ",ee_x,ee_y,ee_z,ee_qw,ee_qx,ee_qy,ee_qz,min_clearance,"
                       "active_limitations,in_contact,status,mode\n");
+  row_.reserve(1024);
 }
 
 TraceWriter::~TraceWriter() {
@@ -22,16 +43,28 @@ TraceWriter::~TraceWriter() {
 }
 
 void TraceWriter::write(const SimulationStep& s, FilterMode mode) {
-  std::fprintf(file_, "%.4f", s.t);
-  for (int i = 0; i < s.q.size(); ++i) std::fprintf(file_, ",%.9g", s.q[i]);
-  for (int i = 0; i < s.qd.size(); ++i) std::fprintf(file_, ",%.9g", s.qd[i]);
-  for (int i = 0; i < s.v_user.size(); ++i) std::fprintf(file_, ",%.9g", s.v_user[i]);
-  for (int i = 0; i < s.v_executed.size(); ++i) std::fprintf(file_, ",%.9g", s.v_executed[i]);
+  row_.clear();
+  // the time to the tenth of a millisecond (ticks are 0.1 ms or longer), the rest exactly
+  char t[32];
+  const std::to_chars_result r = std::to_chars(t, t + sizeof t, s.t, std::chars_format::fixed, 4);
+  row_.append(t, r.ptr);
+  for (int i = 0; i < s.q.size(); ++i) appendNumber(&row_, s.q[i]);
+  for (int i = 0; i < s.qd.size(); ++i) appendNumber(&row_, s.qd[i]);
+  for (int i = 0; i < s.v_user.size(); ++i) appendNumber(&row_, s.v_user[i]);
+  for (int i = 0; i < s.v_executed.size(); ++i) appendNumber(&row_, s.v_executed[i]);
   const Eigen::Vector3d p = s.X_W_E.translation();
   const Eigen::Quaterniond q(s.X_W_E.linear());
-  std::fprintf(file_, ",%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%d,%d,%s,%s\n", p.x(), p.y(), p.z(),
-               q.w(), q.x(), q.y(), q.z(), s.min_clearance, s.active_limitations,
-               s.in_contact ? 1 : 0, toString(s.status), toString(mode));
+  for (const double x : {p.x(), p.y(), p.z(), q.w(), q.x(), q.y(), q.z(), s.min_clearance}) {
+    appendNumber(&row_, x);
+  }
+  appendInteger(&row_, s.active_limitations);
+  appendInteger(&row_, s.in_contact ? 1 : 0);
+  row_ += ',';
+  row_ += toString(s.status);
+  row_ += ',';
+  row_ += toString(mode);
+  row_ += '\n';
+  std::fwrite(row_.data(), 1, row_.size(), file_);
 }
 
 void TraceWriter::flush() {

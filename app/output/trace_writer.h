@@ -9,7 +9,8 @@
 namespace glissade {
 
 // Writes the columns t, q*, qd*, user twist, executed twist, end-effector position and
-// quaternion, min_clearance, active_limitations, in_contact, status, mode.
+// quaternion, min_clearance, active_limitations, in_contact, status, mode. Numbers are written
+// in the shortest form that reads back exactly (std::to_chars), t to 0.1 ms.
 class TraceWriter {
  public:
   // Opens `path` and writes the header; throws InputError if it cannot be created.
@@ -26,6 +27,7 @@ class TraceWriter {
  private:
   std::FILE* file_ = nullptr;
   std::string path_;
+  std::string row_;  // one row, formatted before it is written (its capacity kept)
 };
 
 }  // namespace glissade

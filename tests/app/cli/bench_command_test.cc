@@ -30,6 +30,7 @@ TEST(BenchCommand, MeasuresEveryReportedSceneIncludingTheScannedTabletop) {
   EXPECT_LE(scan["parts"].get<int>(), 32);
   EXPECT_EQ(scan["obstacles"].get<int>(), scan["parts"].get<int>() + 2);  // with the crate and the bottle
   EXPECT_GT(r["realtime_factor"].get<double>(), 0.0);
+  EXPECT_GT(r["realtime_factor_traced"].get<double>(), 0.0);
   EXPECT_GT(r["far_obstacles_ratio"].get<double>(), 0.0);
 }
 

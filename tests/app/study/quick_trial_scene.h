@@ -21,7 +21,7 @@ inline void writeFile(const std::string& path, const std::string& text) {
 }
 
 // Writes the scene to `path`; `assets` is the source tree's assets/ directory.
-inline void writeQuickTrialScene(const std::string& path, const std::string& assets) {
+inline void writeQuickTrialScene(const std::string& path, const std::string& assets = GLISSADE_TEST_ASSET_DIR) {
   const Scene ch1 = loadSceneWithScans(assets + "/scenes/ch1-waypoints.yaml");
   KinematicsData data(ch1.robot);
   forwardKinematics(ch1.robot, ch1.q_start, &data);

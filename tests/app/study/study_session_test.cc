@@ -29,7 +29,6 @@ namespace {
 
 using testing::writeFile;
 
-const std::string kAssets = GLISSADE_TEST_ASSET_DIR;
 
 
 std::string readFile(const std::string& path) {
@@ -40,7 +39,6 @@ std::string readFile(const std::string& path) {
 }
 
 // The quick-trial scene (quick_trial_scene.h).
-void writeScene(const std::string& path) { testing::writeQuickTrialScene(path, kAssets); }
 
 // Part 0: protocol and part instructions, three conditions in a Latin square, practice of both
 // kinds, two recorded trials each, the questionnaire, the Stroop task. Part 1: two conditions
@@ -113,7 +111,7 @@ struct ProtocolFiles {
 ProtocolFiles writeProtocol(const std::string& text) {
   ProtocolFiles f;
   f.dir = glissade::testing::testDirectory("study_session_");
-  writeScene(f.dir + "/reach.yaml");
+  testing::writeQuickTrialScene(f.dir + "/reach.yaml");
   f.path = f.dir + "/protocol.yaml";
   writeFile(f.path, text);
   f.text = readFile(f.path);

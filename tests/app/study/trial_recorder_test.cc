@@ -23,11 +23,9 @@ namespace {
 
 using testing::writeFile;
 
-const std::string kAssets = GLISSADE_TEST_ASSET_DIR;
 
 
 // The quick-trial scene (quick_trial_scene.h).
-void writeScene(const std::string& path) { testing::writeQuickTrialScene(path, kAssets); }
 
 // Part 0 without a secondary task, part 1 with the Stroop task (two colours: the ink is always
 // the other one).
@@ -57,7 +55,7 @@ class TrialRecorderTest : public ::testing::Test {
  protected:
   void SetUp() override {
     dir_ = glissade::testing::testDirectory("trial_recorder_");
-    writeScene(dir_ + "/reach.yaml");
+    testing::writeQuickTrialScene(dir_ + "/reach.yaml");
     writeFile(dir_ + "/protocol.yaml", kProtocol);
     protocol_ = loadProtocol(dir_ + "/protocol.yaml");
     db_ = std::make_unique<record::StudyDatabase>(dir_ + "/study.db");
