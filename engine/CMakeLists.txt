@@ -37,7 +37,8 @@ glissade_engine_layer(io
 # Bullet stays out of app/: only geometry and sim link it (bullet_shapes.h is for sim)
 glissade_engine_layer(geometry
   SOURCES bullet_hull.cc bullet_shapes.cc collision_points.cc collision_world.cc
-          convex_decomposition.cc enclosing_capsule.cc signed_distance.cc triangle_mesh.cc
+          convex_decomposition.cc cylinder_distance.cc enclosing_capsule.cc epa.cc gjk.cc
+          penetration_probe.cc signed_distance.cc simplex.cc triangle_mesh.cc
   PUBLIC glissade::controllers glissade::io
   PRIVATE PkgConfig::BULLET CGAL::CGAL ${HACD_LIBRARY})
 
