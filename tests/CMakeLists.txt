@@ -38,9 +38,13 @@ glissade_test_program(controllers_tests SOURCES ${controller_tests}
 # engine/, a folder per layer (io, geometry, scan, scene, sim)
 file(GLOB engine_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/engine/*/*_test.cc)
 glissade_test_program(engine_tests SOURCES ${engine_tests} LIBS glissade::engine PCH_FROM controllers_tests)
-# the geometry layer's private algorithms (GJK, EPA, closed forms) are tested directly
+# the geometry layer's private algorithms (GJK, EPA, closed forms) are tested directly, with
+# the Bullet flags their headers need (double precision)
 target_include_directories(engine_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/engine
                            ${PROJECT_SOURCE_DIR}/engine/geometry/src)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
+target_link_libraries(engine_tests PRIVATE PkgConfig::BULLET)
 
 # app/ (its own precompiled header: SDL's flags define _REENTRANT): the commands (through their functions, or by running the glissade binary they need
 # built), the input, the renderer and the GUI's pieces (headless EGL or OSMesa, and SDL's virtual
