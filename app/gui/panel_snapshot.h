@@ -33,7 +33,7 @@ struct PanelSnapshot {
   double condition_number = 1.0;   // of the end-effector Jacobian [-]
   VectorQ q;                       // [rad]
   std::vector<double> singularity_distance;  // beyond each band [rad or m]
-  double min_clearance = 1e9;      // to protected obstacles, capped [m]
+  double min_clearance = kNoDistance;  // to protected obstacles, capped [m]
   long invalid_commands = 0;       // rejected at the filter's edge
   long invalid_states = 0;
 };

@@ -38,10 +38,10 @@ TEST(TraceWriter, NumbersReadBackExactly) {
     for (int k = 0; k < 200; ++k) {
       SimulationStep s;
       s.t = 0.002 * (k + 1);
-      s.q = VectorQ(6);
-      s.qd = VectorQ(6);
-      s.v_user = VectorT(6);
-      s.v_executed = VectorT(6);
+      s.q = VectorQ::Zero(6);
+      s.qd = VectorQ::Zero(6);
+      s.v_user = VectorT::Zero(6);
+      s.v_executed = VectorT::Zero(6);
       // awkward doubles: any bit pattern of a finite number, thirds, subnormals, signed zeros
       for (VectorQ* v : {&s.q, &s.qd}) {
         for (int i = 0; i < 6; ++i) {

@@ -36,8 +36,8 @@ struct SimulationStep {
   FilterStatus status = FilterStatus::kFree;
   int active_limitations = 0;
   Eigen::Isometry3d X_W_E = Eigen::Isometry3d::Identity();
-  double min_clearance = 1e9;            // signed, arm to every obstacle, capped at 0.25 m [m]
-  double min_clearance_protected = 1e9;  // signed, to protected obstacles only [m]
+  double min_clearance = kNoDistance;            // signed, arm to every obstacle, capped at 0.25 m [m]
+  double min_clearance_protected = kNoDistance;  // signed, to protected obstacles only, capped [m]
   bool in_contact = false;               // a link touches an obstacle (Bullet's pipeline)
   int contact_onsets = 0;                // new contacts with protected obstacles this tick
   int contact_onsets_unprotected = 0;    // new contacts with unprotected obstacles this tick
@@ -89,7 +89,7 @@ class Simulation {
   int contacts_ = 0;
   int contacts_unprotected_ = 0;
   double max_penetration_ = 0.0;
-  double min_clearance_protected_ = 1e9;
+  double min_clearance_protected_ = kNoDistance;
 };
 
 }  // namespace glissade
