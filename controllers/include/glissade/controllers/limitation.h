@@ -36,7 +36,7 @@ struct Limitation {
 // The most limitations one tick handles. The builder keeps the nearest ones when more are near.
 inline constexpr int kMaxLimitations = 96;
 
-// A fixed-capacity set of limitations: filled by the engine, read by the filters, no allocation.
+// A fixed-capacity set of limitations: filled by the limitation builder, read by the filters, no allocation.
 struct LimitationSet {
   std::array<Limitation, kMaxLimitations> items;
   int count = 0;

@@ -55,8 +55,8 @@ class LimitationBuilder {
   // The distance within which obstacles must be queried (the largest activation distance),
   // the arm at rest.
   double cullDistance() const;
-  // The same per piece of arm geometry (`geometry`'s capsules or points, in CollisionWorld's
-  // order) at joint velocities qd, braking included: the braking travel of a piece is bounded
+  // The same per piece of arm geometry (`geometry`'s capsules or points, in armCapsules()'s or
+  // robot.points' order) at joint velocities qd, braking included: the braking travel of a piece is bounded
   // by its fastest point's speed, sum over the joints before it of |qd_j| times the point's
   // distance from joint j's origin. `out` must hold one entry per piece.
   void cullDistances(const KinematicsData& kinematics, const VectorQ& qd, ArmGeometry geometry,
@@ -64,7 +64,7 @@ class LimitationBuilder {
 
   // Fills `out` with every limitation within its activation distance. `qd` is the arm's joint
   // velocity now (measured); `J` and `inverse` are the end-effector Jacobian and its damped
-  // inverse at `kinematics.q`; `distances` come from CollisionWorld::queryDistances for the
+  // inverse at `kinematics.q`; `distances` come from the distance source (GeometryDistance) for the
   // same configuration.
   //
   // A drive with acceleration limits does not stop at once: every activation distance grows by
@@ -76,7 +76,7 @@ class LimitationBuilder {
 
   // A bound on how long the distance to a limitation can keep shrinking once the filter has
   // turned the command away from it, from joint velocities qd [s]: the drive ramps all joints
-  // together at the leading joint's acceleration limit (PhysicsWorld::step), so the approach
+  // together at the leading joint's acceleration limit (the drive model glissade's simulation uses), so the approach
   // rate falls at least as fast as from 1 to 0 in max_j (|qd_j| + qd_max_j) / qdd_max_j, and
   // even a command that changes every tick keeps the travel below rate x this time. 0 when
   // the joints have no acceleration limits.
