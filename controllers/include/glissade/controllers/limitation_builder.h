@@ -56,9 +56,9 @@ class LimitationBuilder {
   // the arm at rest.
   double cullDistance() const;
   // The same per piece of arm geometry (`geometry`'s capsules or points, in armCapsules()'s or
-  // robot.points' order) at joint velocities qd, braking included: the braking travel of a piece is bounded
-  // by its fastest point's speed, sum over the joints before it of |qd_j| times the point's
-  // distance from joint j's origin. `out` must hold one entry per piece.
+  // robot.points' order) at joint velocities qd, braking included: the braking travel of a
+  // piece is bounded by its fastest point's speed, sum over the joints before it of |qd_j|
+  // times the point's distance from joint j's origin. `out` must hold one entry per piece.
   void cullDistances(const KinematicsData& kinematics, const VectorQ& qd, ArmGeometry geometry,
                      std::vector<double>* out) const;
 
