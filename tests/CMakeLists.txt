@@ -88,3 +88,10 @@ add_test(NAME slurm_shards_test
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm_shards_test.sh $<TARGET_FILE:glissade> ${PROJECT_SOURCE_DIR})
 set_tests_properties(slurm_shards_test PROPERTIES LABELS slurm TIMEOUT 900 RUN_SERIAL ON)
 
+# A seed gives the same draws on every standard library: the draws of one synthetic run
+# (tests/portable_seeds/draws.cc) built with g++ and libstdc++ and with clang++ and libc++
+# (Debian's clang, libc++-dev, libc++abi-dev; fails without them), compared byte for byte
+add_test(NAME portable_seeds_test
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/portable_seeds/portable_seeds_test.sh ${PROJECT_SOURCE_DIR}
+          ${CMAKE_CURRENT_BINARY_DIR}/portable_seeds)
+set_tests_properties(portable_seeds_test PROPERTIES TIMEOUT 300)

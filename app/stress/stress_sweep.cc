@@ -14,6 +14,7 @@
 #include "glissade/geometry/convex_decomposition.h"
 #include "glissade/geometry/triangle_mesh.h"
 #include "glissade/scene/robot_file.h"
+#include "glissade/sim/portable_random.h"
 
 namespace glissade {
 namespace {
@@ -90,13 +91,22 @@ double clearanceTo(const RobotModel& robot, const KinematicsData& data, const st
   return clearance;
 }
 
-VectorQ randomConfiguration(const RobotModel& robot, std::mt19937& rng, double inset) {
+// Three standard normals as a vector, drawn x, then y, then z (as the arguments of one call
+// they would be drawn in whatever order the compiler evaluates them).
+Eigen::Vector3d normalVector(RandomEngine& rng) {
+  const double x = standardNormal(rng);
+  const double y = standardNormal(rng);
+  const double z = standardNormal(rng);
+  return Eigen::Vector3d(x, y, z);
+}
+
+VectorQ randomConfiguration(const RobotModel& robot, RandomEngine& rng, double inset) {
   VectorQ q(robot.dof());
   for (int i = 0; i < robot.dof(); ++i) {
     const JointModel& j = robot.joints[i];
     const double lo = j.continuous ? -M_PI : j.q_min + inset;
     const double hi = j.continuous ? M_PI : j.q_max - inset;
-    q[i] = std::uniform_real_distribution<double>(lo, hi)(rng);
+    q[i] = uniformReal(rng, lo, hi);
   }
   return q;
 }
@@ -105,9 +115,7 @@ VectorQ randomConfiguration(const RobotModel& robot, std::mt19937& rng, double i
 Episode makeEpisode(const std::vector<RobotModel>& robots, const std::vector<ConvexPart>& rock,
                     unsigned seed, int e) {
   std::seed_seq seq{seed, static_cast<unsigned>(e), 0x57e55u};
-  std::mt19937 rng(seq);
-  std::uniform_real_distribution<double> u(0.0, 1.0);
-  std::normal_distribution<double> g;
+  RandomEngine rng(seq);
   Episode ep;
   Scene& scene = ep.scene;
   scene.name = "stress-" + std::to_string(e);
@@ -115,19 +123,19 @@ Episode makeEpisode(const std::vector<RobotModel>& robots, const std::vector<Con
   scene.limitations.activation_distance = 0.03;
   const RobotModel& robot = scene.robot;
   scene.q_start = randomConfiguration(robot, rng, 0.1);
-  const double kind = u(rng);
+  const double kind = uniform01(rng);
   ep.start = kind < 0.15 ? Start::kInsideObstacle : kind < 0.3 ? Start::kPastJointLimit : Start::kFree;
-  ep.strategy = static_cast<Strategy>(std::uniform_int_distribution<int>(0, kDrivenStrategies - 1)(rng));
+  ep.strategy = static_cast<Strategy>(uniformInt(rng, 0, kDrivenStrategies - 1));
   std::vector<int> limited;  // joints with limits
   for (int j = 0; j < robot.dof(); ++j) {
     if (!robot.joints[j].continuous) limited.push_back(j);
   }
-  ep.joint = limited.empty() ? 0 : limited[std::uniform_int_distribution<int>(0, static_cast<int>(limited.size()) - 1)(rng)];
-  ep.joint_sign = u(rng) < 0.5 ? -1.0 : 1.0;
+  ep.joint = limited.empty() ? 0 : limited[uniformBelow(rng, limited.size())];
+  ep.joint_sign = uniform01(rng) < 0.5 ? -1.0 : 1.0;
   if (ep.start == Start::kPastJointLimit && !limited.empty()) {
     const JointModel& j = robot.joints[ep.joint];
-    scene.q_start[ep.joint] = ep.joint_sign > 0 ? j.q_max + 0.005 + 0.045 * u(rng)
-                                                : j.q_min - 0.005 - 0.045 * u(rng);
+    scene.q_start[ep.joint] = ep.joint_sign > 0 ? j.q_max + 0.005 + 0.045 * uniform01(rng)
+                                                : j.q_min - 0.005 - 0.045 * uniform01(rng);
     ep.strategy = Strategy::kDeeperThenOut;
   }
   KinematicsData data(robot);
@@ -136,34 +144,34 @@ Episode makeEpisode(const std::vector<RobotModel>& robots, const std::vector<Con
   // obstacles 5 mm to 5 cm from random points of the links, clear of the arm (but one, for a
   // start inside an obstacle, 2 to 10 mm into it)
   const std::vector<ArmCapsule> caps = armCapsules(robot);
-  const int count = 3 + std::uniform_int_distribution<int>(0, 2)(rng);
+  const int count = 3 + uniformInt(rng, 0, 2);
   for (int k = 0; k < count; ++k) {
     const bool inside = ep.start == Start::kInsideObstacle && k == 0;
     for (int attempt = 0; attempt < 100; ++attempt) {
       int idx;
       do {
-        idx = std::uniform_int_distribution<int>(0, static_cast<int>(caps.size()) - 1)(rng);
+        idx = static_cast<int>(uniformBelow(rng, caps.size()));
       } while (caps[idx].link == 0);
       const CapsuleModel& cap = caps[idx].capsule;
       const Eigen::Isometry3d& X = data.X_W_L[caps[idx].link];
-      const Eigen::Vector3d p = X * (cap.p_L_a + u(rng) * (cap.p_L_b - cap.p_L_a));
+      const Eigen::Vector3d p = X * (cap.p_L_a + uniform01(rng) * (cap.p_L_b - cap.p_L_a));
       const Eigen::Vector3d axis = (X.linear() * (cap.p_L_b - cap.p_L_a)).normalized();
-      Eigen::Vector3d dir(g(rng), g(rng), g(rng));
+      Eigen::Vector3d dir = normalVector(rng);
       if (axis.allFinite()) dir -= dir.dot(axis) * axis;
       dir.normalize();
-      const double gap = inside ? -(0.002 + 0.008 * u(rng)) : 0.005 + 0.045 * u(rng);
-      const double shape = u(rng);
+      const double gap = inside ? -(0.002 + 0.008 * uniform01(rng)) : 0.005 + 0.045 * uniform01(rng);
+      const double shape = uniform01(rng);
       std::vector<ObstacleModel> added;
       if (shape < 0.3 || inside) {
         ObstacleModel o;
         o.shape = ObstacleShape::kSphere;
-        o.radius = 0.03 + 0.08 * u(rng);
+        o.radius = 0.03 + 0.08 * uniform01(rng);
         o.X_W_O.translation() = p + dir * (cap.radius + gap + o.radius);
         added.push_back(o);
       } else if (shape < 0.55) {
         ObstacleModel o;
         o.shape = ObstacleShape::kBox;
-        const double size = 0.03 + 0.08 * u(rng);
+        const double size = 0.03 + 0.08 * uniform01(rng);
         o.half_extents = Eigen::Vector3d(size, 0.5 * size + 0.02, size);
         o.X_W_O.linear() = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitX(), dir).toRotationMatrix();
         o.X_W_O.translation() = p + dir * (cap.radius + gap + size);
@@ -171,14 +179,17 @@ Episode makeEpisode(const std::vector<RobotModel>& robots, const std::vector<Con
       } else if (shape < 0.7) {
         ObstacleModel o;
         o.shape = ObstacleShape::kCapsule;
-        o.radius = 0.02 + 0.03 * u(rng);
-        o.length = 0.1 + 0.2 * u(rng);
+        o.radius = 0.02 + 0.03 * uniform01(rng);
+        o.length = 0.1 + 0.2 * uniform01(rng);
         o.X_W_O.linear() = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), axis.cross(dir)).toRotationMatrix();
         o.X_W_O.translation() = p + dir * (cap.radius + gap + o.radius);
         added.push_back(o);
       } else {
-        // the scanned rock, turned at random, its parts as hull obstacles
-        const Eigen::Quaterniond turn = Eigen::Quaterniond(g(rng), g(rng), g(rng), g(rng)).normalized();
+        // the scanned rock, turned at random (a quaternion's w, x, y, z drawn in that order),
+        // its parts as hull obstacles
+        const double w = standardNormal(rng);
+        const Eigen::Vector3d xyz = normalVector(rng);
+        const Eigen::Quaterniond turn = Eigen::Quaterniond(w, xyz.x(), xyz.y(), xyz.z()).normalized();
         const Eigen::Vector3d centre = p + dir * (cap.radius + gap + 0.1);
         for (const ConvexPart& part : rock) {
           ObstacleModel o;
@@ -268,24 +279,24 @@ class Commander {
       case Strategy::kRandom:
         if (t >= renew_at_) {
           random_ = VectorT::Zero(dim);
-          for (int i = 0; i < dim; ++i) random_[i] = normal_(rng_);
-          renew_at_ = t + 0.1 + 0.2 * uniform_(rng_);
+          for (int i = 0; i < dim; ++i) random_[i] = standardNormal(rng_);
+          renew_at_ = t + 0.1 + 0.2 * uniform01(rng_);
         }
         v = random_;
         break;
       case Strategy::kSignFlips:
         if (--flip_in_ <= 0) {
           sign_ = -sign_;
-          flip_in_ = std::uniform_int_distribution<int>(2, 10)(rng_);
+          flip_in_ = uniformInt(rng_, 2, 10);
         }
         v.head<3>() = sign_ * nearestObstacle();
         if (dim == 6) v.tail<3>() = sign_ * Eigen::Vector3d(0.3, -0.2, 1.0);
         break;
       case Strategy::kGarbage: {
-        const double r = uniform_(rng_);
+        const double r = uniform01(rng_);
         if (r > 0.1) {
           *garbage = true;
-          const int i = std::uniform_int_distribution<int>(0, dim - 1)(rng_);
+          const int i = uniformInt(rng_, 0, dim - 1);
           v.setConstant(0.05);
           v[i] = r < 0.4 ? std::numeric_limits<double>::quiet_NaN()
                  : r < 0.7 ? (r < 0.55 ? 1.0 : -1.0) * std::numeric_limits<double>::infinity()
@@ -326,9 +337,7 @@ class Commander {
  private:
   const Episode& ep_;
   double duration_;
-  std::mt19937 rng_;
-  std::uniform_real_distribution<double> uniform_{0.0, 1.0};
-  std::normal_distribution<double> normal_;
+  RandomEngine rng_;
   VectorT random_;
   double renew_at_ = -1.0;
   double sign_ = 1.0;

@@ -1,10 +1,10 @@
 #include "study/condition_order.h"
 
-#include <algorithm>
-#include <random>
 #include <stdexcept>
 #include <string>
 #include <utility>
+
+#include "glissade/sim/portable_random.h"
 
 namespace glissade::study {
 namespace {
@@ -14,15 +14,6 @@ void checkCount(const char* function, int n) {
     throw std::invalid_argument(std::string(function) + ": n: " + std::to_string(n) +
                                 ": expected at least one condition");
   }
-}
-
-// A uniform integer in [0, bound) from the engine's 64-bit outputs, by rejection: the outputs
-// below 2^64 mod bound are dropped so that every residue is equally likely.
-std::uint64_t uniformBelow(std::mt19937_64& engine, std::uint64_t bound) {
-  const std::uint64_t threshold = (0 - bound) % bound;  // 2^64 mod bound
-  std::uint64_t x = engine();
-  while (x < threshold) x = engine();
-  return x % bound;
 }
 
 }  // namespace
@@ -57,14 +48,10 @@ std::vector<int> seededShuffle(int n, std::uint64_t seed, int participant) {
   std::seed_seq seeds{static_cast<std::uint32_t>(seed & 0xffffffffu),
                       static_cast<std::uint32_t>(seed >> 32),
                       static_cast<std::uint32_t>(participant)};
-  std::mt19937_64 engine(seeds);
+  RandomEngine engine(seeds);
   std::vector<int> order(n);
   for (int i = 0; i < n; ++i) order[i] = i;
-  // Fisher-Yates from the last position down
-  for (int i = n - 1; i > 0; --i) {
-    const auto j = static_cast<int>(uniformBelow(engine, static_cast<std::uint64_t>(i) + 1));
-    std::swap(order[i], order[j]);
-  }
+  shuffleItems(engine, &order);
   return order;
 }
 

@@ -20,9 +20,9 @@ std::vector<std::vector<int>> williamsSquare(int n);
 // A uniformly random permutation of 0..n-1, reproducible from (seed, participant) on any
 // platform: a std::mt19937_64 (fully specified by the standard, unlike the distributions and
 // std::shuffle) is seeded with std::seed_seq{low 32 bits of seed, high 32 bits of seed,
-// participant}; then for i = n-1 down to 1, j is drawn uniformly in [0, i] (an engine output x
-// is rejected while x < 2^64 mod (i+1), then j = x mod (i+1)) and entries i and j are swapped,
-// starting from the identity.
+// participant}; then the identity is shuffled by shuffleItems (glissade/sim/portable_random.h):
+// for i = n-1 down to 1, j is drawn uniformly in [0, i] (an engine output x is rejected while
+// x < 2^64 mod (i+1), then j = x mod (i+1)) and entries i and j are swapped.
 std::vector<int> seededShuffle(int n, std::uint64_t seed, int participant);
 
 // The order for participant number `participant` (0-based) among n conditions under `rule`:

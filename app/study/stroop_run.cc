@@ -2,6 +2,8 @@
 
 #include <stdexcept>
 
+#include "study/study_draws.h"
+
 namespace glissade::study {
 
 StroopRun::StroopRun(const StroopTask& task, unsigned seed) : task_(task), rng_(seed) {
@@ -16,9 +18,10 @@ std::optional<StroopWord> StroopRun::update(double t) {
   StroopWord w;
   w.number = tally_.shown;
   w.t_shown = t;
-  w.word = std::uniform_int_distribution<int>(0, n - 1)(rng_);
-  // an ink other than the word: one of the n - 1 others
-  w.ink = (w.word + 1 + std::uniform_int_distribution<int>(0, n - 2)(rng_)) % n;
+  // a word, and an ink other than the word: one of the n - 1 others
+  const StroopColours colours = stroopColours(rng_, n);
+  w.word = colours.word;
+  w.ink = colours.ink;
   current_ = w;
   answered_ = false;
   ++tally_.shown;

@@ -5,8 +5,8 @@
 #pragma once
 
 #include <optional>
-#include <random>
 
+#include "glissade/sim/portable_random.h"
 #include "study/protocol.h"
 
 namespace glissade::study {
@@ -33,7 +33,8 @@ struct StroopTally {
 };
 
 // One run of the task (a trial): the word sequence, seeded (the same seed gives the same
-// words), and the score.
+// words on every platform: each word's colours are stroopColours, study_draws.h, from a
+// RandomEngine seeded with `seed`), and the score.
 class StroopRun {
  public:
   // `task` must have at least two colours and a positive interval (loadProtocol checks).
@@ -58,7 +59,7 @@ class StroopRun {
   void recount();
 
   StroopTask task_;
-  std::mt19937 rng_;
+  RandomEngine rng_;
   std::optional<StroopWord> current_;
   bool answered_ = false;
   double next_time_ = 0.0;

@@ -5,11 +5,11 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
-#include <random>
 #include <sstream>
 
 #include "glissade/io/input_error.h"
 #include "record/study_database.h"
+#include "study/study_draws.h"
 #include "study/study_session.h"
 #include "study/study_trial.h"
 
@@ -54,9 +54,11 @@ class StroopAnswerer {
     const StroopWord& word = *run->current();
     if (word.number != seen_) {
       seen_ = word.number;
-      const double u = uniform_(rng_);
-      answer_ = u < p_.stroop_omission ? -1 : u < p_.stroop_omission + p_.stroop_wrong ? word.word : word.ink;
-      answer_at_ = t + p_.stroop_reaction * (0.7 + 0.6 * uniform_(rng_));
+      const StroopAnswerDraw d = stroopAnswerDraw(rng_);
+      answer_ = d.choice < p_.stroop_omission                     ? -1
+                : d.choice < p_.stroop_omission + p_.stroop_wrong ? word.word
+                                                                  : word.ink;
+      answer_at_ = t + p_.stroop_reaction * (0.7 + 0.6 * d.delay);
     }
     if (answer_ >= 0 && t >= answer_at_) {
       trial.stroopAnswer(answer_);
@@ -66,8 +68,7 @@ class StroopAnswerer {
 
  private:
   SyntheticParticipant p_;
-  std::mt19937 rng_;
-  std::uniform_real_distribution<double> uniform_{0.0, 1.0};
+  RandomEngine rng_;
   int seen_ = -1;
   int answer_ = -1;
   double answer_at_ = 0.0;
@@ -76,36 +77,31 @@ class StroopAnswerer {
 }  // namespace
 
 SyntheticParticipant syntheticParticipant(unsigned seed, int number) {
-  std::seed_seq seq{seed, static_cast<unsigned>(number), 0x5eedu};
-  std::mt19937 rng(seq);
-  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const TraitDraws d = traitDraws(seed, number);
   SyntheticParticipant p;
   char id[16];
   std::snprintf(id, sizeof id, "S%02d", number);
   p.id = id;
-  const double skill = u(rng);  // 0: a novice, 1: an expert
-  p.op.gain = 1.2 + 1.6 * skill;
-  p.op.max_speed = 0.08 + 0.10 * u(rng);
-  p.op.reaction_delay = 0.35 - 0.2 * skill;
-  p.op.noise = 0.006 + 0.012 * u(rng);
-  p.op.one_axis_at_a_time = u(rng) < 0.6;  // most thesis participants drove one axis at a time
-  p.op.stall_time = 1.0 + 1.5 * u(rng);
-  p.stroop_omission = 0.04 + 0.12 * (1.0 - skill);
-  p.stroop_wrong = 0.03 + 0.10 * u(rng);
-  p.stroop_reaction = 0.6 + 0.6 * u(rng);
-  p.rating_bias = -0.8 + 1.6 * u(rng);
+  p.op.gain = 1.2 + 1.6 * d.skill;
+  p.op.max_speed = 0.08 + 0.10 * d.max_speed;
+  p.op.reaction_delay = 0.35 - 0.2 * d.skill;
+  p.op.noise = 0.006 + 0.012 * d.noise;
+  p.op.one_axis_at_a_time = d.one_axis < 0.6;  // most thesis participants drove one axis at a time
+  p.op.stall_time = 1.0 + 1.5 * d.stall_time;
+  p.stroop_omission = 0.04 + 0.12 * (1.0 - d.skill);
+  p.stroop_wrong = 0.03 + 0.10 * d.stroop_wrong;
+  p.stroop_reaction = 0.6 + 0.6 * d.stroop_reaction;
+  p.rating_bias = -0.8 + 1.6 * d.rating_bias;
   return p;
 }
 
 int syntheticRating(const SyntheticParticipant& p, double completion_time, double ideal_time,
                     int contacts, int scale_points, unsigned noise_seed) {
-  std::mt19937 rng(noise_seed);
-  std::normal_distribution<double> noise(0.0, 0.5);
   // the rating falls as the task takes longer than a clean pursuit would; a task not done
   // rates as taking three times the ideal
   const double ratio = completion_time > 0.0 ? completion_time / std::max(ideal_time, 1e-3) : 3.0;
   const double top = static_cast<double>(scale_points);
-  const double rating = top + 0.5 - 1.2 * (ratio - 1.0) - 0.7 * contacts + p.rating_bias + noise(rng);
+  const double rating = top + 0.5 - 1.2 * (ratio - 1.0) - 0.7 * contacts + p.rating_bias + ratingNoise(noise_seed);
   return static_cast<int>(std::clamp(std::round(rating), 1.0, top));
 }
 
@@ -178,7 +174,7 @@ SyntheticStudyResult runSyntheticStudy(const SyntheticStudyOptions& options,
         const StudyTrialPlan plan = session.trialPlan();
         StudyTrial trial(db, *session.part(), *session.condition(), options.dynamics, plan);
         SyntheticOperator op(trial.simulation().scene(), person.op,
-                             options.seed * 104729u + static_cast<unsigned>(number * 1009 + step.ordinal + 1));
+                             operatorSeed(options.seed, number, step.ordinal));
         StroopAnswerer answers(person, plan.stroop_seed + 1);
         ideal = idealTime(trial.simulation().scene(), person.op.max_speed);
         while (!trial.done()) {
@@ -201,9 +197,8 @@ SyntheticStudyResult runSyntheticStudy(const SyntheticStudyOptions& options,
         const int ordinal = session.steps()[session.stepIndex() - 1].ordinal + 1;
         std::vector<int> ratings;
         for (std::size_t item = 0; item < q.items.size(); ++item) {
-          const unsigned noise_seed = options.seed ^ static_cast<unsigned>(number * 7 + ordinal * 31 + item);
           ratings.push_back(syntheticRating(person, last_time, ideal, last_contacts, q.scale_points,
-                                            noise_seed));
+                                            ratingSeed(options.seed, number, ordinal, item)));
         }
         session.submitAnswers(ratings);
         continue;

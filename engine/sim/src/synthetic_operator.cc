@@ -3,6 +3,18 @@
 #include <cmath>
 
 namespace glissade {
+namespace {
+
+// Three standard normals as a vector, drawn x first, then y, then z (as the arguments of one
+// call they would be drawn in whatever order the compiler evaluates them).
+Eigen::Vector3d normalVector(RandomEngine& rng) {
+  const double x = standardNormal(rng);
+  const double y = standardNormal(rng);
+  const double z = standardNormal(rng);
+  return Eigen::Vector3d(x, y, z);
+}
+
+}  // namespace
 
 SyntheticOperator::SyntheticOperator(const Scene& scene, const OperatorParameters& params,
                                      unsigned seed)
@@ -54,14 +66,14 @@ VectorT SyntheticOperator::command(double t, const Eigen::Isometry3d& X_W_E, int
       error_history_.front() - error_history_.back() < params_.stall_distance) {
     detour_.setZero(dim);
     const Eigen::Vector3d to_goal = (goal.p_W - seen.translation()).normalized();
-    Eigen::Vector3d side(normal_(rng_), normal_(rng_), normal_(rng_));
+    Eigen::Vector3d side = normalVector(rng_);
     side -= side.dot(to_goal) * to_goal;
     if (side.norm() > 1e-9) detour_.head<3>() = params_.detour_speed * side.normalized();
     // and back away a little: a person stopped by the arm lets go of the stick and backs off
     // (under `stop` nothing that pushes on into the limitation moves the arm at all)
     detour_.head<3>() -= params_.detour_back_off * to_goal;
     if (dim == 6) {
-      const Eigen::Vector3d axis(normal_(rng_), normal_(rng_), normal_(rng_));
+      const Eigen::Vector3d axis = normalVector(rng_);
       detour_.tail<3>() = params_.detour_angular_speed * axis.normalized();
     }
     detour_until_ = t + params_.detour_time;
@@ -73,7 +85,7 @@ VectorT SyntheticOperator::command(double t, const Eigen::Isometry3d& X_W_E, int
   // smooth seeded noise (first-order filtered white noise)
   const double a = std::exp(-scene_.period() / std::max(1e-6, params_.noise_correlation));
   for (int i = 0; i < 3; ++i) {
-    noise_state_[i] = a * noise_state_[i] + std::sqrt(1 - a * a) * params_.noise * normal_(rng_);
+    noise_state_[i] = a * noise_state_[i] + std::sqrt(1 - a * a) * params_.noise * standardNormal(rng_);
   }
   v.head<3>() += noise_state_.head<3>();
   return v;

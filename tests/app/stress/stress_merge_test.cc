@@ -7,9 +7,9 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <random>
 
 #include "glissade/io/input_error.h"
+#include "glissade/sim/portable_random.h"
 #include "stress/shard.h"
 
 namespace glissade {
@@ -64,10 +64,10 @@ TEST(StressMerge, ShardsMergeToTheUnshardedSweep) {
       shards.push_back(stressFromJson(stressJson(runStress(part)), "shard" + std::to_string(k)));
       files.push_back("shard" + std::to_string(k) + ".json");
     }
-    std::mt19937 rng(n);
+    RandomEngine rng(n);
     std::vector<std::size_t> order(shards.size());
     for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-    std::shuffle(order.begin(), order.end(), rng);
+    shuffleItems(rng, &order);
     std::vector<StressReport> shuffled;
     std::vector<std::string> shuffled_files;
     for (std::size_t i : order) {

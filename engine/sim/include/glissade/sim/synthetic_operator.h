@@ -5,9 +5,9 @@
 #pragma once
 
 #include <deque>
-#include <random>
 
 #include "glissade/scene/scene.h"
+#include "glissade/sim/portable_random.h"
 
 namespace glissade {
 
@@ -34,7 +34,11 @@ struct OperatorParameters {
   double detour_angular_speed = 0.5;  // rotation speed of a detour [rad/s]
 };
 
-// The operator: observes the end-effector pose each tick, returns a command.
+// The operator: observes the end-effector pose each tick, returns a command. Its only random
+// draws are standard normals (standardNormal, glissade/sim/portable_random.h) from one
+// RandomEngine seeded with `seed`, taken in this order within a tick: when a detour starts,
+// three for its sideways direction, then (6-D robots) three for its rotation axis; then, every
+// tick while the operator has not given up and has a target, three for the noise of x, y, z.
 class SyntheticOperator {
  public:
   SyntheticOperator(const Scene& scene, const OperatorParameters& params, unsigned seed);
@@ -47,8 +51,7 @@ class SyntheticOperator {
  private:
   const Scene& scene_;
   OperatorParameters params_;
-  std::mt19937 rng_;
-  std::normal_distribution<double> normal_{0.0, 1.0};
+  RandomEngine rng_;
   std::deque<Eigen::Isometry3d> seen_;  // delayed observations
   VectorT noise_state_;
   std::deque<double> error_history_;    // distance to the target over the last stall_time
