@@ -30,7 +30,7 @@ endfunction()
 
 glissade_engine_layer(io
   SOURCES command_script.cc csv_row.cc input_error.cc mesh_file.cc off_mesh.cc ply_header.cc
-          ply_mesh.cc yaml_reader.cc
+          ply_mesh.cc stl_mesh.cc weld_vertices.cc yaml_reader.cc
   PUBLIC glissade::kinematics yaml-cpp
   PRIVATE PkgConfig::ASSIMP)
 

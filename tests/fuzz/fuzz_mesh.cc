@@ -1,6 +1,8 @@
-// libFuzzer target: the scan readers, meshes (PLY and OFF read by glissade, OBJ and STL by
-// assimp) and point clouds (XYZ by CGAL, PLY by glissade). The first byte picks the format; the
-// rest is the file.
+// libFuzzer target: the scan readers, meshes (PLY, OFF and STL, binary and ASCII, read by
+// glissade; OBJ by assimp; every mesh then welded) and point clouds (XYZ by CGAL, PLY by
+// glissade). The first byte picks the format; the rest is the file. The STL seeds (binary and
+// ASCII, a binary header beginning with "solid", a count that wraps a 32-bit size, a truncated
+// file) are in regressions/mesh/, which scripts/fuzz copies into the corpus.
 #include "fuzz_input.h"
 #include "glissade/io/mesh_file.h"
 #include "glissade/scan/point_cloud.h"
