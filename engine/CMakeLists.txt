@@ -43,7 +43,7 @@ glissade_engine_layer(geometry
   PRIVATE PkgConfig::BULLET CGAL::CGAL ${HACD_LIBRARY})
 
 glissade_engine_layer(scan
-  SOURCES point_cloud.cc scan_cache.cc scan_pipeline.cc
+  SOURCES obstacle_limits.cc point_cloud.cc scan_cache.cc scan_pipeline.cc
   PUBLIC glissade::geometry
   PRIVATE CGAL::CGAL PkgConfig::XXHASH)
 

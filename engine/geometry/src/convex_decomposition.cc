@@ -24,6 +24,7 @@
 #define GLISSADE_CGAL_EDGE_COUNT_STOP Count_stop_predicate
 #endif
 #include <CGAL/Surface_mesh_simplification/edge_collapse.h>
+#include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 #include <HACD/hacdHACD.h>
 
@@ -206,6 +207,64 @@ Polytope reduceHull(const std::vector<Vector3d>& points, int max_vertices) {
   return reduced;
 }
 
+// The hull of a part's points, reduced to options.max_hull_vertices, as a slab where the part is
+// thin: along each of its two thinnest principal axes (and the third, for a single point), a
+// part thinner than
+// options.slab_thickness (or flat: thinner than 1e-6 of its extent, or than `least`) has its
+// points pushed onto the two faces of a slab that thick (at least 1e-3 of its extent and
+// `least`) about its mid-plane. The slab contains every point (each lies between its two
+// pushed copies), and the hull spans a volume. `slab` is set when it is one.
+Polytope partHull(const std::vector<Vector3d>& points, const DecompositionOptions& options,
+                  double least, bool* slab) {
+  *slab = false;
+  if (points.empty()) return Polytope{};
+  // the principal axes, thinnest first
+  Vector3d mean = Vector3d::Zero();
+  for (const Vector3d& p : points) mean += p;
+  mean /= static_cast<double>(points.size());
+  Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
+  for (const Vector3d& p : points) scatter += (p - mean) * (p - mean).transpose();
+  const Eigen::Matrix3d axes = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(scatter).eigenvectors();
+  Vector3d lo = Vector3d::Constant(std::numeric_limits<double>::infinity());
+  Vector3d hi = -lo;
+  for (const Vector3d& p : points) {
+    const Vector3d s = axes.transpose() * p;
+    lo = lo.cwiseMin(s);
+    hi = hi.cwiseMax(s);
+  }
+  const double extent = hi[2] - lo[2];
+  // pushed onto slab faces along each thin axis
+  std::vector<Vector3d> thick;
+  const std::vector<Vector3d>* hull_points = &points;
+  for (int k = 0; k < 3; ++k) {
+    // (the longest axis only when the part is a point)
+    const double range = hi[k] - lo[k];
+    double wanted = k < 2 ? options.slab_thickness : 0.0;
+    if (range <= 1e-6 * extent || range <= least) wanted = std::max({wanted, 1e-3 * extent, least});
+    if (range >= wanted) continue;
+    *slab = true;
+    const Vector3d n = axes.col(k);
+    const double mid = 0.5 * (lo[k] + hi[k]);
+    std::vector<Vector3d> pushed;
+    pushed.reserve(2 * hull_points->size());
+    for (const Vector3d& p : *hull_points) {
+      const Vector3d q = p - (n.dot(p) - mid) * n;
+      pushed.push_back(q + 0.5 * wanted * n);
+      pushed.push_back(q - 0.5 * wanted * n);
+    }
+    thick = std::move(pushed);
+    hull_points = &thick;
+  }
+  return reduceHull(*hull_points, options.max_hull_vertices);
+}
+
+// The largest distance of the points `members` of `points` to `hull` [m].
+double marginOf(const Polytope& hull, const std::vector<Vector3d>& points, const std::vector<int>& members) {
+  double margin = 0.0;
+  for (int i : members) margin = std::max(margin, distanceToPolytope(points[i], hull));
+  return margin;
+}
+
 // Decimates `mesh` with CGAL's edge collapses down to about `target` triangles. Returns false,
 // leaving `out` alone, when the soup is not a polygon mesh CGAL accepts.
 bool decimateWithCgal(const TriangleSoup& mesh, int target, TriangleSoup* out) {
@@ -367,9 +426,16 @@ std::vector<std::vector<Vector3d>> clusterWithHacd(const TriangleSoup& mesh,
   return clusters;
 }
 
-void validate(const TriangleSoup& mesh, const DecompositionOptions& options) {
-  if (mesh.vertices.empty() || mesh.triangles.empty()) {
+void validate(const TriangleSoup& mesh, const std::vector<Vector3d>& enclosed,
+              bool points_alone, const DecompositionOptions& options) {
+  if ((mesh.vertices.empty() || mesh.triangles.empty()) && !(points_alone && !enclosed.empty())) {
     throw InputError("convex decomposition: the mesh has no triangles");
+  }
+  for (std::size_t i = 0; i < enclosed.size(); ++i) {
+    if (!enclosed[i].allFinite()) {
+      throw InputError("convex decomposition: point " + std::to_string(i) +
+                       " is not finite; expected finite coordinates");
+    }
   }
   for (std::size_t i = 0; i < mesh.vertices.size(); ++i) {
     if (!mesh.vertices[i].allFinite()) {
@@ -387,12 +453,17 @@ void validate(const TriangleSoup& mesh, const DecompositionOptions& options) {
       }
     }
   }
-  if (options.max_parts < 1 || options.max_hull_vertices < 4 || !(options.concavity >= 0.0)) {
+  if (options.max_parts < 1 || options.max_hull_vertices < 4 || !(options.concavity >= 0.0) ||
+      !(options.max_margin >= 0.0) || options.part_budget < 1 || !(options.slab_thickness >= 0.0)) {
     throw InputError("convex decomposition: options: max_parts " +
                      std::to_string(options.max_parts) + ", max_hull_vertices " +
                      std::to_string(options.max_hull_vertices) + ", concavity " +
-                     std::to_string(options.concavity) +
-                     ": expected max_parts >= 1, max_hull_vertices >= 4, concavity >= 0");
+                     std::to_string(options.concavity) + ", max_margin " +
+                     std::to_string(options.max_margin) + ", part_budget " +
+                     std::to_string(options.part_budget) + ", slab_thickness " +
+                     std::to_string(options.slab_thickness) +
+                     ": expected max_parts >= 1, max_hull_vertices >= 4, concavity >= 0, "
+                     "max_margin >= 0, part_budget >= 1, slab_thickness >= 0");
   }
 }
 
@@ -421,7 +492,16 @@ std::vector<ConvexPart> decomposeConvex(const TriangleSoup& mesh,
                                         const DecompositionOptions& options,
                                         DecompositionReport* report,
                                         const std::function<void(double fraction)>& progress) {
-  validate(mesh, options);
+  validate(mesh, mesh.vertices, false, options);
+  return decomposeConvex(mesh, mesh.vertices, options, report, progress);
+}
+
+std::vector<ConvexPart> decomposeConvex(const TriangleSoup& mesh,
+                                        const std::vector<Vector3d>& enclosed,
+                                        const DecompositionOptions& options,
+                                        DecompositionReport* report,
+                                        const std::function<void(double fraction)>& progress) {
+  validate(mesh, enclosed, true, options);
   // the fraction told never goes back (HACD may run a second time, to merge)
   double told = 0.0;
   auto tell = [&](double fraction) {
@@ -433,13 +513,25 @@ std::vector<ConvexPart> decomposeConvex(const TriangleSoup& mesh,
   r.input_triangles = static_cast<int>(mesh.triangles.size());
   r.mesh_volume = std::abs(meshVolume(mesh));
   tell(0.0);
+  Eigen::AlignedBox3d box;
+  for (const Vector3d& v : enclosed) box.extend(v);
+  const double least_thickness = std::max(1e-6 * box.diagonal().norm(), 1e-9);
 
-  // decimate a large mesh, by edge collapses where CGAL takes it, else by clustering
+  // decimate a large mesh, by edge collapses where CGAL takes it, else by clustering; a very
+  // large one (over 50 times the target: a 500,000-triangle scan) is clustered to 25 times the
+  // target first, as edge collapses all the way take 20 s there (the parts enclose every vertex
+  // of the mesh as given whichever way it was decimated)
   auto start = Clock::now();
   TriangleSoup decimated;
   const TriangleSoup* input = &mesh;
   if (r.input_triangles > options.decimate_to_triangles) {
-    if (!decimateWithCgal(mesh, options.decimate_to_triangles, &decimated)) {
+    TriangleSoup clustered;
+    const TriangleSoup* collapsed = &mesh;
+    if (r.input_triangles / 50 > options.decimate_to_triangles) {
+      clustered = decimateByClustering(mesh, 25 * options.decimate_to_triangles);
+      if (!clustered.triangles.empty()) collapsed = &clustered;
+    }
+    if (!decimateWithCgal(*collapsed, options.decimate_to_triangles, &decimated)) {
       decimated = decimateByClustering(mesh, options.decimate_to_triangles);
     }
     if (!decimated.triangles.empty()) input = &decimated;
@@ -448,28 +540,36 @@ std::vector<ConvexPart> decomposeConvex(const TriangleSoup& mesh,
   r.seconds_decimate = secondsSince(start);
   tell(0.1);
 
-  // convex clusters of the decimated mesh
+  // convex clusters of the decimated mesh (without a surface, all the points as one)
   start = Clock::now();
-  std::vector<std::vector<Vector3d>> clusters =
-      clusterWithHacd(*input, options, [&](double hacd_fraction) { tell(0.1 + 0.5 * hacd_fraction); });
-  if (clusters.empty()) clusters.push_back(input->vertices);  // HACD failed: one hull of all
+  std::vector<std::vector<Vector3d>> clusters;
+  if (!input->triangles.empty()) {
+    clusters = clusterWithHacd(*input, options, [&](double hacd_fraction) { tell(0.1 + 0.5 * hacd_fraction); });
+  }
+  if (clusters.empty()) clusters.push_back(input->triangles.empty() ? enclosed : input->vertices);
   r.seconds_decompose = secondsSince(start);
   tell(0.6);
 
-  // every cluster's hull, reduced to max_hull_vertices
+  // every cluster's hull, reduced to max_hull_vertices (a slab where it is thin)
   start = Clock::now();
   std::vector<Polytope> hulls;
+  std::vector<bool> slabs;
   for (const auto& cluster : clusters) {
-    Polytope hull = reduceHull(cluster, options.max_hull_vertices);
-    if (!hull.vertices.empty()) hulls.push_back(std::move(hull));
+    bool slab = false;
+    Polytope hull = partHull(cluster, options, least_thickness, &slab);
+    if (!hull.vertices.empty()) {
+      hulls.push_back(std::move(hull));
+      slabs.push_back(slab);
+    }
   }
   tell(0.7);
 
-  // every original vertex to its nearest hull; a part's margin is its farthest vertex
+  // every enclosed point to its nearest hull; a part's margin is its farthest point
   std::vector<double> margins(hulls.size(), 0.0);
+  std::vector<std::vector<int>> members(hulls.size());
   std::vector<std::pair<double, int>> order(hulls.size());
-  for (std::size_t i = 0; i < mesh.vertices.size(); ++i) {
-    const Vector3d& p = mesh.vertices[i];
+  for (std::size_t i = 0; i < enclosed.size(); ++i) {
+    const Vector3d& p = enclosed[i];
     // bounding spheres give lower bounds: visit the hulls nearest first, stop when none can win
     for (std::size_t h = 0; h < hulls.size(); ++h) {
       order[h] = {std::max(0.0, (p - hulls[h].centre).norm() - hulls[h].radius),
@@ -485,14 +585,60 @@ std::vector<ConvexPart> decomposeConvex(const TriangleSoup& mesh,
       if (best == 0.0) break;
     }
     margins[best_hull] = std::max(margins[best_hull], best);
-    r.max_outside_distance = std::max(r.max_outside_distance, best);
-    if (i % 4096 == 0) tell(0.7 + 0.25 * static_cast<double>(i) / mesh.vertices.size());
+    members[best_hull].push_back(static_cast<int>(i));
+    if (i % 4096 == 0) tell(0.7 + 0.15 * static_cast<double>(i) / enclosed.size());
   }
+
+  // parts over the margin bound: rebuilt on the points they enclose (no longer the decimated
+  // surface's), then the worst split in two at its median across its longest principal axis,
+  // until every margin is within the bound or the budget is spent
+  if (std::isfinite(options.max_margin)) {
+    auto rebuild = [&](std::size_t h) {
+      std::vector<Vector3d> points;
+      points.reserve(members[h].size());
+      for (int i : members[h]) points.push_back(enclosed[i]);
+      bool slab = false;
+      hulls[h] = partHull(points, options, least_thickness, &slab);
+      slabs[h] = slab;
+      margins[h] = marginOf(hulls[h], enclosed, members[h]);
+    };
+    for (std::size_t h = 0; h < hulls.size(); ++h) {
+      if (margins[h] > options.max_margin && !members[h].empty()) rebuild(h);
+    }
+    while (static_cast<int>(hulls.size()) < options.part_budget) {
+      // the worst part of two points or more (one point lies in its own hull)
+      std::size_t worst = hulls.size();
+      for (std::size_t h = 0; h < hulls.size(); ++h) {
+        if (members[h].size() >= 2 && (worst == hulls.size() || margins[h] > margins[worst])) worst = h;
+      }
+      if (worst == hulls.size() || margins[worst] <= options.max_margin) break;
+      // the median across the longest principal axis of its points
+      std::vector<int>& all = members[worst];
+      Vector3d mean = Vector3d::Zero();
+      for (int i : all) mean += enclosed[i];
+      mean /= static_cast<double>(all.size());
+      Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
+      for (int i : all) scatter += (enclosed[i] - mean) * (enclosed[i] - mean).transpose();
+      const Vector3d axis = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(scatter).eigenvectors().col(2);
+      const std::size_t half = all.size() / 2;
+      std::nth_element(all.begin(), all.begin() + static_cast<std::ptrdiff_t>(half), all.end(),
+                       [&](int a, int b) { return axis.dot(enclosed[a]) < axis.dot(enclosed[b]); });
+      std::vector<int> upper(all.begin() + static_cast<std::ptrdiff_t>(half), all.end());
+      all.resize(half);
+      hulls.emplace_back();
+      slabs.push_back(false);
+      margins.push_back(0.0);
+      members.push_back(std::move(upper));
+      rebuild(worst);
+      rebuild(hulls.size() - 1);
+      ++r.split_parts;
+      tell(0.85 + 0.1 * static_cast<double>(hulls.size()) / options.part_budget);
+    }
+  }
+  tell(0.95);
 
   // drop a part when another kept part encloses it with its margin: the points it covers are
   // then covered by the other, as A ⊂ B ⊕ (mB - mA) gives A ⊕ mA ⊂ B ⊕ mB
-  Eigen::AlignedBox3d box;
-  for (const Vector3d& v : mesh.vertices) box.extend(v);
   const double tolerance = 1e-9 * box.diagonal().norm();
   std::vector<int> by_volume(hulls.size());
   std::iota(by_volume.begin(), by_volume.end(), 0);
@@ -504,6 +650,8 @@ std::vector<ConvexPart> decomposeConvex(const TriangleSoup& mesh,
       if (static_cast<int>(b) == a || dropped[b]) continue;
       const double allowed = margins[b] - margins[a] + tolerance;
       if (allowed < 0.0) continue;
+      // A's centre lies in A: outside B's bounding sphere grown by `allowed`, A is not in B
+      if ((hulls[a].centre - hulls[b].centre).norm() > hulls[b].radius + allowed) continue;
       const bool inside = std::all_of(hulls[a].vertices.begin(), hulls[a].vertices.end(),
                                       [&](const Vector3d& v) {
                                         return distanceToPolytope(v, hulls[b]) <= allowed;
@@ -521,6 +669,8 @@ std::vector<ConvexPart> decomposeConvex(const TriangleSoup& mesh,
     parts.push_back({hulls[h].vertices, margins[h]});
     r.output_vertices += static_cast<int>(hulls[h].vertices.size());
     r.hull_volume += hulls[h].volume;
+    r.max_outside_distance = std::max(r.max_outside_distance, margins[h]);
+    r.slab_parts += slabs[h] ? 1 : 0;
   }
   r.parts = static_cast<int>(parts.size());
   r.seconds_reduce = secondsSince(start);

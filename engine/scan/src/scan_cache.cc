@@ -18,22 +18,23 @@ namespace glissade {
 namespace {
 
 // Bump when the pipeline's output changes for the same recipe, or the entry's layout does.
-constexpr char kFormat[] = "glissade scan cache 1";
+constexpr char kFormat[] = "glissade scan cache 2";
 static_assert(std::is_trivially_copyable_v<ScanReport>, "the report is stored as bytes");
 
 // The recipe's fields as text, in a fixed order and at full precision.
 std::string recipeText(const ScanRecipe& r) {
-  char text[1024];
+  char text[1280];
   const DecompositionOptions& d = r.decomposition;
   std::snprintf(text, sizeof text,
                 "%s|%zu|scale %.17g|up %c|rpy %.17g %.17g %.17g|p %.17g %.17g %.17g|crop %d %.17g "
                 "%.17g %.17g %.17g %.17g %.17g|piece %.17g|outliers %d %.17g|parts %d|vertices "
-                "%d|concavity %.17g|decimate %d",
+                "%d|concavity %.17g|decimate %d|margin %.17g|budget %d|size %.17g",
                 kFormat, sizeof(ScanReport), r.scale, r.up, r.rpy.x(), r.rpy.y(), r.rpy.z(),
                 r.p_B.x(), r.p_B.y(), r.p_B.z(), r.crop ? 1 : 0, r.crop_B.min().x(),
                 r.crop_B.min().y(), r.crop_B.min().z(), r.crop_B.max().x(), r.crop_B.max().y(),
                 r.crop_B.max().z(), r.min_piece, r.outliers.neighbours, r.outliers.sigmas,
-                d.max_parts, d.max_hull_vertices, d.concavity, d.decimate_to_triangles);
+                d.max_parts, d.max_hull_vertices, d.concavity, d.decimate_to_triangles,
+                r.max_margin, r.part_budget, r.max_size);
   return text;
 }
 

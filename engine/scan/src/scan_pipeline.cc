@@ -2,7 +2,10 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdint>
+#include <cstdio>
 #include <numeric>
+#include <unordered_set>
 
 #include "glissade/io/input_error.h"
 #include "glissade/io/mesh_file.h"
@@ -103,6 +106,98 @@ int countFalse(const std::vector<bool>& v) {
   return static_cast<int>(std::count(v.begin(), v.end(), false));
 }
 
+std::string formatted(const char* format, double value) {
+  char text[64];
+  std::snprintf(text, sizeof text, format, value);
+  return text;
+}
+
+// At most about `most` of `points`, one per cell of a grid (the first point in each, in the
+// cloud's order), the cell grown until few enough cells hold a point.
+std::vector<Eigen::Vector3d> gridSample(const std::vector<Eigen::Vector3d>& points, int most) {
+  if (static_cast<int>(points.size()) <= most) return points;
+  Eigen::AlignedBox3d box;
+  for (const Eigen::Vector3d& p : points) box.extend(p);
+  // a surface of n points in cells of side h holds about area / h^2 of them: start from the
+  // box's largest face, then grow the cell by 10 % until few enough are occupied
+  const Eigen::Vector3d side = box.sizes();
+  const double area = std::max({side.x() * side.y(), side.y() * side.z(), side.z() * side.x()});
+  double cell = std::max(std::sqrt(area / most), 1e-6 * side.norm());
+  for (;;) {
+    std::unordered_set<std::uint64_t> occupied;
+    occupied.reserve(2 * static_cast<std::size_t>(most));
+    std::vector<Eigen::Vector3d> sample;
+    for (const Eigen::Vector3d& p : points) {
+      const Eigen::Vector3d g = ((p - box.min()) / cell).array().floor();
+      const std::uint64_t key = (static_cast<std::uint64_t>(g.x()) << 42) ^
+                                (static_cast<std::uint64_t>(g.y()) << 21) ^ static_cast<std::uint64_t>(g.z());
+      if (occupied.insert(key).second) sample.push_back(p);
+      if (static_cast<int>(sample.size()) > most) break;
+    }
+    if (static_cast<int>(sample.size()) <= most) return sample;
+    cell *= 1.1;
+  }
+}
+
+// The bounding-box diagonal of `points` [m].
+double diagonalOf(const std::vector<Eigen::Vector3d>& points, const std::vector<bool>& inside) {
+  Eigen::AlignedBox3d box;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    if (inside[i]) box.extend(points[i]);
+  }
+  return box.isEmpty() ? 0.0 : box.diagonal().norm();
+}
+
+// Refuses a scan larger than recipe.max_size, naming its size and the scale that would fit it.
+void checkSize(const ScanRecipe& recipe, double size) {
+  if (size <= recipe.max_size) return;
+  struct Unit {
+    const char* flag;   // --units
+    const char* scale;  // --scale
+    double factor;
+    const char* name;
+  };
+  std::string advice;
+  for (const Unit& u : {Unit{"mm", "0.001", 0.001, "millimetres"}, Unit{"cm", "0.01", 0.01, "centimetres"}}) {
+    if (size * u.factor <= recipe.max_size) {
+      advice = std::string("; if the file is in ") + u.name + ", give --scale " + u.scale + " (--units " +
+               u.flag + ", scale: " + u.scale + " in a scan recipe)";
+      break;
+    }
+  }
+  throw InputError(recipe.input, 0, "size",
+                   formatted("%.4g m across", size) + " (the bounding box's diagonal at scale " +
+                       formatted("%.6g", recipe.scale) + (recipe.crop ? ", cropped" : "") + ")",
+                   formatted("a scan at most %.4g m across (--max-size, max_size in a scan recipe), "
+                             "the size of a robot's surroundings",
+                             recipe.max_size) +
+                       advice);
+}
+
+// Refuses parts that do not hold to obstacle_limits.h or to the recipe's margin bound, naming
+// the first such part, its margin and the options that would help.
+void checkParts(const ScanRecipe& recipe, const std::vector<ConvexPart>& parts) {
+  for (std::size_t i = 0; i < parts.size(); ++i) {
+    const ConvexPart& part = parts[i];
+    const std::string name = "part " + std::to_string(i + 1) + " of " + std::to_string(parts.size()) +
+                             " (obstacle scan_" + std::to_string(i) + ")";
+    if (!(part.margin <= recipe.max_margin) || !(part.margin <= kMostHullMargin)) {
+      throw InputError(
+          recipe.input, 0, name, formatted("margin %.4g m", part.margin),
+          formatted("a margin within --max-margin %.4g m", recipe.max_margin) +
+              " (max_margin in a scan recipe) once --part-budget " + std::to_string(recipe.part_budget) +
+              " parts exist; a larger --part-budget or --max-vertices (" +
+              std::to_string(recipe.decomposition.max_hull_vertices) + ") splits the scan finer, " +
+              formatted("a larger --max-margin (at most %.2g m) accepts it", kMostHullMargin) +
+              ", and a scan in other units needs --scale or --units");
+    }
+    if (!hullSpansVolume(part.points)) {
+      throw InputError(recipe.input, 0, name, std::to_string(part.points.size()) + " points",
+                       "a part of at least 4 points spanning a volume");
+    }
+  }
+}
+
 }  // namespace
 
 void validateScanRecipe(const ScanRecipe& r) {
@@ -110,7 +205,7 @@ void validateScanRecipe(const ScanRecipe& r) {
     throw InputError("scan: " + field + ": " + std::to_string(value) + ": expected " + expected);
   };
   if (r.input.empty()) throw InputError("scan: input: (missing): expected a mesh or point cloud file");
-  if (!(r.scale > 0.0) || !std::isfinite(r.scale)) fail("scale", r.scale, "a factor > 0");
+  if (!(r.scale >= kLeastScanScale && r.scale <= kMostScanScale)) fail("scale", r.scale, "a factor in [1e-6, 1e6] m per unit");
   if (r.up != 'z' && r.up != 'y') throw InputError(std::string("scan: up: ") + r.up + ": expected z or y");
   if (!r.rpy.allFinite() || !r.p_B.allFinite()) fail("rpy/translate", NAN, "finite numbers");
   if (r.crop && (!r.crop_B.min().allFinite() || !r.crop_B.max().allFinite() ||
@@ -125,10 +220,19 @@ void validateScanRecipe(const ScanRecipe& r) {
     fail("outlier sigmas", r.outliers.sigmas, "a number of standard deviations > 0");
   }
   const DecompositionOptions& d = r.decomposition;
-  if (d.max_parts < 1 || d.max_parts > 10000) fail("parts", d.max_parts, "1 to 10000");
-  if (d.max_hull_vertices < 4 || d.max_hull_vertices > 4096) fail("max_vertices", d.max_hull_vertices, "4 to 4096");
+  if (d.max_parts < 1 || d.max_parts > kMostScanParts) fail("parts", d.max_parts, "1 to 10000");
+  if (d.max_hull_vertices < kLeastHullVertices || d.max_hull_vertices > kMostHullVertices) {
+    fail("max_vertices", d.max_hull_vertices, "4 to 4096");
+  }
   if (!(d.concavity > 0.0 && d.concavity <= 1.0)) fail("concavity", d.concavity, "a fraction in (0, 1]");
-  if (d.decimate_to_triangles < 100) fail("decimate", d.decimate_to_triangles, "at least 100 triangles");
+  if (d.decimate_to_triangles < kLeastDecimation || d.decimate_to_triangles > kMostDecimation) {
+    fail("decimate", d.decimate_to_triangles, "100 to 10000000 triangles");
+  }
+  if (!(r.max_margin > 0.0 && r.max_margin <= kMostHullMargin)) {
+    fail("max_margin", r.max_margin, "a margin in (0, 0.1] m (the most a scene's hull may have)");
+  }
+  if (r.part_budget < 1 || r.part_budget > kMostScanParts) fail("part_budget", r.part_budget, "1 to 10000 parts");
+  if (!(r.max_size > 0.0 && r.max_size <= kMostScanSize)) fail("max_size", r.max_size, "a size in (0, 1000] m");
 }
 
 ScanResult runScanPipeline(const ScanRecipe& recipe, const ScanProgress& progress) {
@@ -166,8 +270,12 @@ ScanResult runScanPipeline(const ScanRecipe& recipe, const ScanProgress& progres
   t0 = Clock::now();
   std::vector<Eigen::Vector3d>& points = report.point_cloud ? cloud : mesh.vertices;
   placeInBase(recipe, &points);
+  // a scan in the wrong units is refused before any work on it
+  const std::vector<bool> in_crop = insideCrop(recipe, points);
+  report.size = diagonalOf(points, in_crop);
+  checkSize(recipe, report.size);
   if (report.point_cloud) {
-    const std::vector<bool> inside = insideCrop(recipe, cloud);
+    const std::vector<bool>& inside = in_crop;
     report.cropped_points = countFalse(inside);
     std::vector<Eigen::Vector3d> kept;
     for (std::size_t i = 0; i < cloud.size(); ++i) {
@@ -180,7 +288,7 @@ ScanResult runScanPipeline(const ScanRecipe& recipe, const ScanProgress& progres
       if (inlier[i]) cloud.push_back(kept[i]);
     }
   } else {
-    const std::vector<bool> inside = insideCrop(recipe, mesh.vertices);
+    const std::vector<bool>& inside = in_crop;
     report.cropped_points = countFalse(inside);
     mesh = keepTrianglesOf(mesh, inside);
     // a mesh's noise is its small disconnected pieces: the statistical test would also drop
@@ -194,21 +302,34 @@ ScanResult runScanPipeline(const ScanRecipe& recipe, const ScanProgress& progres
   }
   report.seconds_clean = secondsSince(t0);
 
-  // a surface through a cloud: its vertices are all the cloud's points, so that enclosing
-  // them all is what the decomposition guarantees
+  // a surface through a cloud (through a sample of a large one); the parts enclose every point
+  // of it all the same. A flat cloud (a table top seen from one side) has no surface: its
+  // parts are made by splitting its points alone
   if (report.point_cloud) {
     tell(0.1, "reconstructing");
     t0 = Clock::now();
-    mesh = reconstructSurface(cloud);
+    const std::vector<Eigen::Vector3d> sample = gridSample(cloud, kMostReconstructedPoints);
+    report.reconstructed_points = static_cast<int>(sample.size());
+    try {
+      mesh = reconstructSurface(sample);
+    } catch (const InputError&) {
+      mesh = TriangleSoup{sample, {}};
+    }
     report.seconds_reconstruct = secondsSince(t0);
   }
-  report.cleaned_points = static_cast<int>(mesh.vertices.size());
+  const std::vector<Eigen::Vector3d>& enclosed = report.point_cloud ? cloud : mesh.vertices;
+  report.cleaned_points = static_cast<int>(enclosed.size());
   report.cleaned_faces = static_cast<int>(mesh.triangles.size());
 
-  // split into enclosing convex parts
+  // split into enclosing convex parts, each margin within the bound, thin parts as slabs
+  DecompositionOptions options = recipe.decomposition;
+  options.max_margin = recipe.max_margin;
+  options.part_budget = std::max(recipe.part_budget, recipe.decomposition.max_parts);
+  options.slab_thickness = recipe.max_margin;
   const double start = report.point_cloud ? 0.25 : 0.1;
-  result.parts = decomposeConvex(mesh, recipe.decomposition, &report.decomposition,
+  result.parts = decomposeConvex(mesh, enclosed, options, &report.decomposition,
                                  [&](double f) { tell(start + (1.0 - start) * f, "decomposing"); });
+  checkParts(recipe, result.parts);
   for (const ConvexPart& part : result.parts) {
     report.output_faces += 2 * static_cast<int>(part.points.size()) - 4;  // triangulated polytope
     report.max_margin = std::max(report.max_margin, part.margin);

@@ -6,6 +6,7 @@
 
 #include "glissade/io/input_error.h"
 #include "glissade/io/yaml_reader.h"
+#include "glissade/scan/obstacle_limits.h"
 #include "glissade/scene/robot_file.h"
 
 namespace glissade {
@@ -40,14 +41,10 @@ ObstacleModel readObstacle(const YamlField& f) {
     const YamlField pts = f["points"];
     if (pts.size() < 4) pts.fail("at least 4 points spanning a volume");
     for (std::size_t i = 0; i < pts.size(); ++i) o.points.push_back(pts.at(i).asVector3());
-    // the points must span a volume: centred, they have rank 3
-    Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-    for (const auto& p : o.points) mean += p / static_cast<double>(o.points.size());
-    Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
-    for (const auto& p : o.points) scatter += (p - mean) * (p - mean).transpose();
-    const Eigen::Vector3d spread = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(scatter).eigenvalues();
-    if (spread[0] <= 1e-12 * std::max(1e-12, spread[2])) pts.fail("at least 4 points spanning a volume (these are coplanar)");
-    if (f.has("margin")) o.margin = f["margin"].asDoubleIn(0.0, 0.1, "a margin in [0, 0.1] m");
+    // the points must span a volume, and the margin be within the limit (obstacle_limits.h:
+    // the scan pipeline checks what it writes against the same)
+    if (!hullSpansVolume(o.points)) pts.fail("at least 4 points spanning a volume (these are coplanar)");
+    if (f.has("margin")) o.margin = f["margin"].asDoubleIn(0.0, kMostHullMargin, "a margin in [0, 0.1] m");
   } else {
     f["shape"].fail("box, sphere, cylinder, capsule or hull");
   }
@@ -205,12 +202,13 @@ std::string besideFile(const YamlField& file, const std::string& relative) {
 // A `scans:` entry: the recipe of a scan, its input beside the file that names it.
 ScanRecipe readScanRecipe(const YamlField& f) {
   f.expectKeys({"name", "input", "scale", "up", "rpy", "translate", "crop", "min_piece",
-                "outliers", "parts", "max_vertices", "concavity", "decimate", "protected", "note"});
+                "outliers", "parts", "max_vertices", "concavity", "decimate", "max_margin",
+                "part_budget", "max_size", "protected", "note"});
   ScanRecipe r;
   const YamlField input = f["input"];
   r.input = besideFile(f, input.asString());
   if (!isFile(r.input)) input.fail("a scan file (mesh or point cloud) beside " + f.file());
-  if (f.has("scale")) r.scale = f["scale"].asDoubleIn(1e-6, 1e6, "a factor in [1e-6, 1e6] m per unit");
+  if (f.has("scale")) r.scale = f["scale"].asDoubleIn(kLeastScanScale, kMostScanScale, "a factor in [1e-6, 1e6] m per unit");
   if (f.has("up")) {
     const std::string up = f["up"].asString();
     if (up != "z" && up != "y") f["up"].fail("z or y");
@@ -249,10 +247,13 @@ ScanRecipe readScanRecipe(const YamlField& f) {
       f[key].fail("an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
     }
   };
-  count("parts", 1, 10000, &d.max_parts);
-  count("max_vertices", 4, 4096, &d.max_hull_vertices);
-  count("decimate", 100, 10000000, &d.decimate_to_triangles);
+  count("parts", 1, kMostScanParts, &d.max_parts);
+  count("max_vertices", kLeastHullVertices, kMostHullVertices, &d.max_hull_vertices);
+  count("decimate", kLeastDecimation, kMostDecimation, &d.decimate_to_triangles);
   if (f.has("concavity")) d.concavity = f["concavity"].asDoubleIn(1e-6, 1.0, "a fraction of the diagonal in (0, 1]");
+  if (f.has("max_margin")) r.max_margin = f["max_margin"].asDoubleIn(1e-6, kMostHullMargin, "a margin in (0, 0.1] m");
+  count("part_budget", 1, kMostScanParts, &r.part_budget);
+  if (f.has("max_size")) r.max_size = f["max_size"].asDoubleIn(1e-3, kMostScanSize, "a size in (0, 1000] m");
   return r;
 }
 

@@ -4,6 +4,7 @@
 
 #include <array>
 #include <functional>
+#include <limits>
 #include <vector>
 
 #include <Eigen/Core>
@@ -18,6 +19,15 @@ struct DecompositionOptions {
   int max_hull_vertices = 64;        // most vertices per part (at least 4)
   double concavity = 0.01;           // concavity allowed in a part, of the bounding diagonal [-]
   int decimate_to_triangles = 2000;  // meshes above this many triangles are decimated first
+  // parts whose margin would exceed this are rebuilt on the points they enclose and split in
+  // two (across their longest principal axis) until every margin is below it or `part_budget`
+  // parts exist [m] (infinity: parts as HACD makes them)
+  double max_margin = std::numeric_limits<double>::infinity();
+  int part_budget = 256;  // most parts that splitting may reach
+  // a part thinner than this along its thinnest principal axis (a table top seen from one
+  // side, a flat patch of a scan) becomes a slab this thick about its mid-plane [m]; with 0,
+  // only flat parts (thinner than 1e-6 of their extent) do, 1e-3 of their extent thick
+  double slab_thickness = 0.0;
 };
 
 // One convex obstacle: the convex hull of `points` grown by `margin` (the Minkowski sum with
@@ -34,12 +44,14 @@ struct DecompositionReport {
   int decimated_triangles = 0;   // triangles given to the decomposition
   int parts = 0;                 // parts returned
   int dropped_inside_parts = 0;  // parts dropped because another part enclosed them
+  int split_parts = 0;           // parts added by splitting parts over max_margin
+  int slab_parts = 0;            // parts returned as slabs (thinner than slab_thickness)
   int output_vertices = 0;       // hull vertices of all returned parts
   double mesh_volume = 0.0;      // |volume| of the input by the divergence theorem [m^3]
   double hull_volume = 0.0;      // sum of the returned hulls' volumes, overlaps counted twice,
                                  // margins left out [m^3]
-  double max_outside_distance = 0.0;  // largest distance of an input vertex to the union of
-                                      // the hulls before margins [m]
+  double max_outside_distance = 0.0;  // largest distance of an enclosed point to the hull of
+                                      // its part before margins (the largest margin) [m]
   double seconds_decimate = 0.0;      // wall time of the decimation [s]
   double seconds_decompose = 0.0;     // wall time of HACD [s]
   double seconds_reduce = 0.0;        // wall time of hull reduction, margins and dropping [s]
@@ -48,11 +60,23 @@ struct DecompositionReport {
 // Splits `mesh` into at most options.max_parts convex parts (HACD on the mesh, decimated with
 // edge collapses first when it has more than options.decimate_to_triangles triangles), each
 // reduced to at most options.max_hull_vertices vertices, with margins such that every input
-// vertex lies inside (hull ⊕ margin) of at least one part. Parts that lie inside another part
-// are dropped. `report`, when not null, is filled; `progress`, when set, is called with the
+// vertex lies inside (hull ⊕ margin) of at least one part. Parts over options.max_margin are
+// split further (up to options.part_budget parts; the caller checks the margins it gets), and
+// parts thinner than options.slab_thickness are slabs. Parts that lie inside another part are
+// dropped. `report`, when not null, is filled; `progress`, when set, is called with the
 // fraction done in [0, 1]. Throws InputError for an empty mesh, an index out of range or a
 // non-finite vertex.
 std::vector<ConvexPart> decomposeConvex(const TriangleSoup& mesh,
+                                        const DecompositionOptions& options,
+                                        DecompositionReport* report,
+                                        const std::function<void(double fraction)>& progress = {});
+
+// As above, the parts enclosing `enclosed` (e.g. every point of a cloud, of which `mesh` is a
+// surface through a sample) instead of the mesh's vertices. `mesh` may have no triangles (a
+// cloud through which no surface could be made, such as a flat one): then the parts are made
+// by splitting the points alone.
+std::vector<ConvexPart> decomposeConvex(const TriangleSoup& mesh,
+                                        const std::vector<Eigen::Vector3d>& enclosed,
                                         const DecompositionOptions& options,
                                         DecompositionReport* report,
                                         const std::function<void(double fraction)>& progress = {});

@@ -11,6 +11,7 @@
 #include <Eigen/Geometry>
 
 #include "glissade/geometry/convex_decomposition.h"
+#include "glissade/scan/obstacle_limits.h"
 #include "glissade/scan/point_cloud.h"
 
 namespace glissade {
@@ -28,8 +29,20 @@ struct ScanRecipe {
                             // fraction of the mesh [-]
   OutlierOptions outliers;  // statistical outlier removal, on point clouds (a mesh's noise is
                             // its small pieces)
-  DecompositionOptions decomposition;
+  DecompositionOptions decomposition;  // HACD's parts and vertices (its max_margin, part_budget
+                                       // and slab_thickness come from the fields below)
+  double max_margin = kDefaultScanMargin;  // parts are split until every margin is within this,
+                                           // and thin parts are slabs this thick [m]
+  int part_budget = kDefaultPartBudget;    // most parts the splitting may reach (at least
+                                           // decomposition.max_parts)
+  double max_size = kDefaultScanSize;      // a scan larger across (its bounding box's diagonal,
+                                           // placed and cropped) is refused [m]
 };
+
+// The most points of a cloud that its surface is made through: a larger cloud's surface goes
+// through a sample of this many (one point per cell of a grid), and the parts still enclose
+// every point.
+inline constexpr int kMostReconstructedPoints = 20000;
 
 // Checks a recipe's numbers; an InputError names the field, its value and what was expected.
 // (The command line and the scene reader check their own fields first, with their own names;
@@ -44,7 +57,9 @@ struct ScanReport {
   int cropped_points = 0;       // points left out by the crop
   int outliers_dropped = 0;     // points of a cloud judged outliers
   int small_pieces_dropped = 0;
+  double size = 0.0;            // the placed (and cropped) scan's bounding-box diagonal [m]
   int cleaned_points = 0;       // points the obstacles must enclose
+  int reconstructed_points = 0;  // points of a cloud the surface went through (a sample)
   int cleaned_faces = 0;        // faces of the cleaned mesh (of the reconstruction for a cloud)
   DecompositionReport decomposition;
   int output_faces = 0;         // triangles of the parts' hulls
@@ -67,7 +82,13 @@ struct ScanResult {
 using ScanProgress = std::function<void(double fraction, const char* stage)>;
 
 // Reads, places, cleans (crop; a cloud's outliers; a mesh's small pieces), reconstructs a
-// cloud's surface and decomposes. Bad input is an InputError naming the file or the recipe's field.
+// cloud's surface (through a sample of a large cloud; none for a flat one, whose parts are then
+// made by splitting its points) and decomposes, splitting parts until every margin is within
+// recipe.max_margin. Bad input is an InputError naming the file or the recipe's field: a scan
+// larger than recipe.max_size (naming its size and the scale that would fit it), and, before
+// anything is returned, a part whose margin is still over recipe.max_margin when
+// recipe.part_budget parts exist (naming the part, its margin and the options that would help).
+// Every part returned holds to obstacle_limits.h.
 ScanResult runScanPipeline(const ScanRecipe& recipe, const ScanProgress& progress = {});
 
 }  // namespace glissade

@@ -1,0 +1,91 @@
+// Scans made the way scanners and people make them, generated in the tests with seeded draws:
+// a room's LiDAR cloud in metres, a flat table top seen from one side, meshes in other units.
+// Shared by the scan tests (tests/engine/scan/, tests/app/cli/).
+#pragma once
+
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <random>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+namespace glissade::testing {
+
+// A rectangle's points: `count` uniform draws on origin + u a + v b, u, v in [0, 1], each moved
+// by normal noise of `noise` [m] along a x b.
+inline void addRectanglePoints(const Eigen::Vector3d& origin, const Eigen::Vector3d& a,
+                               const Eigen::Vector3d& b, int count, double noise,
+                               std::mt19937_64* rng, std::vector<Eigen::Vector3d>* points) {
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::normal_distribution<double> gauss(0.0, 1.0);
+  const Eigen::Vector3d n = a.cross(b).normalized();
+  for (int i = 0; i < count; ++i) {
+    points->push_back(origin + unit(*rng) * a + unit(*rng) * b + noise * gauss(*rng) * n);
+  }
+}
+
+// A room as a LiDAR scan of it sees it [m]: a 6 x 5 m floor, four walls 2.5 m high, a table
+// (a 1.2 x 0.8 m top at 0.75 m, four legs) and a cabinet (0.5 x 0.4 x 1.8 m), about `count`
+// points in proportion to their areas, 3 mm of noise, and 0.2 % stray points in the room's air.
+inline std::vector<Eigen::Vector3d> roomCloud(int count, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::vector<Eigen::Vector3d> points;
+  const double kNoise = 0.003;
+  struct Face {
+    Eigen::Vector3d origin, a, b;
+  };
+  std::vector<Face> faces = {
+      {{0, 0, 0}, {6, 0, 0}, {0, 5, 0}},        // floor
+      {{0, 0, 0}, {0, 5, 0}, {0, 0, 2.5}},      // walls
+      {{6, 0, 0}, {0, 0, 2.5}, {0, 5, 0}},
+      {{0, 0, 0}, {0, 0, 2.5}, {6, 0, 0}},
+      {{0, 5, 0}, {6, 0, 0}, {0, 0, 2.5}},
+      {{2, 1.5, 0.75}, {1.2, 0, 0}, {0, 0.8, 0}},  // table top, seen from above
+  };
+  for (const Eigen::Vector3d& leg : {Eigen::Vector3d(2.05, 1.55, 0), Eigen::Vector3d(3.1, 1.55, 0),
+                                     Eigen::Vector3d(2.05, 2.2, 0), Eigen::Vector3d(3.1, 2.2, 0)}) {
+    faces.push_back({leg, {0.05, 0, 0}, {0, 0, 0.75}});
+    faces.push_back({leg + Eigen::Vector3d(0, 0.05, 0), {0, 0, 0.75}, {0.05, 0, 0}});
+  }
+  const Eigen::Vector3d cabinet(4.8, 4.2, 0);  // its sides and top
+  faces.push_back({cabinet, {0.5, 0, 0}, {0, 0, 1.8}});
+  faces.push_back({cabinet, {0, 0, 1.8}, {0, 0.4, 0}});
+  faces.push_back({cabinet + Eigen::Vector3d(0.5, 0, 0), {0, 0.4, 0}, {0, 0, 1.8}});
+  faces.push_back({cabinet + Eigen::Vector3d(0, 0, 1.8), {0.5, 0, 0}, {0, 0.4, 0}});
+  double area = 0.0;
+  for (const Face& f : faces) area += f.a.cross(f.b).norm();
+  for (const Face& f : faces) {
+    const int n = static_cast<int>(std::lround(0.998 * count * f.a.cross(f.b).norm() / area));
+    addRectanglePoints(f.origin, f.a, f.b, n, kNoise, &rng, &points);
+  }
+  // stray returns in the air (dust, a passer-by)
+  std::uniform_real_distribution<double> x(0.5, 5.5), y(0.5, 4.5), z(0.2, 2.3);
+  for (int i = 0; i < count / 500; ++i) points.emplace_back(x(rng), y(rng), z(rng));
+  return points;
+}
+
+// A table top seen from one side by a depth camera [m]: 1.2 x 0.8 m at height 0.75 m, `noise` of
+// normal noise on its height.
+inline std::vector<Eigen::Vector3d> tableTopCloud(int count, double noise, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::vector<Eigen::Vector3d> points;
+  addRectanglePoints({0.3, -0.4, 0.75}, {1.2, 0, 0}, {0, 0.8, 0}, count, noise, &rng, &points);
+  return points;
+}
+
+// `points` as an XYZ file, one "x y z" line each, 9 significant digits.
+inline std::string xyzText(const std::vector<Eigen::Vector3d>& points) {
+  std::string text;
+  text.reserve(points.size() * 32);
+  char line[96];
+  for (const Eigen::Vector3d& p : points) {
+    std::snprintf(line, sizeof line, "%.9g %.9g %.9g\n", p.x(), p.y(), p.z());
+    text += line;
+  }
+  return text;
+}
+
+}  // namespace glissade::testing

@@ -1,0 +1,203 @@
+// The scan pipeline on scans made the way the world makes them (generated here, not tidied): a
+// binary STL triangle soup, a room-sized LiDAR cloud in metres, a flat table top seen from one
+// side, a mesh in millimetres. Each is checked against an independent computation: every
+// cleaned point inside some part's hull grown by its margin (support functions,
+// enclosure_check.h), every margin within the bound, every part a volume the scene reader takes.
+#include "glissade/scan/scan_pipeline.h"
+
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+#include "enclosure_check.h"
+#include "engine/file_check.h"
+#include "engine/io/mesh_fixtures.h"
+#include "engine/scan/scan_fixtures.h"
+#include "glissade/io/input_error.h"
+#include "glissade/scan/obstacle_limits.h"
+#include "glissade/scan/point_cloud.h"
+
+namespace glissade {
+namespace {
+
+using Eigen::Vector3d;
+
+// The points of `points` that no part covers (the independent support-function check)
+int pointsOutsideParts(const std::vector<ConvexPart>& parts, const std::vector<Vector3d>& points) {
+  std::vector<SupportCheck> checks;
+  for (const ConvexPart& part : parts) checks.emplace_back(part);
+  int outside = 0;
+  for (const Vector3d& p : points) outside += someCovers(checks, p, 1e-9) ? 0 : 1;
+  return outside;
+}
+
+// The smallest over the parts of (the thinnest width of a part's points over its largest
+// extent), along the directions between its points' triples: a part that spans a volume has it
+// well above 0
+double thinnestPartRatio(const std::vector<ConvexPart>& parts) {
+  double thinnest = 1e300;
+  for (const ConvexPart& part : parts) {
+    double width = 1e300, extent = 0.0;
+    const auto& p = part.points;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      for (std::size_t j = i + 1; j < p.size(); ++j) {
+        extent = std::max(extent, (p[j] - p[i]).norm());
+        for (std::size_t k = j + 1; k < p.size(); ++k) {
+          const Vector3d n = (p[j] - p[i]).cross(p[k] - p[i]);
+          if (n.norm() < 1e-15) continue;
+          double lo = 1e300, hi = -1e300;
+          for (const Vector3d& q : p) lo = std::min(lo, n.normalized().dot(q)), hi = std::max(hi, n.normalized().dot(q));
+          width = std::min(width, hi - lo);
+        }
+      }
+    }
+    thinnest = std::min(thinnest, width / std::max(extent, 1e-300));
+  }
+  return thinnest;
+}
+
+std::string pipelineRefusal(const ScanRecipe& recipe) {
+  try {
+    runScanPipeline(recipe);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(ScanFixtures, ABinaryStlSoupIsOneConnectedMeshEnclosedWithinTheMarginBound) {
+  // a torus exported as binary STL: every triangle with its own corners
+  const TriangleSoup torus = testing::torusMesh(0.15, 0.05, 48, 24);
+  ScanRecipe recipe;
+  recipe.input = testing::writeTempFile("torus.stl", testing::binaryStlBytes(torus));
+  const ScanResult scan = runScanPipeline(recipe);
+  const ScanReport& r = scan.report;
+  EXPECT_FALSE(r.point_cloud);
+  EXPECT_EQ(r.input_points, static_cast<int>(torus.vertices.size()));  // welded on reading
+  EXPECT_EQ(r.small_pieces_dropped, 0);                              // one piece, not 2304
+  EXPECT_EQ(r.cleaned_faces, static_cast<int>(torus.triangles.size()));
+  ASSERT_GE(scan.parts.size(), 2u);  // a torus is not convex
+  for (const ConvexPart& part : scan.parts) {
+    EXPECT_LE(part.margin, recipe.max_margin);
+    EXPECT_TRUE(hullSpansVolume(part.points));
+  }
+  EXPECT_EQ(pointsOutsideParts(scan.parts, scan.cleaned.vertices), 0);
+}
+
+TEST(ScanFixtures, ARoomSizedCloudInMetresBecomesPartsWithinTheMarginBound) {
+  // 100,000 points over a 6 x 5 x 2.5 m room; hulls of at most 32 vertices keep the
+  // independent check quick
+  const std::vector<Vector3d> room = testing::roomCloud(100000, 7);
+  ScanRecipe recipe;
+  recipe.input = testing::writeTempFile("room.xyz", testing::xyzText(room));
+  recipe.decomposition.max_hull_vertices = 32;
+  const ScanResult scan = runScanPipeline(recipe);
+  const ScanReport& r = scan.report;
+  EXPECT_TRUE(r.point_cloud);
+  EXPECT_EQ(r.input_points, static_cast<int>(room.size()));
+  EXPECT_NEAR(r.size, std::sqrt(6.0 * 6.0 + 5.0 * 5.0 + 2.5 * 2.5), 0.05);
+  EXPECT_GT(r.outliers_dropped, 0);  // the stray returns
+  EXPECT_LE(r.reconstructed_points, kMostReconstructedPoints);
+  EXPECT_EQ(r.cleaned_points, r.input_points - r.outliers_dropped);
+  EXPECT_LE(static_cast<int>(scan.parts.size()), recipe.part_budget);
+  double largest = 0.0;
+  for (const ConvexPart& part : scan.parts) {
+    largest = std::max(largest, part.margin);
+    EXPECT_LE(static_cast<int>(part.points.size()), 32);
+  }
+  EXPECT_LE(largest, recipe.max_margin);
+  EXPECT_GT(thinnestPartRatio(scan.parts), 1e-4);
+  // every cleaned point: the file's points (as read) that the outlier test keeps
+  const std::vector<Vector3d> as_read = readPointCloudFile(recipe.input);
+  const std::vector<bool> inlier = statisticalInliers(as_read, recipe.outliers);
+  std::vector<Vector3d> cleaned;
+  for (std::size_t i = 0; i < as_read.size(); ++i) {
+    if (inlier[i]) cleaned.push_back(as_read[i]);
+  }
+  ASSERT_EQ(static_cast<int>(cleaned.size()), r.cleaned_points);
+  EXPECT_EQ(pointsOutsideParts(scan.parts, cleaned), 0);
+}
+
+TEST(ScanFixtures, AFlatTableTopSeenFromOneSideBecomesSlabs) {
+  // noisy coplanar points (0.5 mm of noise on 1.2 x 0.8 m) and exactly coplanar ones, through
+  // which no surface can be made
+  for (const double noise : {0.0005, 0.0}) {
+    SCOPED_TRACE(noise);
+    const std::vector<Vector3d> table = testing::tableTopCloud(6000, noise, 3);
+    ScanRecipe recipe;
+    recipe.input = testing::writeTempFile("table.xyz", testing::xyzText(table));
+    recipe.outliers.neighbours = 0;  // every point is kept, and must be enclosed
+    const ScanResult scan = runScanPipeline(recipe);
+    ASSERT_GE(scan.parts.size(), 1u);
+    EXPECT_GE(scan.report.decomposition.slab_parts, 1);
+    for (const ConvexPart& part : scan.parts) {
+      EXPECT_LE(part.margin, recipe.max_margin);
+      EXPECT_TRUE(hullSpansVolume(part.points));
+      // a slab of the margin bound's thickness about the table's plane, not much more
+      double lo = 1e300, hi = -1e300;
+      for (const Vector3d& p : part.points) lo = std::min(lo, p.z()), hi = std::max(hi, p.z());
+      EXPECT_GE(hi - lo, 0.99 * recipe.max_margin);
+      EXPECT_LE(hi - lo, recipe.max_margin + 10 * noise + 1e-9);
+    }
+    EXPECT_EQ(pointsOutsideParts(scan.parts, readPointCloudFile(recipe.input)), 0);
+  }
+}
+
+TEST(ScanFixtures, AMeshInMillimetresIsRefusedAtOnceNamingTheScaleThenFitsWithIt) {
+  // a torus 229 units across, as a part modelled in millimetres
+  const TriangleSoup torus = testing::torusMesh(80.0, 34.5, 48, 24);
+  ScanRecipe recipe;
+  recipe.input = testing::writeTempFile("part-mm.stl", testing::binaryStlBytes(torus));
+  const std::string refusal = pipelineRefusal(recipe);
+  EXPECT_NE(refusal.find("part-mm.stl: size: 331.1 m across (the bounding box's diagonal at scale 1): "
+                         "expected a scan at most 20 m across (--max-size"),
+            std::string::npos) << refusal;
+  EXPECT_NE(refusal.find("--scale 0.001 (--units mm"), std::string::npos) << refusal;
+  // in metres it is 0.229 m across, and enclosed within the bound
+  recipe.scale = 0.001;
+  const ScanResult scan = runScanPipeline(recipe);
+  EXPECT_NEAR(scan.report.size, 0.3312, 1e-3);
+  for (const ConvexPart& part : scan.parts) EXPECT_LE(part.margin, recipe.max_margin);
+  EXPECT_EQ(pointsOutsideParts(scan.parts, scan.cleaned.vertices), 0);
+}
+
+TEST(ScanFixtures, APartOverTheMarginBoundAtThePartBudgetIsAnErrorNamingItAndTheOptions) {
+  // a fine torus that 2 parts of 8 vertices cannot hold within 0.1 mm
+  const TriangleSoup torus = testing::torusMesh(0.15, 0.05, 48, 24);
+  ScanRecipe recipe;
+  recipe.input = testing::writeTempFile("torus.stl", testing::binaryStlBytes(torus));
+  recipe.decomposition.max_parts = 2;
+  recipe.decomposition.max_hull_vertices = 8;
+  recipe.part_budget = 3;
+  recipe.max_margin = 0.0001;
+  const std::string refusal = pipelineRefusal(recipe);
+  EXPECT_NE(refusal.find("torus.stl: part "), std::string::npos) << refusal;
+  EXPECT_NE(refusal.find(" (obstacle scan_"), std::string::npos) << refusal;
+  EXPECT_NE(refusal.find("): margin "), std::string::npos) << refusal;
+  EXPECT_NE(refusal.find("expected a margin within --max-margin 0.0001 m"), std::string::npos) << refusal;
+  for (const char* option : {"--part-budget 3", "--max-vertices (8)", "a larger --max-margin", "--scale or --units"}) {
+    EXPECT_NE(refusal.find(option), std::string::npos) << option << " in " << refusal;
+  }
+}
+
+TEST(ScanFixtures, TheSharedLimitsRefuseARecipeOutsideThem) {
+  ScanRecipe recipe;
+  recipe.input = "scan.stl";
+  recipe.max_margin = 0.15;  // more than a scene's hull may have
+  EXPECT_NE(pipelineRefusal(recipe).find("max_margin: 0.150000: expected a margin in (0, 0.1] m"), std::string::npos)
+      << pipelineRefusal(recipe);
+  recipe.max_margin = kDefaultScanMargin;
+  recipe.max_size = 0.0;
+  EXPECT_NE(pipelineRefusal(recipe).find("max_size"), std::string::npos);
+  recipe.max_size = kDefaultScanSize;
+  recipe.part_budget = 0;
+  EXPECT_NE(pipelineRefusal(recipe).find("part_budget"), std::string::npos);
+  // the flatness the reader refuses, and what it takes
+  EXPECT_FALSE(hullSpansVolume({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}}));
+  EXPECT_TRUE(hullSpansVolume({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 1e-3}}));
+  EXPECT_FALSE(hullSpansVolume({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}));
+}
+
+}  // namespace
+}  // namespace glissade
