@@ -197,7 +197,11 @@ void LimitationBuilder::addJointLimits(const KinematicsData& kinematics, const M
   for (int i = 0; i < robot_.dof(); ++i) {
     const JointModel& joint = robot_.joints[i];
     if (joint.continuous) continue;
-    const double activation = jointActivation(i);
+    // a prismatic joint's limits are in metres: in fixed mode, the obstacles' distance
+    const double activation =
+        joint.type == JointType::kPrismatic && options_.activation == ActivationMode::kFixed
+            ? options_.activation_distance
+            : jointActivation(i);
     const double q = kinematics.q[i];
     const double qd = (*qd_)[i];
     const double to_upper = joint.q_max - q;

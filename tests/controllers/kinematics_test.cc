@@ -143,6 +143,32 @@ TEST(Kinematics, JacoPointJacobianMatchesFiniteDifferences) {
   expectJacobianMatchesFiniteDifferences(loadAssetRobot("jaco3"), 2);
 }
 
+// The UR5 with its second and fifth joints made prismatic (limits in metres, sign -1 on one):
+// the columns [z; 0] against finite differences, and the slide along z of the joint frame.
+TEST(Kinematics, PrismaticJointsSlideAlongTheirAxisAndTheirColumnIsTheAxis) {
+  RobotModel robot = loadAssetRobot("ur5");
+  for (int i : {1, 4}) {
+    robot.joints[i].type = JointType::kPrismatic;
+    robot.joints[i].q_min = -0.3;
+    robot.joints[i].q_max = 0.4;
+  }
+  robot.joints[4].sign = -1.0;
+  robot.joints[4].offset = 0.05;
+  expectJacobianMatchesFiniteDifferences(robot, 4);
+  KinematicsData data(robot);
+  std::mt19937 rng(9);
+  const VectorQ q = randomConfiguration(robot, &rng);
+  forwardKinematics(robot, q, &data);
+  // link 1's frame: link 0's, the joint origin, then a slide of sign * q + offset along z
+  const Eigen::Isometry3d X_expected =
+      data.X_W_L[0] * robot.joints[1].X_parent_joint * Eigen::Translation3d(0, 0, q[1]);
+  EXPECT_LT((data.X_W_L[1].matrix() - X_expected.matrix()).cwiseAbs().maxCoeff(), 1e-15);
+  Matrix6Q J;
+  pointJacobian(robot, data, 5, data.X_W_E.translation(), &J);
+  EXPECT_EQ((J.block<3, 1>(0, 4) + data.X_W_L[4].linear().col(2)).norm(), 0.0);
+  EXPECT_EQ((J.block<3, 1>(3, 4).norm()), 0.0);
+}
+
 TEST(Kinematics, EndEffectorJacobianShapes) {
   for (const char* name : {"ur5", "jaco3"}) {
     const RobotModel robot = loadAssetRobot(name);

@@ -530,3 +530,45 @@ TEST(LimitationBuilder, ConditioningLimitationRefusesLosingRank) {
 
 }  // namespace
 }  // namespace glissade
+
+namespace glissade {
+namespace {
+
+// UR5 with its third joint made continuous and its first a lift of 0.5 m: the continuous joint
+// has no limit limitation anywhere; the lift's limits are in metres, activated in fixed mode at
+// the obstacles' distance.
+TEST(LimitationBuilder, ContinuousJointsHaveNoLimitsAndPrismaticOnesAreInMetres) {
+  RobotModel robot = loadAssetRobot("ur5");
+  robot.joints[2].continuous = true;
+  robot.joints[0].type = JointType::kPrismatic;
+  robot.joints[0].q_min = 0.0;
+  robot.joints[0].q_max = 0.5;
+  robot.joints[0].qd_max = 0.3;
+  for (JointModel& j : robot.joints) j.qdd_max = std::numeric_limits<double>::infinity();
+  LimitationOptions options;
+  options.singularities = false;
+  options.activation_distance = 0.02;  // m
+  options.activation_angle = 0.2;      // rad: would reach 0.2 m if applied to the lift
+  Tick t(robot, options);
+  auto limitsOf = [&](int joint) {
+    int count = 0;
+    for (int i = 0; i < t.set.count; ++i) {
+      count += t.set[i].source == LimitationSource::kJointLimit && t.set[i].index == joint;
+    }
+    return count;
+  };
+  VectorQ q(6);
+  q << 0.45, -1.2, 1000.0, 0.0, -1.5, 0.2;  // the lift 5 cm below its top, far beyond 0.02 m
+  t.at(q);
+  t.build();
+  EXPECT_EQ(limitsOf(2), 0);
+  EXPECT_EQ(limitsOf(0), 0);
+  q[0] = 0.49;  // 1 cm below: within 0.02 m
+  t.at(q);
+  t.build();
+  EXPECT_EQ(limitsOf(0), 1);
+  EXPECT_EQ(limitsOf(2), 0);
+}
+
+}  // namespace
+}  // namespace glissade

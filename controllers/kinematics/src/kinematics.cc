@@ -11,9 +11,14 @@ void forwardKinematics(const RobotModel& model, const VectorQ& q, KinematicsData
   Eigen::Isometry3d X_W_parent = Eigen::Isometry3d::Identity();
   for (int i = 0; i < model.dof(); ++i) {
     const JointModel& joint = model.joints[i];
-    // the joint frame at theta = 0, then the rotation about its z axis
-    const Eigen::AngleAxisd R_J_L(jointAngle(joint, q[i]), Eigen::Vector3d::UnitZ());
-    data->X_W_L[i] = X_W_parent * joint.X_parent_joint * R_J_L;
+    // the joint frame at theta = 0, then the rotation about (or the slide along) its z axis
+    if (joint.type == JointType::kPrismatic) {
+      const Eigen::Translation3d p_J_L(0.0, 0.0, jointAngle(joint, q[i]));
+      data->X_W_L[i] = X_W_parent * joint.X_parent_joint * p_J_L;
+    } else {
+      const Eigen::AngleAxisd R_J_L(jointAngle(joint, q[i]), Eigen::Vector3d::UnitZ());
+      data->X_W_L[i] = X_W_parent * joint.X_parent_joint * R_J_L;
+    }
     X_W_parent = data->X_W_L[i];
   }
   data->X_W_E = X_W_parent * model.X_Ln_E;
@@ -24,10 +29,15 @@ void pointJacobian(const RobotModel& model, const KinematicsData& data, int link
   const int n = model.dof();
   J_WP->setZero(6, n);
   for (int j = 0; j <= link && j < n; ++j) {
-    // joint j turns link j about the z axis of link frame j, through its origin
+    // joint j turns link j about the z axis of link frame j, through its origin, or slides it
+    // along that axis: the column [z; 0]
     const Eigen::Vector3d z_W = data.X_W_L[j].linear().col(2);
-    const Eigen::Vector3d o_W = data.X_W_L[j].translation();
     const double s = model.joints[j].sign;
+    if (model.joints[j].type == JointType::kPrismatic) {
+      J_WP->block<3, 1>(0, j) = s * z_W;
+      continue;
+    }
+    const Eigen::Vector3d o_W = data.X_W_L[j].translation();
     J_WP->block<3, 1>(0, j) = s * z_W.cross(p_W - o_W);
     J_WP->block<3, 1>(3, j) = s * z_W;
   }

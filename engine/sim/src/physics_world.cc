@@ -75,7 +75,7 @@ PhysicsWorld::PhysicsWorld(const RobotModel& robot, const std::vector<ObstacleMo
   w.world->getDispatchInfo().m_deterministicOverlappingPairs = true;
   w.world->setGravity(btVector3(0, 0, -9.81));
 
-  // the arm: a fixed base at the world origin, one revolute joint per link
+  // the arm: a fixed base at the world origin, one revolute or prismatic joint per link
   const int n = robot.dof();
   w.body = std::make_unique<btMultiBody>(n, 0.0, btVector3(0, 0, 0), true, false);
   w.body->setBaseWorldTransform(btTransform::getIdentity());
@@ -88,12 +88,22 @@ PhysicsWorld::PhysicsWorld(const RobotModel& robot, const std::vector<ObstacleMo
     Eigen::Vector3d inertia = l.I_com.diagonal();
     if (inertia.maxCoeff() <= 0) inertia = Eigen::Vector3d::Constant(1e-4);
     inertia = inertia.cwiseMax(1e-6);
-    const Eigen::Isometry3d X_zero =
-        j.X_parent_joint * Eigen::AngleAxisd(j.offset, Eigen::Vector3d::UnitZ());
-    const Eigen::Quaterniond R_parent_this(X_zero.linear());
-    w.body->setupRevolute(i, mass, toBt(inertia), i - 1, toBt(R_parent_this.inverse()),
-                          btVector3(0, 0, j.sign), toBt(X_zero.translation() - parent_com),
-                          toBt(l.p_L_com), true);
+    if (j.type == JointType::kPrismatic) {
+      // a slide along z of the joint frame: Bullet's joint position is then sign * q
+      const Eigen::Isometry3d X_zero =
+          j.X_parent_joint * Eigen::Translation3d(0.0, 0.0, j.offset);
+      const Eigen::Quaterniond R_parent_this(X_zero.linear());
+      w.body->setupPrismatic(i, mass, toBt(inertia), i - 1, toBt(R_parent_this.inverse()),
+                             btVector3(0, 0, j.sign), toBt(X_zero.translation() - parent_com),
+                             toBt(l.p_L_com), true);
+    } else {
+      const Eigen::Isometry3d X_zero =
+          j.X_parent_joint * Eigen::AngleAxisd(j.offset, Eigen::Vector3d::UnitZ());
+      const Eigen::Quaterniond R_parent_this(X_zero.linear());
+      w.body->setupRevolute(i, mass, toBt(inertia), i - 1, toBt(R_parent_this.inverse()),
+                            btVector3(0, 0, j.sign), toBt(X_zero.translation() - parent_com),
+                            toBt(l.p_L_com), true);
+    }
     parent_com = l.p_L_com;
   }
   w.body->finalizeMultiDof();

@@ -11,7 +11,7 @@ namespace glissade {
 struct KinematicsData {
   explicit KinematicsData(const RobotModel& model);
 
-  VectorQ q;                              // the configuration these poses belong to [rad]
+  VectorQ q;                              // the configuration these poses belong to [rad, m]
   std::vector<Eigen::Isometry3d> X_W_L;   // pose of every link frame in the world
   Eigen::Isometry3d X_W_E = Eigen::Isometry3d::Identity();  // end-effector pose
 };
@@ -33,7 +33,7 @@ void endEffectorJacobian(const RobotModel& model, const KinematicsData& data, Ma
 VectorT endEffectorVelocity(const RobotModel& model, const KinematicsData& data,
                             const VectorQ& qd);
 
-// Joint angle theta_i = sign_i * q_i + offset_i of joint i [rad].
+// Joint position theta_i = sign_i * q_i + offset_i of joint i [rad, or m for a prismatic joint].
 inline double jointAngle(const JointModel& joint, double q) { return joint.sign * q + joint.offset; }
 
 }  // namespace glissade

@@ -15,20 +15,29 @@ enum class TaskSpace {
   kTwist,        // 6-D twist [vx vy vz wx wy wz] [m/s, rad/s]
 };
 
-// One revolute joint. The link it moves has the frame
-//   X_W_Li = X_W_L(i-1) * X_parent_joint * Rz(theta),  theta = sign * q + offset,
-// so joint i turns about the z axis of its own frame.
+// How a joint moves the link after it.
+enum class JointType {
+  kRevolute,   // turns about the z axis of its frame [rad]
+  kPrismatic,  // slides along the z axis of its frame [m]
+};
+
+// One joint. The link it moves has the frame
+//   revolute:  X_W_Li = X_W_L(i-1) * X_parent_joint * Rz(theta),
+//   prismatic: X_W_Li = X_W_L(i-1) * X_parent_joint * Tz(theta),  theta = sign * q + offset,
+// so joint i turns about, or slides along, the z axis of its own frame. Positions, limits and
+// speeds are in radians for a revolute joint and in metres for a prismatic one.
 struct JointModel {
   std::string name;
+  JointType type = JointType::kRevolute;
   Eigen::Isometry3d X_parent_joint = Eigen::Isometry3d::Identity();  // at theta = 0
   double sign = 1.0;        // d theta / d q [-]
-  double offset = 0.0;      // theta at q = 0 [rad]
-  bool continuous = false;  // true: no position limits
-  double q_min = 0.0;       // lower position limit [rad]
-  double q_max = 0.0;       // upper position limit [rad]
-  double qd_max = 0.0;      // speed limit [rad/s]
-  double torque_max = 0.0;  // actuator torque limit [N m]
-  // acceleration limit of the drive [rad/s^2]: its velocity interface ramps every change of
+  double offset = 0.0;      // theta at q = 0 [rad or m]
+  bool continuous = false;  // true: no position limits (a revolute joint only)
+  double q_min = 0.0;       // lower position limit [rad or m]
+  double q_max = 0.0;       // upper position limit [rad or m]
+  double qd_max = 0.0;      // speed limit [rad/s or m/s]
+  double torque_max = 0.0;  // actuator torque limit [N m], force limit of a prismatic one [N]
+  // acceleration limit of the drive [rad/s^2 or m/s^2]: its velocity interface ramps every change of
   // the command at this rate (the leading joint's, as UR's speedj does); infinite: a change
   // is followed at once
   double qdd_max = std::numeric_limits<double>::infinity();
