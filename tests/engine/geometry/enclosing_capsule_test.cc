@@ -3,6 +3,7 @@
 #include "glissade/geometry/enclosing_capsule.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <random>
 
@@ -57,6 +58,61 @@ TEST(EnclosingCapsuleTest, IsTightOnPointsOfACapsule) {
   const CapsuleModel one = enclosingCapsule({Vector3d(1, 2, 3)}, 0.01);
   EXPECT_EQ(one.p_L_a, one.p_L_b);
   EXPECT_NEAR(one.radius, 0.01, 1e-11);
+}
+
+// A triangle soup (each triangle its own vertices, as binary STL) of an L-shaped bar: every
+// point of every triangle (its corners and random points inside it) lies in the capsules, the
+// L gets more than one capsule and less volume than one capsule around it all.
+TEST(EnclosingCapsuleTest, CapsulesAroundAMeshContainEveryTriangleWhole) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::vector<Vector3d> vertices;
+  std::vector<std::array<int, 3>> triangles;
+  auto box = [&](const Vector3d& lo, const Vector3d& hi, int n) {
+    // random triangles with corners on the box's surface
+    for (int t = 0; t < n; ++t) {
+      for (int k = 0; k < 3; ++k) {
+        Vector3d p(lo.x() + u(rng) * (hi.x() - lo.x()), lo.y() + u(rng) * (hi.y() - lo.y()),
+                   lo.z() + u(rng) * (hi.z() - lo.z()));
+        const int axis = t % 3;
+        p[axis] = (k + t) % 2 ? lo[axis] : hi[axis];
+        vertices.push_back(p);
+      }
+      const int base = static_cast<int>(vertices.size()) - 3;
+      triangles.push_back({base, base + 1, base + 2});
+    }
+  };
+  box(Vector3d(0, 0, 0), Vector3d(0.4, 0.05, 0.05), 600);
+  box(Vector3d(0.35, 0, 0), Vector3d(0.4, 0.05, 0.3), 600);
+  for (int max_capsules : {1, 3, 6}) {
+    const std::vector<CapsuleModel> capsules = enclosingCapsules(vertices, triangles, max_capsules);
+    ASSERT_GE(capsules.size(), 1u);
+    ASSERT_LE(static_cast<int>(capsules.size()), max_capsules);
+    auto outside = [&](const Vector3d& p) {
+      double best = 1e9;
+      for (const CapsuleModel& c : capsules) best = std::min(best, segmentDistance(p, c.p_L_a, c.p_L_b) - c.radius);
+      return best;
+    };
+    for (const std::array<int, 3>& t : triangles) {
+      for (int k = 0; k < 4; ++k) {
+        double a = u(rng), b = u(rng);
+        if (a + b > 1) a = 1 - a, b = 1 - b;
+        const Vector3d p = k < 3 ? vertices[t[k]]
+                                 : vertices[t[0]] + a * (vertices[t[1]] - vertices[t[0]]) +
+                                       b * (vertices[t[2]] - vertices[t[0]]);
+        ASSERT_LE(outside(p), 1e-12) << max_capsules;
+      }
+    }
+    // the check can fail: a point half a metre off the bar's far end
+    EXPECT_GT(outside(Vector3d(-0.5, 0.025, 0.025)), 0.0);
+    if (max_capsules > 1) {
+      EXPECT_GT(capsules.size(), 1u);
+      double volume = 0.0;
+      for (const CapsuleModel& c : capsules) volume += capsuleVolume(c);
+      const std::vector<CapsuleModel> one = enclosingCapsules(vertices, triangles, 1);
+      EXPECT_LT(volume, 0.7 * capsuleVolume(one[0]));
+    }
+  }
 }
 
 }  // namespace
