@@ -135,6 +135,12 @@ int main(int argc, char** argv) {
   scan_cmd->add_option("--max-vertices", scan.max_vertices, "most vertices per part");
   scan_cmd->add_option("--concavity", scan.concavity, "allowed concavity, of the diagonal");
   scan_cmd->add_option("--decimate", scan.decimate, "faces to decimate to first");
+  scan_cmd->add_option("--max-margin", scan.max_margin,
+                       "split parts until every margin is within this [m] (at most 0.1)");
+  scan_cmd->add_option("--part-budget", scan.part_budget, "most parts the splitting may reach");
+  scan_cmd->add_option("--max-size", scan.max_size,
+                       "refuse a scan larger across than this [m] (wrong units: see --scale)");
+  scan_cmd->add_option("--units", scan.units, "the input's units, mm, cm or m (--scale by name)");
   scan_cmd->add_flag("--quiet", scan_quiet, "no progress bar");
 
   glissade::StudyOptions study;

@@ -13,6 +13,7 @@
 
 #include "glissade/io/input_error.h"
 #include "glissade/io/mesh_file.h"
+#include "glissade/scan/obstacle_limits.h"
 #include "glissade/scan/scan_pipeline.h"
 #include "glissade/scene/scene.h"
 #include "glissade/scene/scene_scans.h"
@@ -22,13 +23,30 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-// A progress bar with the stage and an estimate of the time left, on standard error. The
-// fraction shown never goes back (HACD may restart with other settings).
-class ProgressBar {
+// Progress on standard error. On a terminal, a bar with the stage and an estimate of the time
+// left, redrawn in place (the fraction shown never goes back: HACD may restart with other
+// settings); elsewhere (a log file, a pipe), one line per stage with its name and time, and
+// nothing else.
+class ScanProgressReporter {
  public:
-  explicit ProgressBar(bool on) : on_(on), start_(Clock::now()) {}
+  explicit ScanProgressReporter(bool on)
+      : on_(on), terminal_(::isatty(STDERR_FILENO) != 0), start_(Clock::now()), stage_start_(start_) {}
+
   void operator()(double fraction, const char* stage) {
     if (!on_) return;
+    if (!terminal_) {
+      // a stage ends when the next begins ("done" ends the last)
+      if (stage_ != stage) {
+        const Clock::time_point now = Clock::now();
+        if (!stage_.empty()) {
+          std::fprintf(stderr, "%s %.2f s\n", stage_.c_str(), std::chrono::duration<double>(now - stage_start_).count());
+          std::fflush(stderr);
+        }
+        stage_ = stage;
+        stage_start_ = now;
+      }
+      return;
+    }
     shown_ = std::max(shown_, std::clamp(fraction, 0.0, 1.0));
     const double elapsed = std::chrono::duration<double>(Clock::now() - start_).count();
     const int filled = static_cast<int>(30 * shown_);
@@ -41,7 +59,10 @@ class ProgressBar {
 
  private:
   bool on_;
+  bool terminal_;
   Clock::time_point start_;
+  Clock::time_point stage_start_;
+  std::string stage_;
   double shown_ = 0.0;
 };
 
@@ -58,8 +79,19 @@ Eigen::Vector3d vector3(const std::vector<double>& v, const char* flag) {
 // The command line as a recipe, each flag checked under its own name.
 ScanRecipe recipeOf(const ScanOptions& o) {
   if (o.out.empty()) throw InputError("--out: (missing): expected a scene file to write");
-  if (!(o.scale > 0.0) || !std::isfinite(o.scale)) {
-    throw InputError("--scale: " + std::to_string(o.scale) + ": expected a factor > 0");
+  if (!(o.scale >= kLeastScanScale && o.scale <= kMostScanScale)) {
+    throw InputError("--scale: " + std::to_string(o.scale) + ": expected a factor in [1e-6, 1e6] m per unit");
+  }
+  // --units names a scale: with --scale too, they must agree
+  double scale = o.scale;
+  if (!o.units.empty()) {
+    const double named = o.units == "mm" ? 0.001 : o.units == "cm" ? 0.01 : o.units == "m" ? 1.0 : 0.0;
+    if (named == 0.0) throw InputError("--units: " + o.units + ": expected mm, cm or m");
+    if (o.scale != 1.0 && o.scale != named) {
+      throw InputError("--units: " + o.units + " with --scale " + std::to_string(o.scale) +
+                       ": expected one of them, or the two agreeing");
+    }
+    scale = named;
   }
   if (o.up != "z" && o.up != "y") throw InputError("--up: " + o.up + ": expected z or y");
   auto check = [](bool ok, const char* flag, const std::string& value, const char* expected) {
@@ -76,9 +108,15 @@ ScanRecipe recipeOf(const ScanOptions& o) {
         "a number of neighbours >= 0 (0: off)");
   check(o.outlier_sigmas > 0.0 && std::isfinite(o.outlier_sigmas), "--outlier-sigmas",
         std::to_string(o.outlier_sigmas), "a number of standard deviations > 0");
+  check(o.max_margin > 0.0 && o.max_margin <= kMostHullMargin, "--max-margin", std::to_string(o.max_margin),
+        "a margin in (0, 0.1] m (the most a scene's hull obstacle may have)");
+  check(o.part_budget >= 1 && o.part_budget <= kMostScanParts, "--part-budget", std::to_string(o.part_budget),
+        "a number of parts from 1 to 10000");
+  check(o.max_size > 0.0 && o.max_size <= kMostScanSize, "--max-size", std::to_string(o.max_size),
+        "a size in (0, 1000] m");
   ScanRecipe r;
   r.input = o.input;
-  r.scale = o.scale;
+  r.scale = scale;
   r.up = o.up[0];
   r.rpy = vector3(o.rpy, "--rpy");
   r.p_B = vector3(o.translate, "--translate");
@@ -100,6 +138,9 @@ ScanRecipe recipeOf(const ScanOptions& o) {
   r.decomposition.max_hull_vertices = o.max_vertices;
   r.decomposition.concavity = o.concavity;
   r.decomposition.decimate_to_triangles = o.decimate;
+  r.max_margin = o.max_margin;
+  r.part_budget = o.part_budget;
+  r.max_size = o.max_size;
   return r;
 }
 
@@ -138,6 +179,58 @@ void writeYaml(const std::string& path, const std::string& comment, const YAML::
   if (!out) throw InputError(path, 0, "--out", path, "a file written whole");
 }
 
+// The files of one scan's output, written so that a failure leaves the directory as it was: the
+// scene (or fragment) is written under a pending name beside the output and takes the output's
+// name only when committed; the cleaned scan mesh is written under its own name (the scene names
+// it), a file already there kept aside until then and put back otherwise.
+class ScanOutputFiles {
+ public:
+  explicit ScanOutputFiles(const std::filesystem::path& out)
+      : out_(out),
+        mesh_(out.parent_path() / (out.stem().string() + ".scan.obj")),
+        pending_(out.parent_path() / ("." + out.stem().string() + ".pending-" + std::to_string(::getpid()) + ".yaml")),
+        kept_mesh_(out.parent_path() / ("." + mesh_.filename().string() + ".kept-" + std::to_string(::getpid()))) {}
+
+  ~ScanOutputFiles() {
+    if (committed_) return;
+    std::error_code ignored;
+    std::filesystem::remove(pending_, ignored);
+    if (mesh_written_) std::filesystem::remove(mesh_, ignored);
+    if (mesh_kept_) std::filesystem::rename(kept_mesh_, mesh_, ignored);
+  }
+
+  // The mesh's name, as the scene names it (beside the scene).
+  std::string meshName() const { return mesh_.filename().string(); }
+  // Where the scene is written before it is committed.
+  std::string pendingPath() const { return pending_.string(); }
+
+  void writeMesh(const TriangleSoup& mesh) {
+    std::error_code error;
+    if (std::filesystem::exists(mesh_)) {
+      std::filesystem::rename(mesh_, kept_mesh_, error);
+      if (error) throw InputError(mesh_.string(), 0, "--out", mesh_.string(), "a scan mesh that can be replaced");
+      mesh_kept_ = true;
+    }
+    mesh_written_ = true;
+    writeObjFile(mesh_.string(), mesh);
+  }
+
+  // The pending scene takes the output's name; the mesh kept aside is removed.
+  void commit() {
+    std::error_code error;
+    std::filesystem::rename(pending_, out_, error);
+    if (error) throw InputError(out_.string(), 0, "--out", out_.string(), "a file that can be written");
+    committed_ = true;
+    if (mesh_kept_) std::filesystem::remove(kept_mesh_, error);
+  }
+
+ private:
+  std::filesystem::path out_, mesh_, pending_, kept_mesh_;
+  bool mesh_written_ = false;
+  bool mesh_kept_ = false;
+  bool committed_ = false;
+};
+
 }  // namespace
 
 nlohmann::json scanToScene(const ScanOptions& o) {
@@ -146,15 +239,18 @@ nlohmann::json scanToScene(const ScanOptions& o) {
   const std::string base_path = resolveScenePath(o.base_scene);
   loadSceneWithScans(base_path);  // the base must be a valid scene itself
 
-  ProgressBar bar(o.progress);
+  ScanProgressReporter bar(o.progress);
   const ScanResult scan = runScanPipeline(recipe, std::ref(bar));
   const ScanReport& r = scan.report;
   const DecompositionReport& d = r.decomposition;
 
-  // the cleaned scan beside the output, for display
+  // the cleaned scan beside the output, for display; the scene or fragment is loaded back from
+  // a pending file before it takes the output's name (files.commit), and on any failure nothing
+  // is left written (files' destructor)
   const std::filesystem::path out_path(o.out);
-  const std::string mesh_name = out_path.stem().string() + ".scan.obj";
-  writeObjFile((out_path.parent_path() / mesh_name).string(), scan.cleaned);
+  ScanOutputFiles files(out_path);
+  files.writeMesh(scan.cleaned);
+  const std::string mesh_name = files.meshName();
   char comment[256];
   std::snprintf(comment, sizeof comment,
                 "# Written by `glissade scan %s`: %zu convex parts enclosing every cleaned input "
@@ -168,10 +264,10 @@ nlohmann::json scanToScene(const ScanOptions& o) {
     fragment["description"] = "scan of " + o.input + " (glissade scan)";
     fragment["scan_mesh"] = mesh_name;
     fragment["obstacles"] = hullObstacles(scan.parts);
-    writeYaml(o.out, comment, fragment);
+    writeYaml(files.pendingPath(), comment, fragment);
     YAML::Node check = baseSceneNode(base_path);
     if (o.replace_obstacles) check.remove("obstacles");
-    check["include"].push_back(std::filesystem::absolute(out_path).string());
+    check["include"].push_back(std::filesystem::absolute(files.pendingPath()).string());
     const std::filesystem::path check_path =
         std::filesystem::temp_directory_path() / ("glissade-scan-check-" + std::to_string(::getpid()) + ".yaml");
     writeYaml(check_path.string(), "", check);
@@ -194,9 +290,10 @@ nlohmann::json scanToScene(const ScanOptions& o) {
     scene["scan_mesh"] = mesh_name;
     scene["name"] = out_path.stem().string();
     scene["description"] = "scan of " + o.input + " on " + o.base_scene + " (glissade scan)";
-    writeYaml(o.out, comment, scene);
-    loadSceneWithScans(o.out);  // what was written loads as a scene
+    writeYaml(files.pendingPath(), comment, scene);
+    loadSceneWithScans(files.pendingPath());  // what was written loads as a scene
   }
+  files.commit();
 
   nlohmann::json report;
   report["input"] = o.input;
@@ -211,6 +308,10 @@ nlohmann::json scanToScene(const ScanOptions& o) {
   report["decimated_faces"] = d.decimated_triangles;
   report["parts"] = d.parts;
   report["inside_parts_dropped"] = d.dropped_inside_parts;
+  report["split_parts"] = d.split_parts;
+  report["slab_parts"] = d.slab_parts;
+  report["size_m"] = r.size;
+  report["reconstructed_points"] = r.reconstructed_points;
   report["output_vertices"] = d.output_vertices;
   report["output_faces"] = r.output_faces;
   report["mesh_volume_m3"] = d.mesh_volume;
@@ -232,24 +333,26 @@ std::string scanReportText(const nlohmann::json& r) {
   char line[320];
   if (r["point_cloud"].get<bool>()) {
     std::snprintf(line, sizeof line,
-                  "input      point cloud of %d points (%d outside the crop, %d outliers dropped); "
-                  "surface of %d faces through the %d left\n",
-                  r["input_vertices"].get<int>(), r["cropped_points"].get<int>(),
+                  "input      point cloud of %d points, %.3g m across (%d outside the crop, %d "
+                  "outliers dropped); surface of %d faces through %d of the %d left\n",
+                  r["input_vertices"].get<int>(), r["size_m"].get<double>(), r["cropped_points"].get<int>(),
                   r["outliers_dropped"].get<int>(), r["cleaned_faces"].get<int>(),
-                  r["cleaned_points"].get<int>());
+                  r["reconstructed_points"].get<int>(), r["cleaned_points"].get<int>());
   } else {
     std::snprintf(line, sizeof line,
-                  "input      %d vertices, %d faces (%d vertices outside the crop, %d small "
-                  "pieces dropped: %d faces left)\n",
-                  r["input_vertices"].get<int>(), r["input_faces"].get<int>(),
+                  "input      %d vertices, %d faces, %.3g m across (%d vertices outside the crop, "
+                  "%d small pieces dropped: %d faces left)\n",
+                  r["input_vertices"].get<int>(), r["input_faces"].get<int>(), r["size_m"].get<double>(),
                   r["cropped_points"].get<int>(), r["small_pieces_dropped"].get<int>(),
                   r["cleaned_faces"].get<int>());
   }
   s << line;
   std::snprintf(line, sizeof line,
-                "output     %d convex parts (%d inside others dropped), %d vertices, %d faces\n",
-                r["parts"].get<int>(), r["inside_parts_dropped"].get<int>(),
-                r["output_vertices"].get<int>(), r["output_faces"].get<int>());
+                "output     %d convex parts (%d added by splitting to the margin bound, %d slabs, "
+                "%d inside others dropped), %d vertices, %d faces\n",
+                r["parts"].get<int>(), r["split_parts"].get<int>(), r["slab_parts"].get<int>(),
+                r["inside_parts_dropped"].get<int>(), r["output_vertices"].get<int>(),
+                r["output_faces"].get<int>());
   s << line;
   std::snprintf(line, sizeof line, "volume     hulls %.6f m^3 vs mesh %.6f m^3 (overlaps counted twice)\n",
                 r["hull_volume_m3"].get<double>(), r["mesh_volume_m3"].get<double>());

@@ -17,6 +17,7 @@ struct ScanOptions {
   std::string base_scene = "ch3-zones";  // robot, start, task and other obstacles come from it
   bool replace_obstacles = false;      // drop the base scene's obstacles
   double scale = 1.0;                  // input units to metres [m per unit]
+  std::string units;                   // "mm", "cm" or "m": the scale by name ("" for --scale)
   std::string up = "z";                // the input's up axis: z or y
   std::vector<double> rpy;             // then turned (fixed-axis x, y, z) [rad]
   std::vector<double> translate;       // then moved into the robot's base frame [m]
@@ -29,12 +30,17 @@ struct ScanOptions {
   int max_vertices = 64;               // most vertices per part
   double concavity = 0.01;             // of the bounding diagonal [-]
   int decimate = 2000;                 // triangles the mesh is decimated to first
-  bool progress = true;                // a progress bar on standard error
+  double max_margin = 0.02;            // parts are split until every margin is within this [m]
+  int part_budget = 256;               // most parts the splitting may reach
+  double max_size = 20.0;              // a larger scan (bounding-box diagonal) is refused [m]
+  bool progress = true;                // progress on standard error: a bar on a terminal, else
+                                       // one line per stage (its name and time)
 };
 
-// Reads, cleans and decomposes the scan, writes the scene or fragment (checked by loading it
-// back, a fragment through a scene that includes it) and returns the report. Bad input is an
-// InputError.
+// Reads, cleans and decomposes the scan, writes the scene or fragment and returns the report.
+// What is written is loaded back (a fragment through a scene that includes it) from a file
+// beside the output before it takes the output's name, so that a scene glissade cannot load is
+// never left behind. Bad input is an InputError, with nothing written.
 nlohmann::json scanToScene(const ScanOptions& options);
 
 // The report as text for the terminal.
