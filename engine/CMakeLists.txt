@@ -48,9 +48,9 @@ glissade_engine_layer(scan
   PRIVATE CGAL::CGAL PkgConfig::XXHASH)
 
 glissade_engine_layer(scene
-  SOURCES robot_file.cc scene.cc scene_scans.cc urdf_robot.cc
+  SOURCES mesh_capsules_cache.cc robot_file.cc scene.cc scene_scans.cc urdf_robot.cc
   PUBLIC glissade::scan
-  PRIVATE urdfdom::urdfdom_model)
+  PRIVATE urdfdom::urdfdom_model PkgConfig::XXHASH)
 target_compile_definitions(glissade_scene PRIVATE
   GLISSADE_SOURCE_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets")
 

@@ -22,9 +22,25 @@ nlohmann::json toJson(const Eigen::Ref<const Eigen::VectorXd>& v) {
 nlohmann::json inspect(const InspectOptions& options) {
   Scene scene;
   if (!options.scene.empty()) {
+    if (!options.base.empty() || !options.tip.empty() || !options.task_space.empty()) {
+      const std::string given = !options.base.empty() ? "--base: " + options.base
+                                : !options.tip.empty() ? "--tip: " + options.tip
+                                                       : "--task-space: " + options.task_space;
+      throw InputError(given + ": expected --robot (a scene chooses its chain with robot: {file, "
+                               "base, tip, task_space})");
+    }
     scene = loadSceneWithScans(resolveScenePath(options.scene));
   } else {
-    scene.robot = loadRobotFile(resolveRobotPath(options.robot));
+    UrdfOptions chain;
+    chain.base_link = options.base;
+    chain.tip_link = options.tip;
+    if (!options.task_space.empty()) {
+      if (options.task_space != "twist" && options.task_space != "translation") {
+        throw InputError("--task-space: " + options.task_space + ": expected twist or translation");
+      }
+      chain.task_space = options.task_space == "twist" ? TaskSpace::kTwist : TaskSpace::kTranslation;
+    }
+    scene.robot = loadRobotFile(resolveRobotPath(options.robot), chain);
     scene.q_start = VectorQ::Zero(scene.robot.dof());
   }
   const RobotModel& robot = scene.robot;
@@ -154,6 +170,7 @@ nlohmann::json inspect(const InspectOptions& options) {
   for (int i = 0; i < n; ++i) {
     const JointModel& j = robot.joints[i];
     nlohmann::json e = {{"name", j.name}, {"q", q[i]}};
+    if (j.type == JointType::kPrismatic) e["type"] = "prismatic";
     if (!j.continuous) {
       e["to_lower"] = q[i] - j.q_min;
       e["to_upper"] = j.q_max - q[i];

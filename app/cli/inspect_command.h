@@ -12,6 +12,9 @@ namespace glissade {
 struct InspectOptions {
   std::string scene;                    // scene name or file (robot, obstacles, zones, options)
   std::string robot = "ur5";            // robot name or file, when there is no scene
+  std::string base;                     // with --robot: a URDF's base link (empty: its root)
+  std::string tip;                      // with --robot: a URDF's tip link (empty: its only leaf)
+  std::string task_space;               // with --robot: a URDF's task space (empty: twist)
   std::vector<double> q;                // configuration [rad]; empty: the robot's zero
   std::vector<double> command;          // optional user command to filter [m/s, rad/s]
   std::string mode = "tr-tr";           // filter mode for `command`

@@ -162,12 +162,20 @@ YAML::Node hullObstacles(const std::vector<ConvexPart>& parts) {
   return obstacles;
 }
 
-// The base scene's YAML with its robot as an absolute path (it may be relative to the base).
+// The base scene's YAML with its robot as an absolute path (it may be relative to the base),
+// in either form (`robot: FILE` or `robot: {file: FILE, base: ..., tip: ...}`).
 YAML::Node baseSceneNode(const std::string& base_path) {
   YAML::Node scene = YAML::LoadFile(base_path);
+  YAML::Node file = scene["robot"].IsMap() ? scene["robot"]["file"] : scene["robot"];
   const std::filesystem::path robot =
-      std::filesystem::path(base_path).parent_path() / scene["robot"].as<std::string>();
-  if (std::filesystem::is_regular_file(robot)) scene["robot"] = std::filesystem::absolute(robot).string();
+      std::filesystem::path(base_path).parent_path() / file.as<std::string>();
+  if (std::filesystem::is_regular_file(robot)) {
+    if (scene["robot"].IsMap()) {
+      scene["robot"]["file"] = std::filesystem::absolute(robot).string();
+    } else {
+      scene["robot"] = std::filesystem::absolute(robot).string();
+    }
+  }
   return scene;
 }
 

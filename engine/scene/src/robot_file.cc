@@ -218,9 +218,18 @@ RobotModel parseRobot(const std::string& text, const std::string& name) {
   return robot;
 }
 
-RobotModel loadRobotFile(const std::string& path) {
-  // a URDF arm, with the default options
-  if (std::filesystem::path(path).extension() == ".urdf") return loadUrdfRobot(path);
+RobotModel loadRobotFile(const std::string& path) { return loadRobotFile(path, UrdfOptions{}); }
+
+RobotModel loadRobotFile(const std::string& path, const UrdfOptions& urdf) {
+  // a URDF arm (or the advice to expand a xacro file into one)
+  const std::string extension = std::filesystem::path(path).extension().string();
+  if (extension == ".urdf" || extension == ".xacro") return loadUrdfRobot(path, urdf);
+  if (!urdf.base_link.empty() || !urdf.tip_link.empty() || !urdf.joint_positions.empty()) {
+    const std::string field = !urdf.base_link.empty() ? "base" : !urdf.tip_link.empty() ? "tip" : "joint_positions";
+    const std::string value = !urdf.base_link.empty() ? urdf.base_link : urdf.tip_link;
+    throw InputError(path, 0, field, value,
+                     "a URDF robot (a glissade YAML robot is one chain already)");
+  }
   std::ifstream in(path);
   if (!in) throw InputError(path, 0, "file", path, "a readable robot YAML file");
   std::stringstream text;

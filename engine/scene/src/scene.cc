@@ -377,9 +377,32 @@ Scene loadScene(const std::string& path) {
   scene.name = root["name"].asString();
   if (root.has("description")) scene.description = root["description"].asString();
   // the robot: a path relative to the scene file, or a name under assets/robots/ (NAME.yaml,
-  // NAME.urdf or a file name there)
+  // NAME.urdf or a file name there); or {file: ..., base: LINK, tip: LINK, joints: {NAME: q},
+  // task_space: twist|translation} choosing a URDF's chain, the positions of the joints below
+  // its tip and what the operator commands
   const YamlField robot = root["robot"];
-  std::string robot_path = robot.asString();
+  UrdfOptions chain;
+  // (copied, never assigned: assigning a YAML::Node writes into the tree it refers to)
+  if (robot.isMap()) robot.expectKeys({"file", "base", "tip", "joints", "task_space"});
+  const YamlField robot_file = robot.isMap() ? robot["file"] : robot;
+  if (robot.isMap()) {
+    if (robot.has("base")) chain.base_link = robot["base"].asString();
+    if (robot.has("tip")) chain.tip_link = robot["tip"].asString();
+    if (robot.has("task_space")) {
+      const std::string task = robot["task_space"].asString();
+      if (task != "twist" && task != "translation") robot["task_space"].fail("twist or translation");
+      if (std::filesystem::path(robot_file.asString()).extension() != ".urdf") {
+        robot["task_space"].fail("a URDF robot (a YAML robot states its own task_space)");
+      }
+      chain.task_space = task == "twist" ? TaskSpace::kTwist : TaskSpace::kTranslation;
+    }
+    if (robot.has("joints")) {
+      const YamlField joints = robot["joints"];
+      if (!joints.isMap()) joints.fail("a map of joint names to positions [rad or m]");
+      for (const std::string& name : joints.keys()) chain.joint_positions[name] = joints[name].asDouble();
+    }
+  }
+  std::string robot_path = robot_file.asString();
   const std::filesystem::path relative = std::filesystem::path(path).parent_path() / robot_path;
   if (isFile(relative.string())) {
     robot_path = relative.string();
@@ -387,10 +410,10 @@ Scene loadScene(const std::string& path) {
     try {
       robot_path = resolveRobotPath(robot_path);
     } catch (const InputError&) {
-      robot.fail("a robot name in assets/robots/ or a robot file");  // with the scene's line
+      robot_file.fail("a robot name in assets/robots/ or a robot file");  // with the scene's line
     }
   }
-  scene.robot = loadRobotFile(robot_path);
+  scene.robot = loadRobotFile(robot_path, chain);
   const int n = scene.robot.dof();
   const YamlField start = root["start"];
   const Eigen::VectorXd q = start.asVector(n);
@@ -399,7 +422,8 @@ Scene loadScene(const std::string& path) {
     const JointModel& j = scene.robot.joints[i];
     if (!j.continuous && (q[i] < j.q_min || q[i] > j.q_max)) {
       start.at(i).fail("a position within joint " + std::to_string(i + 1) + "'s limits [" +
-                       std::to_string(j.q_min) + ", " + std::to_string(j.q_max) + "] rad");
+                       std::to_string(j.q_min) + ", " + std::to_string(j.q_max) + "] " +
+                       (j.type == JointType::kPrismatic ? "m" : "rad"));
     }
   }
   if (root.has("control_rate")) {

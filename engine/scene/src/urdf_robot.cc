@@ -8,18 +8,20 @@
 #include <fstream>
 #include <functional>
 #include <memory>
+#include <mutex>
+#include <set>
 #include <sstream>
+#include <system_error>
 #include <vector>
 
 #include <Eigen/Eigenvalues>
+#include <console_bridge/console.h>
 #include <urdf_model/model.h>
 #include <urdf_parser/urdf_parser.h>
 
 #include "glissade/geometry/collision_points.h"
-#include "glissade/geometry/convex_decomposition.h"
-#include "glissade/geometry/enclosing_capsule.h"
 #include "glissade/io/input_error.h"
-#include "glissade/io/mesh_file.h"
+#include "glissade/scene/mesh_capsules_cache.h"
 
 namespace glissade {
 namespace {
@@ -42,6 +44,25 @@ struct UrdfSource {
       }
     }
     return 0;
+  }
+
+  // Line of the first `needle` inside the k-th <collision> element (0-based) of <link
+  // name="NAME"> (1-based), or the link's own line if it is not found there.
+  int lineOfCollision(const std::string& link, std::size_t k, const std::string& needle) const {
+    const int element = lineOf("link", link);
+    if (element == 0) return 0;
+    std::size_t at = 0;
+    for (int line = 1; line < element && at != std::string::npos; ++line) at = text.find('\n', at) + 1;
+    const std::size_t end = text.find("</link>", at);
+    for (std::size_t n = 0; at != std::string::npos; ++n) {
+      at = text.find("<collision", at);
+      if (at == std::string::npos || at > end) return element;
+      if (n == k) break;
+      ++at;
+    }
+    const std::size_t found = text.find(needle, at);
+    if (found == std::string::npos || found > end) return element;
+    return 1 + static_cast<int>(std::count(text.begin(), text.begin() + found, '\n'));
   }
 
   // Rejects FIELD of the element <tag name="NAME">: "FILE:LINE: tag NAME: FIELD: VALUE: ...".
@@ -91,39 +112,98 @@ struct MassPart {
   Eigen::Matrix3d I_com = Eigen::Matrix3d::Zero();    // [kg m^2]
 };
 
-// The file a URDF <mesh filename> names: "package://PKG/REST" in a directory PKG found on
-// $ROS_PACKAGE_PATH or above the URDF file, "file://PATH", or a path relative to the URDF file.
-// Empty when it cannot be found.
-std::string meshPath(const UrdfSource& src, const std::string& filename) {
+// Whether a path is a regular file, is missing (or is no file), or loops through symbolic links.
+enum class PathState { kFile, kDirectory, kMissing, kLoop };
+
+PathState pathState(const std::filesystem::path& p) {
+  std::error_code ec;
+  const std::filesystem::file_status status = std::filesystem::status(p, ec);
+  if (ec) {
+    return ec == std::errc::too_many_symbolic_link_levels ? PathState::kLoop : PathState::kMissing;
+  }
+  if (std::filesystem::is_regular_file(status)) return PathState::kFile;
+  if (std::filesystem::is_directory(status)) return PathState::kDirectory;
+  return PathState::kMissing;
+}
+
+// The directories of a colon-separated environment variable, in order.
+std::vector<std::filesystem::path> pathList(const char* variable) {
+  std::vector<std::filesystem::path> dirs;
+  if (const char* value = std::getenv(variable)) {
+    std::stringstream list(value);
+    for (std::string dir; std::getline(list, dir, ':');) {
+      if (!dir.empty()) dirs.emplace_back(dir);
+    }
+  }
+  return dirs;
+}
+
+// The file a URDF <mesh filename> names, or why there is none.
+struct MeshLookup {
+  std::string path;      // the mesh file (empty: not found)
+  std::string expected;  // what was expected, with what was looked at
+};
+
+// "package://PKG/REST" in the package directory PKG: a directory of $ROS_PACKAGE_PATH named PKG
+// or holding PKG, <prefix>/share/PKG for a prefix of $AMENT_PREFIX_PATH, or a directory named
+// PKG, or holding PKG, beside or above the URDF file (as description packages are laid out:
+// PKG/urdf/robot.urdf); "file://PATH"; or a path relative to the URDF file.
+MeshLookup findMesh(const UrdfSource& src, const std::string& filename) {
   namespace fs = std::filesystem;
   const fs::path urdf_dir = fs::absolute(src.path).parent_path();
-  auto existing = [](const fs::path& p) { return fs::is_regular_file(p) ? p.string() : std::string(); };
+  auto checked = [](const fs::path& p, const std::string& what) -> MeshLookup {
+    switch (pathState(p)) {
+      case PathState::kFile: return {p.string(), ""};
+      case PathState::kLoop:
+        return {"", "a mesh file (" + p.string() + ", " + what + ", is a symbolic link that loops)"};
+      default: return {"", "a mesh file (" + p.string() + ", " + what + ", is not a file)"};
+    }
+  };
   const std::string package = "package://", file = "file://";
-  if (filename.rfind(file, 0) == 0) return existing(filename.substr(file.size()));
+  if (filename.rfind(file, 0) == 0) return checked(filename.substr(file.size()), "its path");
   if (filename.rfind(package, 0) != 0) {
     const fs::path p(filename);
-    return existing(p.is_absolute() ? p : urdf_dir / p);
+    return checked(p.is_absolute() ? p : urdf_dir / p, "relative to the URDF");
   }
   const std::string rest = filename.substr(package.size());
   const std::size_t slash = rest.find('/');
-  if (slash == std::string::npos) return "";
-  const std::string name = rest.substr(0, slash), inside = rest.substr(slash + 1);
-  std::vector<fs::path> roots;
-  if (const char* ros = std::getenv("ROS_PACKAGE_PATH")) {
-    std::stringstream dirs(ros);
-    for (std::string dir; std::getline(dirs, dir, ':');) {
-      if (!dir.empty()) roots.emplace_back(dir);
-    }
+  if (slash == std::string::npos || slash == 0) {
+    return {"", "package://PKG/PATH (a package name, then the file's path in it)"};
   }
-  // the package's own directory, as a description package is laid out (PKG/urdf/robot.urdf)
+  const std::string name = rest.substr(0, slash), inside = rest.substr(slash + 1);
+  // the package's candidate directories, in the order ROS looks
+  std::vector<fs::path> candidates;
+  for (const fs::path& dir : pathList("ROS_PACKAGE_PATH")) {
+    if (dir.filename() == name) candidates.push_back(dir);
+    candidates.push_back(dir / name);
+  }
+  for (const fs::path& prefix : pathList("AMENT_PREFIX_PATH")) candidates.push_back(prefix / "share" / name);
   for (fs::path up = urdf_dir; !up.empty(); up = up.parent_path()) {
-    if (up.filename() == name) roots.push_back(up.parent_path());
+    if (up.filename() == name) candidates.push_back(up);
+    candidates.push_back(up / name);
     if (up == up.parent_path()) break;
   }
-  for (const fs::path& root : roots) {
-    if (std::string found = existing(root / name / inside); !found.empty()) return found;
+  std::string found_packages;
+  for (const fs::path& dir : candidates) {
+    const PathState state = pathState(dir);
+    if (state == PathState::kLoop) {
+      return {"", "a package directory (" + dir.string() + " is a symbolic link that loops)"};
+    }
+    if (state != PathState::kDirectory) continue;
+    const MeshLookup in_package = checked(dir / inside, "in package " + name);
+    if (!in_package.path.empty()) return in_package;
+    if (pathState(dir / inside) == PathState::kLoop) return in_package;
+    found_packages += (found_packages.empty() ? "" : ", ") + dir.string();
   }
-  return "";
+  if (!found_packages.empty()) {
+    return {"", "a mesh file " + inside + " in package " + name + " (found at " + found_packages +
+                    ", without it)"};
+  }
+  const char* ros = std::getenv("ROS_PACKAGE_PATH");
+  const char* ament = std::getenv("AMENT_PREFIX_PATH");
+  return {"", "a package " + name + " on ROS_PACKAGE_PATH (" + (ros ? ros : "unset") +
+                  "), as share/" + name + " of AMENT_PREFIX_PATH (" + (ament ? ament : "unset") +
+                  "), or beside or above the URDF (" + urdf_dir.string() + ")"};
 }
 
 // The capsules containing one collision element, in the element's own frame: a primitive gives
@@ -137,30 +217,28 @@ std::vector<CapsuleModel> collisionCapsules(const UrdfSource& src, const urdf::L
   std::vector<CapsuleModel> capsules;
   if (geometry.type == urdf::Geometry::MESH) {
     const auto& m = static_cast<const urdf::Mesh&>(geometry);
-    const std::string path = meshPath(src, m.filename);
-    if (path.empty()) {
-      src.fail("link", link.name, field + " mesh", m.filename,
-               "a mesh file (package://PKG/... on $ROS_PACKAGE_PATH or above the URDF, "
-               "file://PATH, or a path relative to the URDF)");
+    const int line = src.lineOfCollision(link.name, k, m.filename);
+    const MeshLookup found = findMesh(src, m.filename);
+    if (found.path.empty()) {
+      throw InputError(src.path, line, "link " + link.name + ": " + field + " mesh", m.filename,
+                       found.expected);
     }
     const Eigen::Vector3d scale(m.scale.x, m.scale.y, m.scale.z);
     if (!scale.allFinite() || scale.minCoeff() <= 0.0) {
-      src.fail("link", link.name, field + " mesh scale",
-               number(scale.x()) + " " + number(scale.y()) + " " + number(scale.z()),
-               "three positive factors");
+      throw InputError(src.path, line, "link " + link.name + ": " + field + " mesh scale",
+                       number(scale.x()) + " " + number(scale.y()) + " " + number(scale.z()),
+                       "three positive factors");
     }
-    TriangleSoup mesh;
-    std::vector<ConvexPart> parts;
+    MeshCapsulesRecipe recipe;
+    recipe.mesh = found.path;
+    recipe.scale = scale;
+    recipe.max_capsules = options.mesh_parts;
     try {
-      mesh = readMeshFile(path);
-      for (Eigen::Vector3d& v : mesh.vertices) v = v.cwiseProduct(scale);
-      DecompositionOptions decomposition;
-      decomposition.max_parts = options.mesh_parts;
-      parts = decomposeConvex(mesh, decomposition, nullptr);
+      capsules = cachedMeshCapsules(recipe, options.cache_directory);
     } catch (const InputError& e) {
-      src.fail("link", link.name, field + " mesh", m.filename, std::string("a mesh assimp can read (") + e.what() + ")");
+      throw InputError(src.path, line, "link " + link.name + ": " + field + " mesh", m.filename,
+                       std::string("a mesh glissade can read (") + e.what() + ")");
     }
-    for (const ConvexPart& part : parts) capsules.push_back(enclosingCapsule(part.points, part.margin));
   } else {
     CapsuleModel cap;
     if (geometry.type == urdf::Geometry::CYLINDER) {
@@ -218,10 +296,67 @@ MassPart readInertial(const UrdfSource& src, const urdf::Link& link,
   return part;
 }
 
-// The rigid body that glissade's link frame L carries: `child` (whose frame is X_L_U in L) and
-// every link hanging from it by fixed joints, merged into one mass and one set of capsules.
-LinkModel readBody(const UrdfSource& src, const urdf::Link& child, const Eigen::Isometry3d& X_L_U,
-                   const UrdfOptions& options) {
+// The position of a joint off the chain, carried as fixed geometry [rad or m]: a mimic joint's
+// multiplier * its leader's + offset; another joint's options.joint_positions entry, or 0
+// clamped into its limits.
+double carriedPosition(const UrdfSource& src, const urdf::ModelInterface& model,
+                       const urdf::Joint& joint, const std::set<std::string>& chain,
+                       const UrdfOptions& options, int depth = 0) {
+  if (joint.mimic) {
+    const std::string& leader_name = joint.mimic->joint_name;
+    const urdf::JointConstSharedPtr leader = model.getJoint(leader_name);
+    if (!leader) src.fail("joint", joint.name, "mimic", leader_name, "a joint of the URDF");
+    if (chain.count(leader_name) != 0) {
+      src.fail("joint", joint.name, "mimic", leader_name,
+               "a leader off the chain (a link that follows chain joint " + leader_name +
+                   " cannot be carried as fixed geometry: give a tip link above " + leader_name +
+                   ")");
+    }
+    if (depth > 64 || options.joint_positions.count(joint.name) != 0) {
+      src.fail("joint", joint.name, "mimic", leader_name,
+               depth > 64 ? "mimic joints that end in an independent joint"
+                          : "no stated position for a mimic joint (it follows " + leader_name + ")");
+    }
+    return joint.mimic->multiplier *
+               carriedPosition(src, model, *leader, chain, options, depth + 1) +
+           joint.mimic->offset;
+  }
+  const bool limited = (joint.type == urdf::Joint::REVOLUTE || joint.type == urdf::Joint::PRISMATIC) &&
+                       joint.limits && joint.limits->lower <= joint.limits->upper;
+  const auto stated = options.joint_positions.find(joint.name);
+  if (stated == options.joint_positions.end()) {
+    return limited ? std::clamp(0.0, joint.limits->lower, joint.limits->upper) : 0.0;
+  }
+  if (!std::isfinite(stated->second) ||
+      (limited && (stated->second < joint.limits->lower || stated->second > joint.limits->upper))) {
+    src.fail("joint", joint.name, "position", number(stated->second),
+             limited ? "a position within its limits [" + number(joint.limits->lower) + ", " +
+                           number(joint.limits->upper) + "]"
+                     : "a finite position");
+  }
+  return stated->second;
+}
+
+// The pose of a carried joint's child link in its parent link at position `value`.
+Eigen::Isometry3d carriedTransform(const urdf::Joint& joint, double value) {
+  Eigen::Isometry3d X = toIsometry(joint.parent_to_joint_origin_transform);
+  Eigen::Vector3d axis(joint.axis.x, joint.axis.y, joint.axis.z);
+  if (!axis.allFinite() || axis.norm() < 1e-9 || value == 0.0) return X;
+  axis.normalize();
+  if (joint.type == urdf::Joint::PRISMATIC) {
+    X.translate(value * axis);
+  } else if (joint.type == urdf::Joint::REVOLUTE || joint.type == urdf::Joint::CONTINUOUS) {
+    X.rotate(Eigen::AngleAxisd(value, axis));
+  }
+  return X;
+}
+
+// The rigid body that glissade's link frame L carries: `child` (whose frame is X_L_U in L),
+// every link hanging from it by fixed joints, and every link hanging from those by joints off
+// the chain (carried at carriedPosition), merged into one mass and one set of capsules.
+LinkModel readBody(const UrdfSource& src, const urdf::ModelInterface& model,
+                   const urdf::Link& child, const Eigen::Isometry3d& X_L_U,
+                   const std::set<std::string>& chain, const UrdfOptions& options) {
   LinkModel body;
   body.name = child.name;
   std::vector<MassPart> parts;
@@ -238,13 +373,15 @@ LinkModel readBody(const UrdfSource& src, const urdf::Link& child, const Eigen::
             body.capsules.push_back({X_L_C * local.p_L_a, X_L_C * local.p_L_b, local.radius});
           }
         }
-        // links on fixed joints move with this one
+        // links on fixed joints move with this one, and so do links off the chain
         for (const urdf::JointSharedPtr& j : link.child_joints) {
-          if (j->type != urdf::Joint::FIXED) continue;
+          if (j->type != urdf::Joint::FIXED && chain.count(j->name) != 0) continue;
+          const Eigen::Isometry3d X_link_next =
+              j->type == urdf::Joint::FIXED
+                  ? toIsometry(j->parent_to_joint_origin_transform)
+                  : carriedTransform(*j, carriedPosition(src, model, *j, chain, options));
           for (const urdf::LinkSharedPtr& next : link.child_links) {
-            if (next->name == j->child_link_name) {
-              visit(*next, X_L_link * toIsometry(j->parent_to_joint_origin_transform));
-            }
+            if (next->name == j->child_link_name) visit(*next, X_L_link * X_link_next);
           }
         }
       };
@@ -268,12 +405,20 @@ LinkModel readBody(const UrdfSource& src, const urdf::Link& child, const Eigen::
   return body;
 }
 
-// The joint model of a revolute or continuous URDF joint, limits included.
+// The joint model of a revolute, continuous or prismatic URDF joint, limits included (metres
+// and metres per second for a prismatic one).
 JointModel readJointLimits(const UrdfSource& src, const urdf::Joint& joint,
                            const UrdfOptions& options) {
   JointModel j;
   j.name = joint.name;
+  const bool prismatic = joint.type == urdf::Joint::PRISMATIC;
+  j.type = prismatic ? JointType::kPrismatic : JointType::kRevolute;
   j.continuous = joint.type == urdf::Joint::CONTINUOUS;
+  if (joint.mimic) {
+    src.fail("joint", joint.name, "mimic", joint.mimic->joint_name,
+             "an independent joint in the chain (glissade carries mimic joints below the tip "
+             "only: give a tip link above " + joint.name + ")");
+  }
   const urdf::JointLimits* lim = joint.limits.get();
   if (!j.continuous) {
     if (lim == nullptr) src.fail("joint", joint.name, "limit", "", "lower and upper limits");
@@ -284,18 +429,17 @@ JointModel readJointLimits(const UrdfSource& src, const urdf::Joint& joint,
     j.q_min = lim->lower;
     j.q_max = lim->upper;
   }
-  j.qd_max = lim != nullptr && lim->velocity > 0 ? lim->velocity : options.default_speed_limit;
-  if (!(j.qd_max > 1e-6 && j.qd_max <= 100.0)) {
+  const double default_speed = prismatic ? options.default_linear_speed_limit : options.default_speed_limit;
+  j.qd_max = lim != nullptr && lim->velocity > 0 ? lim->velocity : default_speed;
+  const double top_speed = prismatic ? 10.0 : 100.0;
+  if (!(j.qd_max > 1e-6 && j.qd_max <= top_speed)) {
     src.fail("joint", joint.name, "limit velocity", number(j.qd_max),
-             "a speed limit in (0, 100] rad/s");
+             prismatic ? "a speed limit in (0, 10] m/s" : "a speed limit in (0, 100] rad/s");
   }
   j.torque_max = lim != nullptr && lim->effort > 0 ? lim->effort : options.default_torque_limit;
   if (!(j.torque_max >= 0.0 && j.torque_max <= 1e5)) {
     src.fail("joint", joint.name, "limit effort", number(j.torque_max),
-             "a torque limit in [0, 1e5] N m");
-  }
-  if (joint.mimic) {
-    src.fail("joint", joint.name, "mimic", joint.mimic->joint_name, "an independent joint");
+             prismatic ? "a force limit in [0, 1e5] N" : "a torque limit in [0, 1e5] N m");
   }
   return j;
 }
@@ -328,7 +472,7 @@ std::vector<urdf::JointConstSharedPtr> chainJoints(const UrdfSource& src,
   // the tip: given, or the only leaf below the base
   urdf::LinkConstSharedPtr tip;
   if (!tip_name.empty()) {
-    tip = findLink(src, model, "tip_link", tip_name);
+    tip = findLink(src, model, "tip", tip_name);
   } else {
     std::vector<std::string> leaves;
     std::function<void(const urdf::Link&)> visit = [&](const urdf::Link& l) {
@@ -337,9 +481,27 @@ std::vector<urdf::JointConstSharedPtr> chainJoints(const UrdfSource& src,
     };
     visit(base);
     if (leaves.size() != 1) {
-      throw InputError(src.path, 0, "tip_link", "",
-                       "a tip link, since the tree below " + base.name + " has the leaves " +
-                           joined(leaves));
+      // the last link the leaves share, the usual tip of an arm with a gripper
+      std::vector<std::string> shared;
+      for (urdf::LinkConstSharedPtr l = model.getLink(leaves[0]); l; l = l->getParent()) {
+        shared.insert(shared.begin(), l->name);
+        if (l->name == base.name) break;
+      }
+      for (const std::string& leaf : leaves) {
+        std::vector<std::string> up;
+        for (urdf::LinkConstSharedPtr l = model.getLink(leaf); l; l = l->getParent()) {
+          up.insert(up.begin(), l->name);
+          if (l->name == base.name) break;
+        }
+        std::size_t k = 0;
+        while (k < shared.size() && k < up.size() && shared[k] == up[k]) ++k;
+        shared.resize(k);
+      }
+      const std::string common =
+          shared.empty() || shared.back() == base.name ? "" : "; below " + shared.back() + " they branch";
+      throw InputError(src.path, 0, "tip", "",
+                       "a tip link (--tip LINK, or tip: in a scene's robot), since the tree below " +
+                           base.name + " has the leaves " + joined(leaves) + common);
     }
     tip = model.getLink(leaves[0]);
   }
@@ -347,7 +509,7 @@ std::vector<urdf::JointConstSharedPtr> chainJoints(const UrdfSource& src,
   std::vector<urdf::JointConstSharedPtr> chain;
   for (urdf::LinkConstSharedPtr l = tip; l->name != base.name; l = l->getParent()) {
     if (!l->parent_joint || !l->getParent()) {
-      throw InputError(src.path, src.lineOf("link", tip->name), "tip_link", tip->name,
+      throw InputError(src.path, src.lineOf("link", tip->name), "tip", tip->name,
                        "a link below the base link " + base.name);
     }
     chain.push_back(l->parent_joint);
@@ -367,6 +529,49 @@ void placeCollisionPoints(const UrdfSource& src, double spacing, RobotModel* rob
       }
     }
   }
+}
+
+// Refuses a xacro file (by its name, or by its text when given) with the command that expands it.
+void refuseXacro(const std::string& path, const std::string& text) {
+  const std::string name = std::filesystem::path(path).filename().string();
+  const bool named = name.size() >= 6 && name.compare(name.size() - 6, 6, ".xacro") == 0;
+  const bool macros = text.find("xmlns:xacro") != std::string::npos || text.find("<xacro:") != std::string::npos;
+  if (!named && !macros) return;
+  std::string urdf = name.substr(0, named ? name.size() - 6 : name.size());
+  if (urdf.size() < 5 || urdf.compare(urdf.size() - 5, 5, ".urdf") != 0) urdf += ".urdf";
+  throw InputError(path, 0, "file", path,
+                   std::string("a URDF file, not xacro macros") + (named ? "" : " (it uses xacro:)") +
+                       ": expand it on a machine with ROS (the ros-DISTRO-xacro package) with `xacro " +
+                       name + " > " + urdf + "` and give glissade " + urdf);
+}
+
+// urdfdom's console output, kept instead of printed.
+class CapturedConsole : public console_bridge::OutputHandler {
+ public:
+  void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
+    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR && first_error.empty()) first_error = text;
+  }
+  std::string first_error;
+};
+
+// urdf::parseURDF with its console output captured; the first error it reported in `error`.
+urdf::ModelInterfaceSharedPtr parseQuietly(const std::string& text, std::string* error) {
+  // console_bridge's handler is global: one parse at a time
+  static std::mutex console_mutex;
+  const std::lock_guard<std::mutex> lock(console_mutex);
+  CapturedConsole capture;
+  console_bridge::useOutputHandler(&capture);
+  urdf::ModelInterfaceSharedPtr model;
+  try {
+    model = urdf::parseURDF(text);
+  } catch (...) {
+    console_bridge::restorePreviousOutputHandler();
+    *error = capture.first_error;
+    throw;
+  }
+  console_bridge::restorePreviousOutputHandler();
+  *error = capture.first_error;
+  return model;
 }
 
 void checkOptions(const std::string& path, const UrdfOptions& o) {
@@ -390,6 +595,7 @@ void checkOptions(const std::string& path, const UrdfOptions& o) {
 
 RobotModel loadUrdfRobot(const std::string& path, const UrdfOptions& options) {
   checkOptions(path, options);
+  refuseXacro(path, "");
   UrdfSource src{path, ""};
   {
     std::ifstream in(path);
@@ -398,28 +604,43 @@ RobotModel loadUrdfRobot(const std::string& path, const UrdfOptions& options) {
     text << in.rdbuf();
     src.text = text.str();
   }
-  // urdfdom prints its own diagnostic to the console and returns null
+  refuseXacro(path, src.text);
+  // urdfdom reports to the console (warnings about materials on a good file, its reason on a
+  // bad one): captured, and the first error goes into glissade's own
   urdf::ModelInterfaceSharedPtr model;
+  std::string urdfdom_error;
   try {
     // TinyXML 2.6 (under urdfdom) steps over a UTF-8 lead byte's whole length, so a file ending
     // in one makes it read past the terminating NUL (found by fuzz_urdf under ASan: a heap
     // overflow read in TiXmlBase::ReadName); NULs after the text stop it within the buffer
-    model = urdf::parseURDF(src.text + std::string(8, '\0'));
+    model = parseQuietly(src.text + std::string(8, '\0'), &urdfdom_error);
   } catch (const std::exception& e) {
     throw InputError(path, 0, "file", path,
                      std::string("a URDF robot description (") + e.what() + ")");
   }
   if (!model || !model->getRoot()) {
     throw InputError(path, 0, "file", path,
-                     "a URDF robot description (well-formed XML that urdfdom accepts)");
+                     "a URDF robot description (well-formed XML that urdfdom accepts" +
+                         (urdfdom_error.empty() ? std::string() : "; urdfdom: " + urdfdom_error) +
+                         ")");
   }
 
   // the chain from the base to the tip
   const urdf::LinkConstSharedPtr base = options.base_link.empty()
                                             ? model->getRoot()
-                                            : findLink(src, *model, "base_link", options.base_link);
+                                            : findLink(src, *model, "base", options.base_link);
   const std::vector<urdf::JointConstSharedPtr> chain =
       chainJoints(src, *model, *base, options.tip_link);
+  std::set<std::string> chain_names;
+  for (const urdf::JointConstSharedPtr& joint : chain) chain_names.insert(joint->name);
+  for (const auto& [name, position] : options.joint_positions) {
+    if (!model->getJoint(name) || chain_names.count(name) != 0) {
+      throw InputError(path, 0, "joint_positions", name,
+                       "a joint off the chain " + base->name + " to " +
+                           (chain.empty() ? base->name : chain.back()->child_link_name) +
+                           " (fingers, tools below the tip)");
+    }
+  }
 
   RobotModel robot;
   robot.name = model->getName();
@@ -437,11 +658,14 @@ RobotModel loadUrdfRobot(const std::string& path, const UrdfOptions& options) {
       X_G_U = X_G_U * X_origin;
       continue;
     }
-    if (joint->type != urdf::Joint::REVOLUTE && joint->type != urdf::Joint::CONTINUOUS) {
+    if (joint->type != urdf::Joint::REVOLUTE && joint->type != urdf::Joint::CONTINUOUS &&
+        joint->type != urdf::Joint::PRISMATIC) {
       src.fail("joint", joint->name, "type", jointTypeName(joint->type),
-               "revolute, continuous or fixed");
+               "revolute, continuous, prismatic or fixed in the chain from " + base->name +
+                   " (--base and --tip choose the chain)");
     }
-    // glissade's link frame: the child frame turned so that z is the joint axis
+    // glissade's link frame: the child frame turned so that z is the joint axis (of rotation or
+    // of translation)
     const Eigen::Vector3d axis(joint->axis.x, joint->axis.y, joint->axis.z);
     if (!axis.allFinite() || axis.norm() < 1e-9) {
       src.fail("joint", joint->name, "axis",
@@ -456,7 +680,8 @@ RobotModel loadUrdfRobot(const std::string& path, const UrdfOptions& options) {
     j.X_parent_joint = X_G_U * X_origin * R_U_G;
     robot.joints.push_back(j);
     X_G_U = R_U_G.inverse();
-    robot.links.push_back(readBody(src, *model->getLink(joint->child_link_name), X_G_U, options));
+    robot.links.push_back(readBody(src, *model, *model->getLink(joint->child_link_name), X_G_U,
+                                   chain_names, options));
   }
   robot.X_Ln_E = X_G_U;
 
@@ -466,13 +691,14 @@ RobotModel loadUrdfRobot(const std::string& path, const UrdfOptions& options) {
       base->name + " to " + (chain.empty() ? base->name : chain.back()->child_link_name);
   if (n < 1 || n > kMaxDof) {
     throw InputError(path, 0, "chain", chain_name,
-                     "1 to " + std::to_string(kMaxDof) + " revolute or continuous joints (found " +
+                     "1 to " + std::to_string(kMaxDof) + " revolute, continuous or prismatic joints (found " +
                          std::to_string(n) + ")");
   }
   if (robot.task_space == TaskSpace::kTwist && n < 6) {
     throw InputError(path, 0, "task_space", "twist",
                      "translation for a robot with fewer than 6 joints (" + chain_name + " has " +
-                         std::to_string(n) + ")");
+                         std::to_string(n) + "; --task-space translation, or task_space: in a "
+                         "scene's robot)");
   }
   if (robot.task_space == TaskSpace::kTranslation && n < 3) {
     throw InputError(path, 0, "chain", chain_name, "at least 3 joints for a translation task");

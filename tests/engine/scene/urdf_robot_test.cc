@@ -53,8 +53,11 @@ class UrdfRobotTest : public ::testing::Test {
   std::filesystem::path dir_;
 };
 
+// (appended: GCC 12 warns falsely, -Warray-bounds, about the inlined copy of `string + literal`)
 std::string assetPath(const std::string& file) {
-  return std::string(GLISSADE_TEST_ASSET_DIR) + "/robots/" + file;
+  std::string path = GLISSADE_TEST_ASSET_DIR;
+  path.append("/robots/").append(file);
+  return path;
 }
 
 // URDF's rpy: R = Rz(yaw) Ry(pitch) Rx(roll).
@@ -425,10 +428,11 @@ TEST_F(UrdfRobotTest, MistakesNameTheFileAndTheElement) {
   UrdfOptions translation;
   translation.task_space = TaskSpace::kTranslation;
 
-  // a prismatic joint, with the line of its element
-  const std::string prismatic = write("prismatic.urdf", twoJointUrdf("prismatic", "<sphere radius=\"0.05\"/>"));
-  EXPECT_EQ(errorOf(prismatic, translation),
-            prismatic + ":6: joint slider: type: prismatic: expected revolute, continuous or fixed");
+  // a floating joint in the chain, with the line of its element
+  const std::string floating = write("floating.urdf", twoJointUrdf("floating", "<sphere radius=\"0.05\"/>"));
+  EXPECT_EQ(errorOf(floating, translation),
+            floating + ":6: joint slider: type: floating: expected revolute, continuous, prismatic or "
+                       "fixed in the chain from base (--base and --tip choose the chain)");
 
   // a mesh file that is not there, and one that is not a mesh
   const std::string mesh = write("mesh.urdf", twoJointUrdf("revolute", "<mesh filename=\"handle.stl\"/>"));
@@ -437,7 +441,7 @@ TEST_F(UrdfRobotTest, MistakesNameTheFileAndTheElement) {
             std::string::npos) << mesh_error;
   write("handle.stl", "solid nothing\nthis is not STL\n");
   const std::string bad_mesh_error = errorOf(mesh, translation);
-  EXPECT_NE(bad_mesh_error.find(mesh + ":9: link handle: collision 0 mesh: handle.stl: expected a mesh assimp can read"),
+  EXPECT_NE(bad_mesh_error.find(mesh + ":9: link handle: collision 0 mesh: handle.stl: expected a mesh glissade can read"),
             std::string::npos) << bad_mesh_error;
   const std::string scaled = write("scaled.urdf", twoJointUrdf("revolute", "<mesh filename=\"handle.stl\" scale=\"1 0 1\"/>"));
   EXPECT_NE(errorOf(scaled, translation).find("collision 0 mesh scale: 1 0 1: expected three positive factors"),
@@ -461,14 +465,14 @@ TEST_F(UrdfRobotTest, MistakesNameTheFileAndTheElement) {
 </robot>
 )");
   EXPECT_EQ(errorOf(branching, translation),
-            branching + ": tip_link: (missing): expected a tip link, since the tree below base has the "
-                        "leaves left, right");
+            branching + ": tip: (missing): expected a tip link (--tip LINK, or tip: in a scene's robot), "
+                        "since the tree below base has the leaves left, right");
 
   // an unknown tip, then one in the tree
   UrdfOptions unknown = translation;
   unknown.tip_link = "nowhere";
   EXPECT_EQ(errorOf(branching, unknown),
-            branching + ": tip_link: nowhere: expected a link of the URDF (base, left, right)");
+            branching + ": tip: nowhere: expected a link of the URDF (base, left, right)");
   UrdfOptions left = translation;
   left.tip_link = "left";
   EXPECT_EQ(errorOf(branching, left),
@@ -492,7 +496,7 @@ TEST_F(UrdfRobotTest, ACapsuleTooLongForItsSpheresIsRefused) {
   EXPECT_EQ(error.rfind(path + ":", 0), 0u) << error;
 }
 
-// Mesh collision elements go through the scans' convex decomposition: every vertex of the real
+// Mesh collision elements become the capsules around their triangles: every vertex of the real
 // mesh (CGAL's cactus, scaled to 12 cm, placed by the collision origin) ends up inside one of
 // the link's capsules, found by package://, file:// or a relative path.
 TEST_F(UrdfRobotTest, MeshCollisionsBecomeEnclosingCapsules) {
@@ -522,6 +526,7 @@ TEST_F(UrdfRobotTest, MeshCollisionsBecomeEnclosingCapsules) {
     UrdfOptions options;
     options.task_space = TaskSpace::kTranslation;
     options.mesh_parts = 3;
+    options.cache_directory = (dir_ / "cache").string();
     const RobotModel robot = [&] {
       try {
         return loadUrdfRobot(urdf, options);

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "glissade/kinematics/robot_model.h"
+#include "glissade/scene/urdf_robot.h"
 
 namespace glissade {
 
@@ -11,6 +12,12 @@ namespace glissade {
 // a .urdf, a URDF serial arm (loadUrdfRobot with its defaults). Every mistake is an InputError
 // naming the file, the line, the field, the value and what was expected.
 RobotModel loadRobotFile(const std::string& path);
+
+// The same with the chain of a URDF chosen (urdf.base_link, urdf.tip_link, the positions of the
+// joints below the tip: `--base`, `--tip`, a scene's `robot: {file, base, tip}`). A YAML robot
+// is its own chain: a base, a tip or joint positions for one are an InputError, and so is a
+// .xacro file (with the command that expands it).
+RobotModel loadRobotFile(const std::string& path, const UrdfOptions& urdf);
 
 // Parses a robot description from text, reported as coming from `name`.
 RobotModel parseRobot(const std::string& text, const std::string& name);
