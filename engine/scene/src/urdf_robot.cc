@@ -112,7 +112,8 @@ struct MassPart {
   Eigen::Matrix3d I_com = Eigen::Matrix3d::Zero();    // [kg m^2]
 };
 
-// Whether a path is a regular file, is missing (or is no file), or loops through symbolic links.
+// Whether a path is a regular file, a directory, missing (or something else), or a symbolic link
+// that loops.
 enum class PathState { kFile, kDirectory, kMissing, kLoop };
 
 PathState pathState(const std::filesystem::path& p) {
@@ -263,7 +264,11 @@ std::vector<CapsuleModel> collisionCapsules(const UrdfSource& src, const urdf::L
   }
   for (const CapsuleModel& cap : capsules) {
     if (!(cap.radius >= 1e-4 && cap.radius <= 1.0)) {
-      src.fail("link", link.name, field + " radius", number(cap.radius), "a radius in [1e-4, 1] m");
+      const bool large_mesh = geometry.type == urdf::Geometry::MESH && cap.radius > 1.0;
+      src.fail("link", link.name, field + " radius", number(cap.radius),
+               large_mesh ? "a radius in [1e-4, 1] m (a mesh in millimetres needs "
+                            "scale=\"0.001 0.001 0.001\")"
+                          : "a radius in [1e-4, 1] m");
     }
   }
   return capsules;

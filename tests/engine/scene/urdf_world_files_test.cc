@@ -548,6 +548,20 @@ TEST_F(UrdfWorldFilesTest, MillimetreMeshesOnEveryLinkAreInsideTheirCapsulesAndC
     for (const Vector3d& v : arm.vertices_m[i]) outside += outsideLinkCapsules(robot, data, i, X_W_C * (1000.0 * v)) > 1e-9;
     EXPECT_GT(outside, static_cast<int>(arm.vertices_m[i].size()) / 2) << c.link;
   }
+  // the same meshes without their scale: refused, with the advice
+  {
+    std::ifstream in(arm.urdf);
+    std::string text((std::istreambuf_iterator<char>(in)), {});
+    for (std::size_t at = text.find(" scale=\"0.001 0.001 0.001\""); at != std::string::npos;
+         at = text.find(" scale=\"0.001 0.001 0.001\"")) {
+      text.erase(at, 26);
+    }
+    const std::string unscaled = (dir_ / "arm_description" / "urdf" / "unscaled.urdf").string();
+    std::ofstream(unscaled) << text;
+    const std::string error = errorOf(unscaled, options());
+    EXPECT_NE(error.find("link l1: collision 0 radius: "), std::string::npos) << error;
+    EXPECT_NE(error.find("(a mesh in millimetres needs scale=\"0.001 0.001 0.001\")"), std::string::npos) << error;
+  }
   // the second load reads every mesh's capsules from the cache, the same to the bit
   MeshCapsulesRecipe recipe;
   recipe.mesh = (dir_ / "arm_description/meshes/collision/l3.stl").string();
@@ -682,6 +696,20 @@ start: [0.1, 0, 0, 0]
 )");
   EXPECT_EQ(loadScene(lift).robot.task_space, TaskSpace::kTranslation);
   EXPECT_EQ(loadScene(lift).robot.joints[0].type, JointType::kPrismatic);
+  // the conditioning limitation's gradient is for revolute joints: refused with a lift
+  const std::string conditioned = write("conditioned.yaml", R"(name: lift
+robot: {file: lift.urdf, task_space: translation}
+start: [0.1, 0, 0, 0]
+limitations: {conditioning: true}
+)");
+  try {
+    loadScene(conditioned);
+    ADD_FAILURE() << "loaded";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(conditioned + ":4: limitations.conditioning: true: expected false for a "
+                                         "robot with a prismatic joint (lift)"),
+              std::string::npos) << e.what();
+  }
   // a YAML robot has no chain to choose
   UrdfOptions tip;
   tip.tip_link = "hand";
