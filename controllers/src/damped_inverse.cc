@@ -8,14 +8,31 @@
 namespace glissade {
 
 void DampedInverse::compute(const MatrixTQ& J) {
-  Eigen::JacobiSVD<MatrixTQ, Eigen::ColPivHouseholderQRPreconditioner> svd(
-      J, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  const bool warm = computes_since_cold_start_ < kColdStartEvery && U_.rows() == J.rows() &&
+                    V_.rows() == J.cols();
+  MatrixTQ B;
+  if (warm) {
+    B.noalias() = U_.transpose() * J * V_;
+    ++computes_since_cold_start_;
+  } else {
+    B = J;
+    computes_since_cold_start_ = 0;
+  }
+  const Eigen::JacobiSVD<MatrixTQ, Eigen::ColPivHouseholderQRPreconditioner> svd(
+      B, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  if (warm) {
+    U_ = U_ * svd.matrixU();  // evaluated into a fixed-capacity temporary: no aliasing
+    V_ = V_ * svd.matrixV();
+  } else {
+    U_ = svd.matrixU();
+    V_ = svd.matrixV();
+  }
   const auto& s = svd.singularValues();
   const int r = static_cast<int>(s.size());
   sigma_min_ = r > 0 ? s[r - 1] : 0.0;
   if (r > 0) {
-    u_min_ = svd.matrixU().col(r - 1);
-    v_min_ = svd.matrixV().col(r - 1);
+    u_min_ = U_.col(r - 1);
+    v_min_ = V_.col(r - 1);
   }
   condition_number_ = sigma_min_ > 0.0 ? s[0] / sigma_min_
                                        : std::numeric_limits<double>::infinity();
@@ -26,12 +43,12 @@ void DampedInverse::compute(const MatrixTQ& J) {
     lambda_ = params_.lambda_max * std::sqrt(1.0 - ratio * ratio);
   }
   const double lambda2 = lambda_ * lambda_;
-  J_pinv_.setZero(J.cols(), J.rows());
+  VectorT w(r);  // s / (s^2 + lambda^2), 0 for a zero singular value without damping
   for (int i = 0; i < r; ++i) {
     const double denom = s[i] * s[i] + lambda2;
-    if (denom <= 0.0) continue;
-    J_pinv_.noalias() += (s[i] / denom) * svd.matrixV().col(i) * svd.matrixU().col(i).transpose();
+    w[i] = denom > 0.0 ? s[i] / denom : 0.0;
   }
+  J_pinv_.noalias() = V_.leftCols(r) * w.asDiagonal() * U_.leftCols(r).transpose();
 }
 
 bool DampedInverse::transfer(const RowQ& g, VectorT* normal, double* norm_out) const {

@@ -1,5 +1,8 @@
 #include "glissade/geometry/collision_world.h"
 
+#include <algorithm>
+#include <cmath>
+
 #include <BulletCollision/BroadphaseCollision/btDbvt.h>
 #include <BulletCollision/CollisionShapes/btCapsuleShape.h>
 #include <BulletCollision/CollisionShapes/btSphereShape.h>
@@ -30,6 +33,18 @@ struct LeafCollector : btDbvt::ICollide {
   }
 };
 
+// The gap between two axis-aligned boxes (0 when they touch or overlap): a lower bound of the
+// distance between any two sets they contain.
+double boxGap(const btVector3& lo_a, const btVector3& hi_a, const btVector3& lo_b,
+              const btVector3& hi_b) {
+  double gap2 = 0.0;
+  for (int k = 0; k < 3; ++k) {
+    const double apart = std::max({0.0, lo_b[k] - hi_a[k], lo_a[k] - hi_b[k]});
+    gap2 += apart * apart;
+  }
+  return std::sqrt(gap2);
+}
+
 }  // namespace
 
 struct CollisionWorld::Impl {
@@ -40,6 +55,14 @@ struct CollisionWorld::Impl {
   btDbvt tree;
   btAlignedObjectArray<const btDbvtNode*> stack;
   std::vector<int> hits;
+  // the clearance's branch and bound: pairs of arm geometry and obstacle, with the gap between
+  // their bounding boxes [m]
+  struct Candidate {
+    double gap;
+    int geometry;
+    int obstacle;
+  };
+  std::vector<Candidate> candidates;
 
   std::vector<std::unique_ptr<btCapsuleShapeZ>> capsule_shapes;
   std::vector<Eigen::Isometry3d> X_L_capsule;
@@ -90,6 +113,7 @@ CollisionWorld::CollisionWorld(const RobotModel& robot, std::vector<ObstacleMode
   }
   impl_->point_poses.resize(robot.points.size());
   impl_->hits.reserve(obstacles_.size());
+  impl_->candidates.reserve(std::max(capsules_.size(), robot.points.size()) * obstacles_.size());
   impl_->stack.reserve(128);
 }
 
@@ -128,7 +152,7 @@ GeometryDistance CollisionWorld::distance(ArmGeometry geometry, int index, int o
                                                  : impl_->robot.points[index].link;
   out.geometry = index;
   out.obstacle = obstacle;
-  out.distance = d.valid ? d.distance : 1e9;
+  out.distance = d.valid ? d.distance : kNoDistance;
   out.p_W_arm = toEigen(d.p_W_a);
   out.p_W_obstacle = toEigen(d.p_W_b);
   out.n_W = toEigen(d.n_W_ba);
@@ -169,6 +193,51 @@ void CollisionWorld::query(ArmGeometry geometry, Cull cull, bool protected_only,
       out->push_back(distance(geometry, g, o));
     }
   }
+}
+
+CollisionWorld::Clearance CollisionWorld::clearance(ArmGeometry geometry, double horizon) {
+  const int count = geometry == ArmGeometry::kCapsules ? static_cast<int>(capsules_.size())
+                                                       : static_cast<int>(impl_->robot.points.size());
+  std::vector<Impl::Candidate>& candidates = impl_->candidates;
+  candidates.clear();
+  LeafCollector collector;
+  collector.hits = &impl_->hits;
+  const btVector3 grow(horizon, horizon, horizon);
+  for (int g = 0; g < count; ++g) {
+    btVector3 lo, hi;
+    impl_->armShape(geometry, g).getAabb(impl_->armPose(geometry, g), lo, hi);
+    impl_->hits.clear();
+    impl_->tree.collideTVNoStackAlloc(impl_->tree.m_root, btDbvtVolume::FromMM(lo - grow, hi + grow),
+                                      impl_->stack, collector);
+    for (int o : impl_->hits) {
+      const btDbvtVolume& box = impl_->leaves[o]->volume;
+      const double gap = boxGap(lo, hi, box.Mins(), box.Maxs());
+      if (gap < horizon) candidates.push_back({gap, g, o});
+    }
+  }
+  // nearest boxes first, in a total order (so the pairs computed do not depend on the sort's
+  // algorithm); std::sort works in place: no allocation
+  std::sort(candidates.begin(), candidates.end(),
+            [](const Impl::Candidate& a, const Impl::Candidate& b) {
+              if (a.gap != b.gap) return a.gap < b.gap;
+              if (a.geometry != b.geometry) return a.geometry < b.geometry;
+              return a.obstacle < b.obstacle;
+            });
+  Clearance c{horizon, horizon};
+  for (const Impl::Candidate& k : candidates) {
+    // boxes apart bound the distance from below; touching boxes bound nothing (the shapes may
+    // overlap by any depth), so those pairs, first in the order, are all computed
+    if (k.gap > 0.0 && k.gap >= c.protected_only) break;  // protected_only >= any
+    const bool is_protected = obstacles_[k.obstacle].is_protected;
+    if (!is_protected && k.gap > 0.0 && k.gap >= c.any) continue;
+    const ShapeDistance d =
+        signedDistance(impl_->armShape(geometry, k.geometry), impl_->armPose(geometry, k.geometry),
+                       *impl_->obstacle_shapes[k.obstacle], impl_->obstacle_poses[k.obstacle]);
+    if (!d.valid) continue;
+    c.any = std::min(c.any, d.distance);
+    if (is_protected) c.protected_only = std::min(c.protected_only, d.distance);
+  }
+  return c;
 }
 
 const char* toString(ObstacleShape shape) {

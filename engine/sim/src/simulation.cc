@@ -35,7 +35,6 @@ Simulation::Simulation(const Scene& scene, const SimulationOptions& options)
     if (physics_->contacts()[o]) last_contact_time_[o] = 0.0;  // touching from the start
   }
   physics_->excuseOverlaps();
-  distances_.reserve(world_->capsules().size() * std::max<std::size_t>(1, scene_.obstacles.size()));
   last_.q = scene_.q_start;
   last_.qd = VectorQ::Zero(n);
   last_.v_user = VectorT::Zero(scene_.robot.task_dim());
@@ -49,15 +48,9 @@ void Simulation::measure() {
   forwardKinematics(scene_.robot, last_.q, &kinematics_);
   last_.X_W_E = kinematics_.X_W_E;
   world_->setArmPose(kinematics_);
-  world_->queryDistances(ArmGeometry::kCapsules, kClearanceHorizon, false, &distances_);
-  last_.min_clearance = kClearanceHorizon;
-  last_.min_clearance_protected = kClearanceHorizon;
-  for (const GeometryDistance& d : distances_) {
-    last_.min_clearance = std::min(last_.min_clearance, d.distance);
-    if (scene_.obstacles[d.obstacle].is_protected) {
-      last_.min_clearance_protected = std::min(last_.min_clearance_protected, d.distance);
-    }
-  }
+  const CollisionWorld::Clearance clearance = world_->clearance(ArmGeometry::kCapsules, kClearanceHorizon);
+  last_.min_clearance = clearance.any;
+  last_.min_clearance_protected = clearance.protected_only;
   min_clearance_protected_ = std::min(min_clearance_protected_, last_.min_clearance_protected);
   max_penetration_ = std::max(max_penetration_, -last_.min_clearance_protected);
   // task progress: targets in order

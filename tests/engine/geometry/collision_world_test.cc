@@ -202,6 +202,56 @@ TEST(CollisionWorld, QueryCullsFarObstaclesAndFiltersUnprotected) {
   EXPECT_EQ(out.size(), 3u);  // both points to the box, one to the cylinder
 }
 
+// clearance()'s branch and bound against the plain minimum over every row of queryDistances
+// at the same horizon: random scenes of every obstacle shape, some unprotected, some
+// overlapping the arm, random arm poses; the minima must be the same numbers.
+TEST(CollisionWorld, ClearanceIsTheMinimumOverEveryRowWithinTheHorizon) {
+  Rng rng(2024);
+  const RobotModel robot = twoLinkRobot();
+  const double horizon = 0.25;
+  int overlapping = 0, pruned_scenes = 0, capped = 0;
+  for (int scene = 0; scene < 300; ++scene) {
+    std::vector<ObstacleModel> obstacles;
+    const int count = 1 + static_cast<int>(rng.uniform(0, 12));
+    for (int i = 0; i < count; ++i) {
+      const Isometry3d X = pose(rng.inBox(Vector3d(0.9, 0.9, 0.5)), rng.uniform(0, 3), rng.unit());
+      const double size = rng.uniform(0.02, 0.2);
+      switch (static_cast<int>(rng.uniform(0, 5))) {
+        case 0: obstacles.push_back(boxObstacle(Vector3d(size, 0.5 * size, 1.5 * size), X)); break;
+        case 1: obstacles.push_back(sphereObstacle(size, X)); break;
+        case 2: obstacles.push_back(cylinderObstacle(size, 2 * size, X)); break;
+        case 3: obstacles.push_back(capsuleObstacle(0.5 * size, 2 * size, X)); break;
+        default:
+          obstacles.push_back(hullObstacle(boxCorners(Vector3d(size, size, 0.3 * size)),
+                                           rng.uniform(0, 0.02), X));
+      }
+      obstacles.back().is_protected = rng.uniform(0, 1) < 0.7;
+    }
+    CollisionWorld world(robot, obstacles);
+    poseArm(robot, jointValues({rng.uniform(-3, 3), rng.uniform(-3, 3)}), &world);
+    for (const ArmGeometry geometry : {ArmGeometry::kCapsules, ArmGeometry::kPoints}) {
+      std::vector<GeometryDistance> rows;
+      world.queryDistances(geometry, horizon, false, &rows);
+      double any = horizon, protected_only = horizon;
+      for (const GeometryDistance& d : rows) {
+        any = std::min(any, d.distance);
+        if (obstacles[d.obstacle].is_protected) protected_only = std::min(protected_only, d.distance);
+      }
+      const CollisionWorld::Clearance c = world.clearance(geometry, horizon);
+      SCOPED_TRACE(::testing::Message() << "scene " << scene << ", " << rows.size() << " rows");
+      EXPECT_EQ(c.any, any);
+      EXPECT_EQ(c.protected_only, protected_only);
+      overlapping += any < 0.0;
+      capped += protected_only == horizon;
+      pruned_scenes += rows.size() > 1;
+    }
+  }
+  // the sweep covers penetration, nothing within the horizon and scenes with pairs to prune
+  EXPECT_GT(overlapping, 10);
+  EXPECT_GT(capped, 10);
+  EXPECT_GT(pruned_scenes, 100);
+}
+
 TEST(CollisionWorld, SetObstaclePoseMovesTheObstacle) {
   const RobotModel robot = oneLinkRobot({{Vector3d(0, 0, 0), Vector3d(0.4, 0, 0), 0.05}});
   CollisionWorld world(robot, {sphereObstacle(0.1, pose(Vector3d(0.2, 3.0, 0), 0, Vector3d::UnitZ()))});

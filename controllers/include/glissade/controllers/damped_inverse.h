@@ -14,12 +14,24 @@ struct DampingParameters {
 
 // J^+ = V diag(s / (s^2 + lambda^2)) U^T, with lambda from DampingParameters.
 // compute() never allocates (fixed-capacity Eigen storage).
+//
+// The SVD is warm-started: J is first rotated into the previous call's singular bases,
+// B = U_prev^T J V_prev, which is nearly diagonal when J moved little since (one control tick),
+// so Eigen's two-sided Jacobi SVD of B converges in a sweep or two instead of six to eight; then
+// U = U_prev U_B, V = V_prev V_B. The result is the SVD of J either way, to rounding: a far J
+// only costs the cold number of sweeps. Every kColdStartEvery calls (and after reset() or a
+// change of dimensions) the SVD starts from J itself, so rounding in the accumulated bases
+// cannot build up.
 class DampedInverse {
  public:
   explicit DampedInverse(DampingParameters params = {}) : params_(params) {}
 
+  static constexpr int kColdStartEvery = 1000;
+
   // Factorises J (task dim x dof) and forms its damped pseudo-inverse.
   void compute(const MatrixTQ& J);
+  // Forgets the previous factorisation: the next compute() starts from J itself.
+  void reset() { computes_since_cold_start_ = kColdStartEvery; }
 
   // The damped pseudo-inverse (dof x task dim).
   const MatrixQT& inverse() const { return J_pinv_; }
@@ -42,6 +54,10 @@ class DampedInverse {
  private:
   DampingParameters params_;
   MatrixQT J_pinv_;
+  // the last factorisation's singular bases, J = U_ diag(s) V_^T
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor, kMaxTaskDim, kMaxTaskDim> U_;
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor, kMaxDof, kMaxDof> V_;
+  int computes_since_cold_start_ = kColdStartEvery;
   double condition_number_ = 1.0;
   double sigma_min_ = 0.0;
   VectorT u_min_;

@@ -38,6 +38,17 @@ class CollisionWorld {
   void queryDistances(ArmGeometry geometry, const std::vector<double>& cull_distances,
                       bool protected_only, std::vector<GeometryDistance>* out);
 
+  // The smallest signed distances of `geometry` to any obstacle and to a protected one, each
+  // capped at `horizon` [m]: the minima of queryDistances(geometry, horizon, ...)'s rows, found
+  // by branch and bound: candidate pairs nearest bounding boxes first, and an exact distance
+  // only for a pair whose boxes touch or are nearer than the smallest distance found so far
+  // (the gap between two boxes apart bounds the distance between what they hold from below).
+  struct Clearance {
+    double any;             // to every obstacle [m]
+    double protected_only;  // to the protected obstacles [m]
+  };
+  Clearance clearance(ArmGeometry geometry, double horizon);
+
   // The exact signed distance between one arm geometry and one obstacle, no culling.
   GeometryDistance distance(ArmGeometry geometry, int index, int obstacle) const;
 
