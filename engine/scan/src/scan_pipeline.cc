@@ -1,5 +1,6 @@
 #include "glissade/scan/scan_pipeline.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
@@ -122,7 +123,7 @@ std::vector<Eigen::Vector3d> gridSample(const std::vector<Eigen::Vector3d>& poin
   // box's largest face, then grow the cell by 10 % until few enough are occupied
   const Eigen::Vector3d side = box.sizes();
   const double area = std::max({side.x() * side.y(), side.y() * side.z(), side.z() * side.x()});
-  double cell = std::max(std::sqrt(area / most), 1e-6 * side.norm());
+  double cell = std::max({std::sqrt(area / most), 1e-6 * side.norm(), 1e-12});
   for (;;) {
     std::unordered_set<std::uint64_t> occupied;
     occupied.reserve(2 * static_cast<std::size_t>(most));
