@@ -145,7 +145,9 @@ TEST(ScanFixtures, AFlatTableTopSeenFromOneSideBecomesSlabs) {
       // is a slab that thick
       const double width = widthAndExtent(part).first;
       EXPECT_LE(width, recipe.max_margin + 10 * noise + 1e-9);
-      if (noise == 0.0) EXPECT_GE(width, 0.99 * recipe.max_margin);
+      if (noise == 0.0) {
+        EXPECT_GE(width, 0.99 * recipe.max_margin);
+      }
     }
     EXPECT_EQ(pointsOutsideParts(scan.parts, readPointCloudFile(recipe.input)), 0);
   }
