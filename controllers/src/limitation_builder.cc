@@ -104,7 +104,10 @@ double LimitationBuilder::cullDistance() const {
     return options_.clearance + options_.activation_distance;
   }
   double speed = 0.0;
-  for (const JointModel& j : robot_.joints) speed += reach_ * j.qd_max;
+  // a revolute joint moves a point at most its reach times its rate; a prismatic one at its rate
+  for (const JointModel& j : robot_.joints) {
+    speed += (j.type == JointType::kPrismatic ? 1.0 : reach_) * j.qd_max;
+  }
   return options_.clearance + options_.automatic_floor +
          options_.automatic_factor * options_.period * speed;
 }
@@ -114,10 +117,15 @@ void LimitationBuilder::cullDistances(const KinematicsData& kinematics, const Ve
   const double at_rest = cullDistance();
   const double stopping = stoppingTime(qd);
   // the fastest point of a ball (centre p_W, radius r) or of a capsule (the hull of two balls)
-  // on link `link`: joint j turns it about an axis through X_W_L[j]'s origin
+  // on link `link`: a revolute joint j turns it about an axis through X_W_L[j]'s origin, a
+  // prismatic one slides it, every point at the joint's rate
   auto speed = [&](int link, const Eigen::Vector3d& p_W_a, const Eigen::Vector3d& p_W_b, double r) {
     double v = 0.0;
     for (int j = 0; j <= link; ++j) {
+      if (robot_.joints[j].type == JointType::kPrismatic) {
+        v += std::abs(qd[j]);
+        continue;
+      }
       const Eigen::Vector3d& o = kinematics.X_W_L[j].translation();
       v += std::abs(qd[j]) * (std::max((p_W_a - o).norm(), (p_W_b - o).norm()) + r);
     }

@@ -385,54 +385,66 @@ TEST(LimitationBuilder, AJointMovingTowardItsLimitIsLimitedEarlierByItsBrakingTr
   for (int i = 0; i < u.set.count; ++i) EXPECT_NE(u.set[i].source, LimitationSource::kJointLimit);
 }
 
+// On the UR5, and on the UR5 with its second and fourth joints made prismatic (a point then
+// moves at the slide's rate, wherever it is): the widened activation distance from the point's
+// approach rate by finite differences, and the cull covering it.
 TEST(LimitationBuilder, AnApproachingObstacleIsLimitedEarlierByItsBrakingTravel) {
-  const RobotModel robot = loadAssetRobot("ur5");
-  LimitationOptions options;
-  options.joint_limits = false;
-  options.singularities = false;
-  Tick t(robot, options);
-  std::mt19937 rng(23);
-  std::normal_distribution<double> g;
-  int checked = 0;
-  for (int k = 0; k < 100; ++k) {
-    t.at(randomConfiguration(robot, &rng));
-    const int link = 1 + k % (robot.dof() - 1);
-    ASSERT_FALSE(robot.links[link].capsules.empty());
-    // a point on the surface of the link's first capsule, somewhere along it
-    const CapsuleModel& c = robot.links[link].capsules[0];
-    const double along = std::uniform_real_distribution<double>(0.0, 1.0)(rng);
-    const Eigen::Vector3d out = Eigen::Vector3d(g(rng), g(rng), g(rng)).normalized();
-    GeometryDistance d;
-    d.link = link;
-    d.geometry = 0;  // the capsule's index among all the arm's capsules
-    for (int i = 0; i < link; ++i) d.geometry += static_cast<int>(robot.links[i].capsules.size());
-    d.obstacle = 0;
-    d.p_W_arm = t.data.X_W_L[link] * (c.p_L_a + along * (c.p_L_b - c.p_L_a) + c.radius * out);
-    d.n_W = Eigen::Vector3d(g(rng), g(rng), g(rng)).normalized();
-    for (int j = 0; j < 6; ++j) t.qd[j] = 0.5 * g(rng);
-    // the approach rate by finite differences: how fast the point moves against the normal
-    KinematicsData moved(robot);
-    const double h = 1e-7;
-    forwardKinematics(robot, t.data.q + h * t.qd, &moved);
-    const Eigen::Vector3d p_L = t.data.X_W_L[link].inverse() * d.p_W_arm;
-    const double rate = -d.n_W.dot(moved.X_W_L[link] * p_L - d.p_W_arm) / h;
-    const double expected = 0.05 + std::max(0.0, rate) * rampTime(robot, t.qd);
-    // just inside and just outside the widened activation distance
-    d.distance = expected - 1e-4;
-    t.build({d});
-    ASSERT_EQ(t.set.count, 1) << k;
-    EXPECT_NEAR(t.set[0].activation_distance, expected, 1e-6) << k;
-    d.distance = expected + 1e-4;
-    t.build({d});
-    EXPECT_EQ(t.set.count, 0) << k;
-    // the capsule's obstacles are queried out to the widened distance
-    std::vector<double> cull(armCapsules(robot).size());
-    t.builder.cullDistances(t.data, t.qd, ArmGeometry::kCapsules, &cull);
-    EXPECT_GE(cull[d.geometry], expected) << k;
-    EXPECT_GE(cull[d.geometry], t.builder.cullDistance()) << k;
-    ++checked;
+  RobotModel sliding = loadAssetRobot("ur5");
+  for (const int i : {1, 3}) {
+    sliding.joints[i].type = JointType::kPrismatic;
+    sliding.joints[i].q_min = -0.3;
+    sliding.joints[i].q_max = 0.3;
+    sliding.joints[i].qd_max = 0.5;
   }
-  EXPECT_EQ(checked, 100);
+  for (const RobotModel& robot : {loadAssetRobot("ur5"), sliding}) {
+    SCOPED_TRACE(robot.joints[1].type == JointType::kPrismatic ? "prismatic" : "revolute");
+    LimitationOptions options;
+    options.joint_limits = false;
+    options.singularities = false;
+    Tick t(robot, options);
+    std::mt19937 rng(23);
+    std::normal_distribution<double> g;
+    int checked = 0;
+    for (int k = 0; k < 100; ++k) {
+      t.at(randomConfiguration(robot, &rng));
+      const int link = 1 + k % (robot.dof() - 1);
+      ASSERT_FALSE(robot.links[link].capsules.empty());
+      // a point on the surface of the link's first capsule, somewhere along it
+      const CapsuleModel& c = robot.links[link].capsules[0];
+      const double along = std::uniform_real_distribution<double>(0.0, 1.0)(rng);
+      const Eigen::Vector3d out = Eigen::Vector3d(g(rng), g(rng), g(rng)).normalized();
+      GeometryDistance d;
+      d.link = link;
+      d.geometry = 0;  // the capsule's index among all the arm's capsules
+      for (int i = 0; i < link; ++i) d.geometry += static_cast<int>(robot.links[i].capsules.size());
+      d.obstacle = 0;
+      d.p_W_arm = t.data.X_W_L[link] * (c.p_L_a + along * (c.p_L_b - c.p_L_a) + c.radius * out);
+      d.n_W = Eigen::Vector3d(g(rng), g(rng), g(rng)).normalized();
+      for (int j = 0; j < 6; ++j) t.qd[j] = 0.5 * g(rng);
+      // the approach rate by finite differences: how fast the point moves against the normal
+      KinematicsData moved(robot);
+      const double h = 1e-7;
+      forwardKinematics(robot, t.data.q + h * t.qd, &moved);
+      const Eigen::Vector3d p_L = t.data.X_W_L[link].inverse() * d.p_W_arm;
+      const double rate = -d.n_W.dot(moved.X_W_L[link] * p_L - d.p_W_arm) / h;
+      const double expected = 0.05 + std::max(0.0, rate) * rampTime(robot, t.qd);
+      // just inside and just outside the widened activation distance
+      d.distance = expected - 1e-4;
+      t.build({d});
+      ASSERT_EQ(t.set.count, 1) << k;
+      EXPECT_NEAR(t.set[0].activation_distance, expected, 1e-6) << k;
+      d.distance = expected + 1e-4;
+      t.build({d});
+      EXPECT_EQ(t.set.count, 0) << k;
+      // the capsule's obstacles are queried out to the widened distance
+      std::vector<double> cull(armCapsules(robot).size());
+      t.builder.cullDistances(t.data, t.qd, ArmGeometry::kCapsules, &cull);
+      EXPECT_GE(cull[d.geometry], expected) << k;
+      EXPECT_GE(cull[d.geometry], t.builder.cullDistance()) << k;
+      ++checked;
+    }
+    EXPECT_EQ(checked, 100);
+  }
 }
 
 TEST(LimitationBuilder, ClearanceLargerThanTheActivationDistanceStillActs) {
