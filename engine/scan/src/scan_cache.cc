@@ -7,6 +7,7 @@
 #include <fstream>
 #include <memory>
 #include <type_traits>
+#include <vector>
 
 #include <unistd.h>
 #include <xxhash.h>
@@ -38,16 +39,6 @@ std::string recipeText(const ScanRecipe& r) {
   return text;
 }
 
-// Binary records in host byte order: the cache is this machine's, not an exchange format.
-template <typename T>
-void put(std::ostream& out, const T& value) {
-  out.write(reinterpret_cast<const char*>(&value), sizeof value);
-}
-
-template <typename T>
-bool get(std::istream& in, T* value) {
-  return static_cast<bool>(in.read(reinterpret_cast<char*>(value), sizeof *value));
-}
 
 // Reads an entry; false (and no partial result) when it is missing, short or inconsistent.
 bool readEntry(const std::string& path, const std::string& key, CachedScan* scan) {
@@ -59,15 +50,15 @@ bool readEntry(const std::string& path, const std::string& key, CachedScan* scan
   }
   CachedScan read;
   std::uint32_t n = 0;
-  if (!get(in, &read.report) || !get(in, &n) || n == 0 || n > 100000) return false;
+  if (!getCacheValue(in, &read.report) || !getCacheValue(in, &n) || n == 0 || n > 100000) return false;
   read.parts.resize(n);
   for (ConvexPart& part : read.parts) {
     std::uint32_t m = 0;
-    if (!get(in, &part.margin) || !get(in, &m) || m < 4 || m > 100000) return false;
+    if (!getCacheValue(in, &part.margin) || !getCacheValue(in, &m) || m < 4 || m > 100000) return false;
     if (!(part.margin >= 0.0 && part.margin < 1.0)) return false;
     part.points.resize(m);
     for (Eigen::Vector3d& p : part.points) {
-      if (!get(in, &p.x()) || !get(in, &p.y()) || !get(in, &p.z()) || !p.allFinite()) return false;
+      if (!getCacheValue(in, &p.x()) || !getCacheValue(in, &p.y()) || !getCacheValue(in, &p.z()) || !p.allFinite()) return false;
     }
   }
   char end[4] = {0};
@@ -89,15 +80,15 @@ void writeEntry(const std::string& path, const std::string& key, const CachedSca
     char header[64] = {0};
     std::snprintf(header, sizeof header, "%s %s", kFormat, key.c_str());
     out.write(header, sizeof header);
-    put(out, scan.report);
-    put(out, static_cast<std::uint32_t>(scan.parts.size()));
+    putCacheValue(out, scan.report);
+    putCacheValue(out, static_cast<std::uint32_t>(scan.parts.size()));
     for (const ConvexPart& part : scan.parts) {
-      put(out, part.margin);
-      put(out, static_cast<std::uint32_t>(part.points.size()));
+      putCacheValue(out, part.margin);
+      putCacheValue(out, static_cast<std::uint32_t>(part.points.size()));
       for (const Eigen::Vector3d& p : part.points) {
-        put(out, p.x());
-        put(out, p.y());
-        put(out, p.z());
+        putCacheValue(out, p.x());
+        putCacheValue(out, p.y());
+        putCacheValue(out, p.z());
       }
     }
     out.write("end.", 4);
@@ -120,23 +111,27 @@ std::string defaultScanCacheDirectory() {
   return (std::filesystem::temp_directory_path() / "glissade-cache").string();
 }
 
-std::string scanCacheKey(const ScanRecipe& recipe) {
-  std::ifstream in(recipe.input, std::ios::binary);
-  if (!in) throw InputError(recipe.input, 0, "file", recipe.input, "a readable scan file");
+std::string cacheKey(const std::string& recipe_text, const std::string& input,
+                     const std::string& expected) {
+  std::ifstream in(input, std::ios::binary);
+  if (!in) throw InputError(input, 0, "file", input, expected);
   std::unique_ptr<XXH3_state_t, XXH_errorcode (*)(XXH3_state_t*)> state(XXH3_createState(),
                                                                         XXH3_freeState);
   XXH3_128bits_reset(state.get());
-  const std::string text = recipeText(recipe);
-  XXH3_128bits_update(state.get(), text.data(), text.size());
-  char buffer[1 << 16];
-  while (in.read(buffer, sizeof buffer) || in.gcount() > 0) {
-    XXH3_128bits_update(state.get(), buffer, static_cast<std::size_t>(in.gcount()));
+  XXH3_128bits_update(state.get(), recipe_text.data(), recipe_text.size());
+  std::vector<char> buffer(1 << 16);
+  while (in.read(buffer.data(), static_cast<std::streamsize>(buffer.size())) || in.gcount() > 0) {
+    XXH3_128bits_update(state.get(), buffer.data(), static_cast<std::size_t>(in.gcount()));
   }
   const XXH128_hash_t hash = XXH3_128bits_digest(state.get());
   char hex[33];
   std::snprintf(hex, sizeof hex, "%016llx%016llx", static_cast<unsigned long long>(hash.high64),
                 static_cast<unsigned long long>(hash.low64));
   return hex;
+}
+
+std::string scanCacheKey(const ScanRecipe& recipe) {
+  return cacheKey(recipeText(recipe), recipe.input, "a readable scan file");
 }
 
 CachedScan cachedScan(const ScanRecipe& recipe, const std::string& cache_dir,

@@ -8,7 +8,6 @@
 #include <memory>
 
 #include <unistd.h>
-#include <xxhash.h>
 
 #include <Eigen/Geometry>
 
@@ -35,16 +34,6 @@ std::string meshRecipeText(const MeshCapsulesRecipe& r) {
   return text;
 }
 
-template <typename T>
-void putValue(std::ostream& out, const T& value) {
-  out.write(reinterpret_cast<const char*>(&value), sizeof value);
-}
-
-template <typename T>
-bool getValue(std::istream& in, T* value) {
-  return static_cast<bool>(in.read(reinterpret_cast<char*>(value), sizeof *value));
-}
-
 // Reads an entry; false (and nothing read) when it is missing, short or inconsistent.
 bool readCapsulesEntry(const std::string& path, const std::string& key,
                        std::vector<CapsuleModel>* capsules) {
@@ -56,12 +45,12 @@ bool readCapsulesEntry(const std::string& path, const std::string& key,
     return false;
   }
   std::uint32_t n = 0;
-  if (!getValue(in, &n) || n == 0 || n > 64) return false;
+  if (!getCacheValue(in, &n) || n == 0 || n > 64) return false;
   std::vector<CapsuleModel> read(n);
   for (CapsuleModel& c : read) {
     for (double* v : {&c.p_L_a.x(), &c.p_L_a.y(), &c.p_L_a.z(), &c.p_L_b.x(), &c.p_L_b.y(),
                       &c.p_L_b.z(), &c.radius}) {
-      if (!getValue(in, v) || !std::isfinite(*v)) return false;
+      if (!getCacheValue(in, v) || !std::isfinite(*v)) return false;
     }
     if (!(c.radius >= 0.0)) return false;
   }
@@ -79,11 +68,11 @@ void writeCapsulesEntry(const std::string& path, const std::string& key,
     char header[64] = {0};
     std::snprintf(header, sizeof header, "%s %s", kMeshCapsulesFormat, key.c_str());
     out.write(header, sizeof header);
-    putValue(out, static_cast<std::uint32_t>(capsules.size()));
+    putCacheValue(out, static_cast<std::uint32_t>(capsules.size()));
     for (const CapsuleModel& c : capsules) {
       for (double v : {c.p_L_a.x(), c.p_L_a.y(), c.p_L_a.z(), c.p_L_b.x(), c.p_L_b.y(),
                        c.p_L_b.z(), c.radius}) {
-        putValue(out, v);
+        putCacheValue(out, v);
       }
     }
     out.write("end.", 4);
@@ -98,22 +87,7 @@ void writeCapsulesEntry(const std::string& path, const std::string& key,
 }  // namespace
 
 std::string meshCapsulesCacheKey(const MeshCapsulesRecipe& recipe) {
-  std::ifstream in(recipe.mesh, std::ios::binary);
-  if (!in) throw InputError(recipe.mesh, 0, "file", recipe.mesh, "a readable mesh file");
-  std::unique_ptr<XXH3_state_t, XXH_errorcode (*)(XXH3_state_t*)> state(XXH3_createState(),
-                                                                        XXH3_freeState);
-  XXH3_128bits_reset(state.get());
-  const std::string text = meshRecipeText(recipe);
-  XXH3_128bits_update(state.get(), text.data(), text.size());
-  std::vector<char> buffer(1 << 16);
-  while (in.read(buffer.data(), static_cast<std::streamsize>(buffer.size())) || in.gcount() > 0) {
-    XXH3_128bits_update(state.get(), buffer.data(), static_cast<std::size_t>(in.gcount()));
-  }
-  const XXH128_hash_t hash = XXH3_128bits_digest(state.get());
-  char hex[33];
-  std::snprintf(hex, sizeof hex, "%016llx%016llx", static_cast<unsigned long long>(hash.high64),
-                static_cast<unsigned long long>(hash.low64));
-  return hex;
+  return cacheKey(meshRecipeText(recipe), recipe.mesh, "a readable mesh file");
 }
 
 std::vector<CapsuleModel> cachedMeshCapsules(const MeshCapsulesRecipe& recipe,

@@ -2,13 +2,13 @@
 // (two fingers below the hand, one a mimic) needs --tip, and every bad description exits with
 // code 2 and a message naming the file.
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
 #include <string>
 
 #include "app/run_glissade.h"
+#include "test_directory.h"
 
 namespace glissade {
 namespace {
@@ -34,12 +34,7 @@ constexpr char kGripperArmUrdf[] = R"(<robot name="gripper_arm">
 
 class InspectRobotChain : public ::testing::Test {
  protected:
-  void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = std::filesystem::temp_directory_path() /
-           ("glissade_inspect_chain_" + std::string(info->name()) + "_" + std::to_string(::getpid()));
-    std::filesystem::create_directories(dir_);
-  }
+  void SetUp() override { dir_ = glissade::testing::freshTestDirectory(); }
   void TearDown() override { std::filesystem::remove_all(dir_); }
 
   std::string write(const std::string& name, const std::string& text) const {
