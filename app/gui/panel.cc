@@ -136,7 +136,8 @@ void drawPanel(const RobotModel& robot, const PanelSnapshot& snapshot, const Pan
                      overlay, 0.0f, 0.25f, ImVec2(0.0f, 50.0f));
     for (int i = 0; i < history.dof(); ++i) {
       const std::vector<float>& series = history.joint(i);
-      std::snprintf(overlay, sizeof overlay, "q%d %.2f rad", i + 1,
+      const bool slides = i < robot.dof() && robot.joints[i].type == JointType::kPrismatic;
+      std::snprintf(overlay, sizeof overlay, slides ? "q%d %.3f m" : "q%d %.2f rad", i + 1,
                     series.empty() ? 0.0 : static_cast<double>(series.back()));
       char id[16];
       std::snprintf(id, sizeof id, "##q%d", i);
@@ -158,8 +159,12 @@ void drawPanel(const RobotModel& robot, const PanelSnapshot& snapshot, const Pan
         limitGauge(label, std::remainder(snapshot.q[i], 2 * M_PI), -M_PI, M_PI, M_PI, warn, " deg",
                    180.0 / M_PI);
       } else {
+        // a slide's limits are in metres, shown in millimetres, warned at the obstacles' distance
+        const bool slides = j.type == JointType::kPrismatic;
         const double to_limit = std::min(snapshot.q[i] - j.q_min, j.q_max - snapshot.q[i]);
-        limitGauge(label, snapshot.q[i], j.q_min, j.q_max, to_limit, warn, " deg", 180.0 / M_PI);
+        limitGauge(label, snapshot.q[i], j.q_min, j.q_max, to_limit,
+                   slides ? s.activation_distance : warn, slides ? " mm" : " deg",
+                   slides ? 1000.0 : 180.0 / M_PI);
       }
     }
     for (std::size_t k = 0; k < robot.singularities.size() && k < snapshot.singularity_distance.size(); ++k) {
