@@ -33,6 +33,8 @@ RowQ smallestSingularValueGradient(const RobotModel& robot, const KinematicsData
   const VectorQ& v = inverse.vMin();
   // with w_j = sum_{i < j} v_i Jw_i and s_j = sum_{i >= j} v_i J_i:
   //   (dJ/dq_j) v = [a_j x s_j,lin + w_j x Jv_j ; a_j x s_j,ang],  a_j = Jw_j
+  // which holds for slides as it stands: a prismatic joint's Jw_j is zero, so it adds nothing
+  // to w, and its own derivative is [w_j x d_j; 0] with d_j = Jv_j its axis
   Eigen::Matrix<double, 6, 1> suffix = J6 * v;  // s_0
   Eigen::Vector3d w = Eigen::Vector3d::Zero();
   RowQ g(n);

@@ -8,7 +8,11 @@
 #include <Eigen/SVD>
 #include <cmath>
 #include <limits>
+#include <initializer_list>
 #include <random>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "engine/test_robots.h"
 #include "glissade/controllers/sliding_filter.h"
@@ -478,16 +482,38 @@ TEST(LimitationBuilder, ClearanceLargerThanTheActivationDistanceStillActs) {
   EXPECT_GT(inside, 0);
 }
 
+// `robot` with the joints `slides` made prismatic (limits +-0.3 m, 0.5 m/s) and, with `tilt`,
+// their frames turned by that angle [rad] about their x axis (a slide along the axis of the
+// revolute joint it replaced often leaves the arm's conditioning unchanged: a tilted one does not).
+RobotModel withSlides(RobotModel robot, std::initializer_list<int> slides, double tilt = 0.0) {
+  for (const int i : slides) {
+    robot.joints[i].X_parent_joint.rotate(Eigen::AngleAxisd(tilt, Eigen::Vector3d::UnitX()));
+    robot.joints[i].type = JointType::kPrismatic;
+    robot.joints[i].q_min = -0.3;
+    robot.joints[i].q_max = 0.3;
+    robot.joints[i].qd_max = 0.5;
+  }
+  return robot;
+}
+
 // The analytic gradient of the smallest singular value against central differences of it, on
-// random configurations of the 6-joint UR5 and the 3-joint translation-only Jaco.
+// random configurations of the 6-joint UR5 and the 3-joint translation-only Jaco, and of both
+// with slides, tilted: the UR5's second and fifth joints prismatic (slides between revolute
+// joints), the Jaco's first and last (a lift under the arm, whose derivative is zero, and a
+// slide at its end).
 TEST(LimitationBuilder, SmallestSingularValueGradientMatchesCentralDifferences) {
-  for (const char* name : {"ur5", "jaco3"}) {
-    const RobotModel robot = loadAssetRobot(name);
+  const std::vector<std::pair<std::string, RobotModel>> robots = {
+      {"ur5", loadAssetRobot("ur5")},
+      {"jaco3", loadAssetRobot("jaco3")},
+      {"ur5 with slides", withSlides(loadAssetRobot("ur5"), {1, 4}, 0.5)},
+      {"jaco3 with slides", withSlides(loadAssetRobot("jaco3"), {0, 2}, 0.5)}};
+  for (const auto& [name, robot] : robots) {
     std::mt19937 rng(31);
     KinematicsData data(robot);
     MatrixTQ J;
     DampedInverse inverse;
     int compared = 0;
+    double largest_slide_derivative = 0.0;  // |d sigma / dq_j| over the prismatic joints j
     for (int trial = 0; trial < 300; ++trial) {
       const VectorQ q = randomConfiguration(robot, &rng);
       forwardKinematics(robot, q, &data);
@@ -505,10 +531,15 @@ TEST(LimitationBuilder, SmallestSingularValueGradientMatchesCentralDifferences) 
         down[j] -= h;
         const double numeric = (sigmaMin(robot, up) - sigmaMin(robot, down)) / (2 * h);
         ASSERT_NEAR(g[j], numeric, 1e-6 * std::max(1.0, std::abs(numeric))) << name << " trial " << trial << " joint " << j;
+        if (robot.joints[j].type == JointType::kPrismatic) {
+          largest_slide_derivative = std::max(largest_slide_derivative, std::abs(numeric));
+        }
       }
       ++compared;
     }
     EXPECT_GT(compared, 200) << name;
+    // the slides change the arm's conditioning: their terms are compared, not zeros
+    if (name.find("slides") != std::string::npos) EXPECT_GT(largest_slide_derivative, 0.05) << name;
   }
 }
 
@@ -537,6 +568,43 @@ TEST(LimitationBuilder, ConditioningLimitationRefusesLosingRank) {
     filter.update(FilterInput{randomCommand(6, &rng), &t.set}, &out);
     const VectorQ qd = t.inverse.inverse() * out.v_filtered;
     EXPECT_GE(sigmaMin(robot, q + 1e-5 * qd) - s0, -1e-9);
+  }
+}
+
+// The same with the tilted slides (the UR5's second and fifth joints, the Jaco's first and last
+// prismatic), at random configurations with the activation set just above the arm's smallest
+// singular value there, so that the conditioning limitation is the only one active: no filtered
+// command lowers the smallest singular value to first order.
+TEST(LimitationBuilder, ConditioningLimitationRefusesLosingRankWithSlides) {
+  for (const RobotModel& robot : {withSlides(loadAssetRobot("ur5"), {1, 4}, 0.5),
+                                  withSlides(loadAssetRobot("jaco3"), {0, 2}, 0.5)}) {
+    std::mt19937 rng(47);
+    int checked = 0;
+    for (int trial = 0; trial < 40; ++trial) {
+      const VectorQ q = randomConfiguration(robot, &rng, 0.05);
+      const double s0 = sigmaMin(robot, q);
+      LimitationOptions options;
+      options.singularities = false;
+      options.joint_limits = false;
+      options.conditioning_limitation = true;
+      options.sigma_activation = s0 + 0.02;
+      options.sigma_min = 0.5 * s0;
+      Tick t(robot, options);
+      t.at(q);
+      if (t.inverse.lambda() > 0) continue;  // damped: the inverse is not J's
+      t.build();
+      ASSERT_EQ(t.set.count, 1);
+      SlidingFilter filter(robot.task_dim(), SlidingVariant::kTrTr);
+      for (int k = 0; k < 20; ++k) {
+        FilterOutput out;
+        filter.update(FilterInput{randomCommand(robot.task_dim(), &rng), &t.set}, &out);
+        const VectorQ qd = t.inverse.inverse() * out.v_filtered;
+        // second order in the step: |qd| 1e-5 gives at most ~1e-10 of curvature
+        EXPECT_GE(sigmaMin(robot, q + 1e-5 * qd) - s0, -1e-9) << robot.name << " trial " << trial;
+      }
+      ++checked;
+    }
+    EXPECT_GT(checked, 30) << robot.name;
   }
 }
 

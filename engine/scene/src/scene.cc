@@ -431,16 +431,6 @@ Scene loadScene(const std::string& path) {
   }
   scene.limitations.period = scene.period();
   if (root.has("limitations")) readLimitations(root["limitations"], &scene.limitations);
-  // the conditioning limitation's gradient (smallestSingularValueGradient) is that of an arm of
-  // revolute joints only
-  if (scene.limitations.conditioning_limitation) {
-    for (const JointModel& j : scene.robot.joints) {
-      if (j.type == JointType::kPrismatic) {
-        root["limitations"]["conditioning"].fail("false for a robot with a prismatic joint (" + j.name +
-                                                 "): the conditioning gradient assumes revolute joints");
-      }
-    }
-  }
   SceneReading reading{&scene, {std::filesystem::canonical(path).string()}};
   readSurroundings(root, &reading);
   if (root.has("task")) {

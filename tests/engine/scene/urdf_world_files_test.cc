@@ -696,20 +696,14 @@ start: [0.1, 0, 0, 0]
 )");
   EXPECT_EQ(loadScene(lift).robot.task_space, TaskSpace::kTranslation);
   EXPECT_EQ(loadScene(lift).robot.joints[0].type, JointType::kPrismatic);
-  // the conditioning limitation's gradient is for revolute joints: refused with a lift
+  // the conditioning limitation holds with a lift (its gradient counts slides: limitation
+  // builder tests)
   const std::string conditioned = write("conditioned.yaml", R"(name: lift
 robot: {file: lift.urdf, task_space: translation}
 start: [0.1, 0, 0, 0]
 limitations: {conditioning: true}
 )");
-  try {
-    loadScene(conditioned);
-    ADD_FAILURE() << "loaded";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find(conditioned + ":4: limitations.conditioning: true: expected false for a "
-                                         "robot with a prismatic joint (lift)"),
-              std::string::npos) << e.what();
-  }
+  EXPECT_TRUE(loadScene(conditioned).limitations.conditioning_limitation);
   // a YAML robot has no chain to choose
   UrdfOptions tip;
   tip.tip_link = "hand";

@@ -133,9 +133,12 @@ double smallestSingularValue(const RobotModel& robot, const VectorQ& q, Kinemati
 
 // The gradient d sigma_min / dq at `kinematics.q` of the end-effector Jacobian's smallest
 // singular value, from `inverse` (computed at the same q): u^T (dJ/dq_j) v with u, v its
-// singular vectors, dJ/dq_j in closed form (column i turns about joint j's axis for j <= i; for
-// j > i only the end effector moves). Exact where sigma_min is a simple singular value; no
-// kinematics evaluated, no allocation.
+// singular vectors, dJ/dq_j in closed form. A revolute joint j turns every column i >= j about
+// its axis a_j (dJ_i = a_j x J_i, rows by rows: a slide's [d_i; 0] too), and moves the end
+// effector for the columns before it (dJ_i = [a_i x Jv_j; 0], zero for a slide i). A prismatic
+// joint j moves the end effector only: dJ_i = [a_i x d_j; 0] for the revolute columns before it,
+// zero elsewhere. Both are the same sums with a slide's angular column zero. Exact where
+// sigma_min is a simple singular value; no kinematics evaluated, no allocation.
 RowQ smallestSingularValueGradient(const RobotModel& robot, const KinematicsData& kinematics,
                                    const DampedInverse& inverse);
 
