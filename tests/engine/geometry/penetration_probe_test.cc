@@ -17,18 +17,19 @@
 #include "geometry/closed_forms.h"
 #include "geometry/obstacle_models.h"
 #include "geometry/rng.h"
+#include "geometry/segment_in_box_case.h"
 #include "gjk.h"
 #include "glissade/geometry/bullet_shapes.h"
 
 namespace glissade {
 namespace {
 
-using glissade::testing::boxObstacle;
 using glissade::testing::CoreSd;
 using glissade::testing::cylinderObstacle;
 using glissade::testing::pose;
 using glissade::testing::Rng;
-using glissade::testing::segmentBox;
+using glissade::testing::SegmentInBoxCase;
+using glissade::testing::drawSegmentInBox;
 
 using Eigen::Isometry3d;
 using Eigen::Vector3d;
@@ -61,19 +62,11 @@ TEST(PenetrationProbe, SegmentInBox) {
   double worst_distance = 0, worst_normal = 0, worst_apart = 0, worst_bound = -1;
   int count = 0;
   for (int i = 0; i < 300; ++i) {
-    const Vector3d h(rng.uniform(0.05, 0.4), rng.uniform(0.05, 0.4), rng.uniform(0.05, 0.4));
-    const auto box = makeObstacleShape(boxObstacle(h));
-    const double length = rng.uniform(0.02, 0.8);
-    Isometry3d X_O_C = Isometry3d::Identity();
-    X_O_C.linear() = rng.rotation();
-    X_O_C.translation() = rng.inBox(h);
-    const CoreSd expected = segmentBox(X_O_C * Vector3d(0, 0, -0.5 * length),
-                                       X_O_C * Vector3d(0, 0, 0.5 * length), h);
-    if (expected.sd > -1e-3 || expected.ambiguity < 1e-4) continue;
-    const Isometry3d X_W_O = rng.pose(1.0);
-    const btCapsuleShapeZ capsule(0.05, length);
-    const btTransform X_a = toBt(X_W_O * X_O_C), X_b = toBt(X_W_O);
-    const Cores cores(capsule, X_a, *box, X_b);
+    SegmentInBoxCase c;
+    if (!drawSegmentInBox(&rng, &c)) continue;
+    const CoreSd& expected = c.expected;
+    const Isometry3d& X_W_O = c.X_W_O;
+    const Cores cores(*c.capsule, c.X_W_C, *c.box, c.X_W_B);
     const Vector3d n_W = X_W_O.linear() * expected.n;
     const CoreDistance d = probeWithGjk(cores, {n_W});
     ++count;

@@ -39,7 +39,8 @@ inline TriangleSoup torusMesh(double major_radius, double minor_radius, int n, i
   return torus;
 }
 
-// The bytes of `mesh` as a binary STL (float32 little-endian corners, a zero normal), with
+// The bytes of `mesh` as a binary STL, as CAD exporters write it: per triangle its facet normal
+// from the corners' winding, the three corners (float32 little-endian) and a zero attribute;
 // `header` as the 80-byte header's start.
 inline std::string binaryStlBytes(const TriangleSoup& mesh, const std::string& header = "glissade test") {
   std::string bytes(80, '\0');
@@ -55,7 +56,9 @@ inline std::string binaryStlBytes(const TriangleSoup& mesh, const std::string& h
   };
   put32(static_cast<std::uint32_t>(mesh.triangles.size()));
   for (const auto& t : mesh.triangles) {
-    for (int k = 0; k < 3; ++k) putFloat(0.0);
+    const Eigen::Vector3d& a = mesh.vertices[t[0]];
+    const Eigen::Vector3d normal = (mesh.vertices[t[1]] - a).cross(mesh.vertices[t[2]] - a).normalized();
+    for (int k = 0; k < 3; ++k) putFloat(normal[k]);
     for (int corner : t) {
       for (int k = 0; k < 3; ++k) putFloat(mesh.vertices[corner][k]);
     }
