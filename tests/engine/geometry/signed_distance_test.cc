@@ -765,6 +765,24 @@ TEST(SignedDistance, SphereCylinderHandCases) {
   }
 }
 
+// A sphere centre deep inside a cylinder, off its axis, noted once as a case where the
+// penetration might run long (R 0.265674, the point below; its height recorded as 0.216368 and
+// read here both as the length and as the half length): the closed form's depth, normal and
+// witnesses, as a collision point and as a capsule's end, the cylinder as either shape.
+TEST(SignedDistance, SphereCentreDeepInsideACylinderOffItsAxis) {
+  const double R = 0.265674;
+  const Vector3d c(-0.158571, -0.1318, 0.0731398);
+  for (const double L : {0.216368, 2 * 0.216368}) {
+    SCOPED_TRACE("length " + std::to_string(L));
+    const ObstacleModel cyl = cylinderObstacle(R, L, kObstaclePose);
+    for (const ArmGeometry g : {ArmGeometry::kCapsules, ArmGeometry::kPoints}) {
+      for (const bool cylinder_first : {false, true}) {
+        expectHand({cyl, c, c, 0.02, g, cylinder_first}, fromPoint(c, pointCylinder(c, R, 0.5 * L)));
+      }
+    }
+  }
+}
+
 TEST(SignedDistance, SphereCylinderRandomOutsideAndInside) {
   Rng rng(41);
   Sweep sweep("sphere-cylinder");
