@@ -10,6 +10,13 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
 find_package(yaml-cpp REQUIRED)
 find_package(urdfdom REQUIRED)
+# MuJoCo's compiler for MJCF robots. Not find_package(mujoco): Debian's mujocoConfig.cmake names
+# /usr/include/libqhull_r/, which libmujoco-dev does not pull in (Debian 12 and 13)
+find_library(MUJOCO_LIBRARY NAMES mujoco REQUIRED)
+find_path(MUJOCO_INCLUDE_DIR mujoco/mujoco.h REQUIRED)
+add_library(glissade_mujoco INTERFACE)
+target_link_libraries(glissade_mujoco INTERFACE ${MUJOCO_LIBRARY})
+target_include_directories(glissade_mujoco SYSTEM INTERFACE ${MUJOCO_INCLUDE_DIR})
 pkg_check_modules(ASSIMP REQUIRED IMPORTED_TARGET assimp)
 pkg_check_modules(XXHASH REQUIRED IMPORTED_TARGET libxxhash)
 find_package(CGAL REQUIRED)
@@ -48,9 +55,10 @@ glissade_engine_layer(scan
   PRIVATE CGAL::CGAL PkgConfig::XXHASH)
 
 glissade_engine_layer(scene
-  SOURCES mesh_capsules_cache.cc robot_file.cc scene.cc scene_scans.cc urdf_robot.cc
+  SOURCES chain_parts.cc mesh_capsules_cache.cc mjcf_robot.cc robot_file.cc scene.cc scene_scans.cc
+          urdf_robot.cc
   PUBLIC glissade::scan
-  PRIVATE urdfdom::urdfdom_model PkgConfig::XXHASH)
+  PRIVATE urdfdom::urdfdom_model glissade_mujoco PkgConfig::XXHASH)
 target_compile_definitions(glissade_scene PRIVATE
   GLISSADE_SOURCE_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets")
 

@@ -45,6 +45,8 @@ target_include_directories(engine_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/engi
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
 target_link_libraries(engine_tests PRIVATE PkgConfig::BULLET)
+# the MJCF reader's tests compare with MuJoCo's own kinematics
+target_link_libraries(engine_tests PRIVATE glissade_mujoco)
 
 # app/ (its own precompiled header: SDL's flags define _REENTRANT): the commands (through their functions, or by running the glissade binary they need
 # built), the input, the renderer and the GUI's pieces (headless EGL or OSMesa, and SDL's virtual

@@ -10,6 +10,7 @@
 
 #include "glissade/geometry/collision_points.h"
 #include "glissade/io/yaml_reader.h"
+#include "glissade/scene/mjcf_robot.h"
 #include "glissade/scene/urdf_robot.h"
 
 namespace glissade {
@@ -224,6 +225,9 @@ RobotModel loadRobotFile(const std::string& path, const UrdfOptions& urdf) {
   // a URDF arm (or the advice to expand a xacro file into one)
   const std::string extension = std::filesystem::path(path).extension().string();
   if (extension == ".urdf" || extension == ".xacro") return loadUrdfRobot(path, urdf);
+  // an MJCF model (MuJoCo's XML: <mujoco> first), or a URDF in a .xml file
+  if (isMjcfFile(path)) return loadMjcfRobot(path, urdf);
+  if (extension == ".xml") return loadUrdfRobot(path, urdf);
   if (!urdf.base_link.empty() || !urdf.tip_link.empty() || !urdf.joint_positions.empty()) {
     const std::string field = !urdf.base_link.empty() ? "base" : !urdf.tip_link.empty() ? "tip" : "joint_positions";
     const std::string value = !urdf.base_link.empty() ? urdf.base_link : urdf.tip_link;

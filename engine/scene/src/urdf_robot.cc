@@ -19,9 +19,10 @@
 #include <urdf_model/model.h>
 #include <urdf_parser/urdf_parser.h>
 
-#include "glissade/geometry/collision_points.h"
 #include "glissade/io/input_error.h"
 #include "glissade/scene/mesh_capsules_cache.h"
+
+#include "chain_parts.h"
 
 namespace glissade {
 namespace {
@@ -33,17 +34,7 @@ struct UrdfSource {
 
   // Line of the first <tag ...> element with name="NAME" (1-based), or 0 if not found.
   int lineOf(const std::string& tag, const std::string& name) const {
-    const std::string open = "<" + tag;
-    for (std::size_t at = text.find(open); at != std::string::npos; at = text.find(open, at + 1)) {
-      const std::size_t after = at + open.size();
-      if (after >= text.size() || !std::isspace(static_cast<unsigned char>(text[after]))) continue;
-      const std::string element = text.substr(at, text.find('>', at) - at);
-      if (element.find("name=\"" + name + "\"") != std::string::npos ||
-          element.find("name='" + name + "'") != std::string::npos) {
-        return 1 + static_cast<int>(std::count(text.begin(), text.begin() + at, '\n'));
-      }
-    }
-    return 0;
+    return chain_parts::elementLine(text, tag, name);
   }
 
   // Line of the first `needle` inside the k-th <collision> element (0-based) of <link
@@ -72,18 +63,9 @@ struct UrdfSource {
   }
 };
 
-std::string number(double v) {
-  std::ostringstream s;
-  s.precision(12);
-  s << v;
-  return s.str();
-}
-
-std::string joined(const std::vector<std::string>& names) {
-  std::string out;
-  for (const std::string& n : names) out += (out.empty() ? "" : ", ") + n;
-  return out;
-}
+using chain_parts::joined;
+using chain_parts::MassPart;
+using chain_parts::number;
 
 Eigen::Isometry3d toIsometry(const urdf::Pose& pose) {
   Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
@@ -104,13 +86,6 @@ std::string jointTypeName(int type) {
     default: return "unknown";
   }
 }
-
-// A piece of a rigid body: mass, centre of mass and inertia about it, in the body's frame.
-struct MassPart {
-  double mass = 0.0;                                  // [kg]
-  Eigen::Vector3d p_L_com = Eigen::Vector3d::Zero();  // [m]
-  Eigen::Matrix3d I_com = Eigen::Matrix3d::Zero();    // [kg m^2]
-};
 
 // Whether a path is a regular file, a directory, missing (or something else), or a symbolic link
 // that loops.
@@ -253,12 +228,7 @@ std::vector<CapsuleModel> collisionCapsules(const UrdfSource& src, const urdf::L
     } else {
       // a box: along its longest axis, wide enough for the cross-section's diagonal
       const auto& b = static_cast<const urdf::Box&>(geometry);
-      const Eigen::Vector3d dim(b.dim.x, b.dim.y, b.dim.z);
-      Eigen::Index longest = 0;
-      dim.maxCoeff(&longest);
-      cap.p_L_a = -0.5 * dim[longest] * Eigen::Vector3d::Unit(longest);
-      cap.p_L_b = 0.5 * dim[longest] * Eigen::Vector3d::Unit(longest);
-      cap.radius = 0.5 * std::sqrt(dim.squaredNorm() - dim[longest] * dim[longest]);
+      cap = chain_parts::boxCapsule(0.5 * Eigen::Vector3d(b.dim.x, b.dim.y, b.dim.z));
     }
     capsules.push_back(cap);
   }
@@ -392,18 +362,7 @@ LinkModel readBody(const UrdfSource& src, const urdf::ModelInterface& model,
       };
   visit(child, X_L_U);
 
-  // total mass, combined centre of mass, inertia about it (parallel axes)
-  for (const MassPart& p : parts) {
-    body.mass += p.mass;
-    body.p_L_com += p.mass * p.p_L_com;
-  }
-  if (body.mass > 0) body.p_L_com /= body.mass;
-  if (parts.size() == 1) body.p_L_com = parts[0].p_L_com;  // exact for a single part
-  for (const MassPart& p : parts) {
-    const Eigen::Vector3d d = p.p_L_com - body.p_L_com;
-    body.I_com +=
-        p.I_com + p.mass * (d.squaredNorm() * Eigen::Matrix3d::Identity() - d * d.transpose());
-  }
+  chain_parts::mergeMassParts(parts, &body);
   if (body.mass > 1e4) {
     src.fail("link", child.name, "mass", number(body.mass), "a mass in [0, 1e4] kg");
   }
@@ -521,19 +480,6 @@ std::vector<urdf::JointConstSharedPtr> chainJoints(const UrdfSource& src,
   }
   std::reverse(chain.begin(), chain.end());
   return chain;
-}
-
-// Spheres along every capsule axis, at most min(spacing, radius) apart, ends included.
-void placeCollisionPoints(const UrdfSource& src, double spacing, RobotModel* robot) {
-  for (int i = 0; i < robot->dof(); ++i) {
-    for (const CapsuleModel& cap : robot->links[i].capsules) {
-      const double step = std::min(spacing, cap.radius);
-      if (!placeSpheresAlongCapsule(i, cap, step, &robot->points)) {
-        src.fail("link", robot->links[i].name, "collision length", number((cap.p_L_b - cap.p_L_a).norm()),
-                 "a capsule that at most 10,000 spheres " + number(step) + " m apart cover");
-      }
-    }
-  }
 }
 
 // Refuses a xacro file (by its name, or by its text when given) with the command that expands it.
@@ -691,24 +637,9 @@ RobotModel loadUrdfRobot(const std::string& path, const UrdfOptions& options) {
   robot.X_Ln_E = X_G_U;
 
   // the checks a YAML robot gets
-  const int n = robot.dof();
-  const std::string chain_name =
-      base->name + " to " + (chain.empty() ? base->name : chain.back()->child_link_name);
-  if (n < 1 || n > kMaxDof) {
-    throw InputError(path, 0, "chain", chain_name,
-                     "1 to " + std::to_string(kMaxDof) + " revolute, continuous or prismatic joints (found " +
-                         std::to_string(n) + ")");
-  }
-  if (robot.task_space == TaskSpace::kTwist && n < 6) {
-    throw InputError(path, 0, "task_space", "twist",
-                     "translation for a robot with fewer than 6 joints (" + chain_name + " has " +
-                         std::to_string(n) + "; --task-space translation, or task_space: in a "
-                         "scene's robot)");
-  }
-  if (robot.task_space == TaskSpace::kTranslation && n < 3) {
-    throw InputError(path, 0, "chain", chain_name, "at least 3 joints for a translation task");
-  }
-  placeCollisionPoints(src, options.point_spacing, &robot);
+  chain_parts::checkChain(path, base->name + " to " + (chain.empty() ? base->name : chain.back()->child_link_name),
+                          robot);
+  chain_parts::placeCollisionPoints(path, src.text, "link", options.point_spacing, &robot);
   return robot;
 }
 
