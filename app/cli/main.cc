@@ -51,11 +51,11 @@ int main(int argc, char** argv) {
       app.add_subcommand("inspect", "print the kinematics, distances and limitations at q as JSON");
   inspect_cmd->add_option("--scene", inspect.scene, "scene name in assets/scenes/ or a file");
   inspect_cmd->add_option("--robot", inspect.robot, "robot name in assets/robots/ or a file");
-  inspect_cmd->add_option("--base", inspect.base, "with --robot: the URDF link the chain starts at");
+  inspect_cmd->add_option("--base", inspect.base, "with --robot: the URDF link (MJCF body) the chain starts at");
   inspect_cmd->add_option("--tip", inspect.tip,
-                          "with --robot: the URDF link the chain ends at (links below it: fixed)");
+                          "with --robot: the URDF link (MJCF body) the chain ends at (links below it: fixed)");
   inspect_cmd->add_option("--task-space", inspect.task_space,
-                          "with --robot: a URDF's task space, twist (>= 6 joints) or translation");
+                          "with --robot: a URDF's or MJCF's task space, twist (>= 6 joints) or translation");
   inspect_cmd->add_option("--q", inspect.q, "joint positions [rad, m for a prismatic joint], comma separated")
       ->delimiter(',');
   inspect_cmd->add_option("--command", inspect.command,

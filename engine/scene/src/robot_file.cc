@@ -232,7 +232,7 @@ RobotModel loadRobotFile(const std::string& path, const UrdfOptions& urdf) {
     const std::string field = !urdf.base_link.empty() ? "base" : !urdf.tip_link.empty() ? "tip" : "joint_positions";
     const std::string value = !urdf.base_link.empty() ? urdf.base_link : urdf.tip_link;
     throw InputError(path, 0, field, value,
-                     "a URDF robot (a glissade YAML robot is one chain already)");
+                     "a URDF or MJCF robot (a glissade YAML robot is one chain already)");
   }
   std::ifstream in(path);
   if (!in) throw InputError(path, 0, "file", path, "a readable robot YAML file");

@@ -706,7 +706,7 @@ limitations: {conditioning: true}
     loadRobotFile(ur5, tip);
     ADD_FAILURE() << "loaded";
   } catch (const InputError& e) {
-    EXPECT_EQ(std::string(e.what()), ur5 + ": tip: hand: expected a URDF robot (a glissade YAML robot is one chain already)");
+    EXPECT_EQ(std::string(e.what()), ur5 + ": tip: hand: expected a URDF or MJCF robot (a glissade YAML robot is one chain already)");
   }
 }
 
