@@ -260,7 +260,10 @@ MjModelPtr compileQuietly(const std::string& path, std::string* error) {
   mjModel* m = mj_loadXML(path.c_str(), nullptr, buffer, sizeof(buffer));
   mju_user_warning = previous;
   captured_warnings = nullptr;
+  // MuJoCo's message spans lines (the reason, then the element): one line in glissade's
   *error = buffer;
+  std::replace(error->begin(), error->end(), '\n', ' ');
+  while (!error->empty() && error->back() == ' ') error->pop_back();
   return MjModelPtr(m, mj_deleteModel);
 }
 

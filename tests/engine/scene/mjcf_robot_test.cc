@@ -374,6 +374,14 @@ TEST_F(MjcfRobotTest, BadModelsAreClearErrorsNamingTheFile) {
   const std::string broken = message("broken.xml", "<mujoco><worldbody><body name=\"a\"></worldbody></mujoco>", "a");
   EXPECT_NE(broken.find("broken.xml: file: "), std::string::npos) << broken;
   EXPECT_NE(broken.find("expected an MJCF model that MuJoCo"), std::string::npos) << broken;
+  // a mesh file that is not one: MuJoCo's reason on one line, with the mesh's element
+  std::ofstream(dir_ + "/meshes/garbage.stl", std::ios::binary) << "garbage";
+  std::string garbage_model = armMjcf("radian");
+  garbage_model.replace(garbage_model.find("forearm.stl"), 11, "garbage.stl");
+  const std::string garbage = message("garbage.xml", garbage_model, "hand");
+  EXPECT_NE(garbage.find("garbage.xml: file: "), std::string::npos) << garbage;
+  EXPECT_NE(garbage.find("garbage.stl"), std::string::npos) << garbage;
+  EXPECT_EQ(garbage.find('\n'), std::string::npos) << garbage;
   // a ball joint in the chain, with its line
   const std::string ball = message("ball.xml", R"(<mujoco>
   <worldbody>
