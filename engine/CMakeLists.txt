@@ -10,6 +10,9 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
 find_package(yaml-cpp REQUIRED)
 find_package(urdfdom REQUIRED)
+# urdf_robot.cc captures urdfdom's console output through console_bridge, which urdfdom 4 (Debian
+# 13) no longer passes on to its users' link line: linked by name
+pkg_check_modules(CONSOLE_BRIDGE REQUIRED IMPORTED_TARGET console_bridge)
 # MuJoCo's compiler for MJCF robots. Not find_package(mujoco): Debian's mujocoConfig.cmake names
 # /usr/include/libqhull_r/, which libmujoco-dev does not pull in (Debian 12 and 13)
 find_library(MUJOCO_LIBRARY NAMES mujoco REQUIRED)
@@ -58,7 +61,7 @@ glissade_engine_layer(scene
   SOURCES chain_parts.cc mesh_capsules_cache.cc mjcf_robot.cc robot_file.cc scene.cc scene_scans.cc
           urdf_robot.cc
   PUBLIC glissade::scan
-  PRIVATE urdfdom::urdfdom_model glissade_mujoco PkgConfig::XXHASH)
+  PRIVATE urdfdom::urdfdom_model PkgConfig::CONSOLE_BRIDGE glissade_mujoco PkgConfig::XXHASH)
 target_compile_definitions(glissade_scene PRIVATE
   GLISSADE_SOURCE_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets")
 
