@@ -55,7 +55,8 @@ target_compile_definitions(glissade_scene PRIVATE
   GLISSADE_SOURCE_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets")
 
 glissade_engine_layer(sim
-  SOURCES physics_world.cc simulation.cc synthetic_operator.cc teleop_controller.cc
+  SOURCES human_operator.cc human_operator_parameters.cc operator_kind.cc physics_world.cc simulation.cc
+    synthetic_operator.cc teleop_controller.cc
   PUBLIC glissade::scene
   PRIVATE PkgConfig::BULLET)
 
