@@ -153,6 +153,7 @@ add_library(glissade_app_commands
   cli/bench_command.cc
   cli/export_command.cc
   cli/frame_recorder.cc
+  cli/human_settings.cc
   cli/inspect_command.cc
   cli/merge_command.cc
   cli/render_command.cc
@@ -160,7 +161,8 @@ add_library(glissade_app_commands
   cli/run_command.cc
   cli/scan_command.cc
   cli/stress_command.cc
-  cli/study_command.cc)
+  cli/study_command.cc
+  cli/study_power.cc)
 target_include_directories(glissade_app_commands PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(glissade_app_commands PUBLIC glissade::engine glissade_gui glissade_study_gui glissade_study
                       glissade_stress

@@ -73,7 +73,13 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--out", run.out, "output directory")->required();
   run_cmd->add_flag("--compare", run.compare, "run every mode on the same scene and seed");
   run_cmd->add_flag("--kinematic", run.kinematic, "integrate joint velocities exactly (no dynamics)");
-  run_cmd->add_flag("--one-axis", run.one_axis, "the operator drives one axis at a time");
+  run_cmd->add_flag("--one-axis", run.one_axis, "the pursuit operator drives one axis at a time");
+  run_cmd->add_option("--operator", run.operator_kind,
+                      "with --input operator: the operator model, pursuit (default) or human");
+  run_cmd->add_option("--human", run.human,
+                      "--operator human: NAME=VALUE,... settings of its parameters "
+                      "(glissade/sim/human_operator_parameters.h)")
+      ->delimiter(',');
   run_cmd->add_option("--render-every", run.render_every,
                       "write OUT/frames/TICK.png (view and panel) every N ticks, headless");
   run_cmd->add_option("--render-width", run.render_width, "frame width [px]")
@@ -170,8 +176,23 @@ int main(int argc, char** argv) {
   study_cmd->add_option("--order-row", study.order_row,
                         "--participant: row of the condition orders (default: by enrolment, the "
                         "database's first participant is 0)");
-  study_cmd->add_flag("--operator", study.synthetic_operator,
-                      "--participant: the synthetic operator drives and answers (a demo; CI)");
+  CLI::Option* study_operator =
+      study_cmd
+          ->add_option("--operator", study.operator_kind,
+                       "--participant: the synthetic operator drives and answers (a demo; CI); "
+                       "--synthetic: the operator model, pursuit (default) or human")
+          ->expected(0, 1);
+  study_cmd->add_option("--human", study.human,
+                        "--operator human: NAME=VALUE,... settings of the nominal person's "
+                        "parameters (glissade/sim/human_operator_parameters.h)")
+      ->delimiter(',');
+  study_cmd->add_flag("--power", study.power,
+                      "power analysis: the synthetic study repeated per size and seed, the share "
+                      "of runs with p < 0.05 per test and the effect sizes (--db: its directory)");
+  study_cmd->add_option("--participants", study.power_participants,
+                        "--power: study sizes, comma separated (e.g. 8,13,20,30)")
+      ->delimiter(',');
+  study_cmd->add_option("--seeds", study.power_seeds, "--power: runs per size (seeds --seed, +1, ...)");
   study_cmd->add_option("--experimenter-script", study.experimenter_script,
                         "--participant: experimenter actions to play (pause, abort, repeat, key)");
   study_cmd->add_option("--virtual-gamepad", study.virtual_gamepad,
@@ -265,6 +286,11 @@ int main(int argc, char** argv) {
       std::cout << glissade::renderFrame(render) << "\n";
     } else if (*study_cmd) {
       study.vsync = !study_no_vsync;
+      study.synthetic_operator = study_operator->count() > 0;
+      if (study.power) {
+        std::cout << glissade::runStudyPowerCommand(study);
+        return 0;
+      }
       const nlohmann::json result = glissade::runStudy(study);
       std::cout << result.dump(2) << "\n";
       // a session whose record failed ends with the error shown, and this code

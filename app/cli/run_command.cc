@@ -8,9 +8,12 @@
 #include <sstream>
 
 #include "cli/frame_recorder.h"
+#include "cli/human_settings.h"
 #include "glissade/io/command_script.h"
 #include "glissade/io/input_error.h"
 #include "glissade/scene/scene_scans.h"
+#include "glissade/sim/human_operator.h"
+#include "glissade/sim/operator_kind.h"
 #include "glissade/sim/simulation.h"
 #include "glissade/sim/synthetic_operator.h"
 #include "output/run_summary.h"
@@ -31,6 +34,10 @@ nlohmann::json runScene(const RunOptions& options) {
     throw InputError("--render-every: " + std::to_string(options.render_every) +
                      ": expected a number of ticks >= 1 (or 0: no frames)");
   }
+  OperatorKind operator_kind = OperatorKind::kPursuit;
+  if (!parseOperatorKind(options.operator_kind, &operator_kind)) {
+    throw InputError("--operator: " + options.operator_kind + ": expected pursuit or human");
+  }
   const HeadlessGl gl = headlessGlOption(options.gl);
   const Scene scene = loadSceneWithScans(resolveScenePath(options.scene));
   const bool use_operator = options.input == "operator";
@@ -47,7 +54,13 @@ nlohmann::json runScene(const RunOptions& options) {
   OperatorParameters op_params;
   op_params.one_axis_at_a_time = options.one_axis;
   SyntheticOperator person(scene, op_params, options.seed);
+  // the human model: the nominal person, told the task only
+  HumanOperatorParameters human_params;
+  applyHumanSettings(options.human, &human_params);
+  HumanOperator human(humanTaskOf(scene), human_params, options.seed);
+  const bool use_human = use_operator && operator_kind == OperatorKind::kHuman;
   const double duration = options.duration > 0 ? options.duration
+                          : use_human            ? human_params.give_up_time
                           : use_operator         ? op_params.timeout
                                                  : script->endTime() + 1.0;
   TraceWriter trace(options.out + "/trace.csv", scene.robot);
@@ -69,8 +82,17 @@ nlohmann::json runScene(const RunOptions& options) {
   if (recorder) render();
   while (sim.time() + 0.5 * sim.period() < duration) {
     const SimulationStep& before = sim.last();
-    const VectorT v = use_operator ? person.command(before.t, before.X_W_E, before.target)
-                                   : script->at(before.t);
+    VectorT v;
+    if (use_human) {
+      HumanObservation seen;
+      seen.t = before.t;
+      seen.X_W_E = before.X_W_E;
+      seen.target = before.target;
+      v = human.command(seen);
+    } else {
+      v = use_operator ? person.command(before.t, before.X_W_E, before.target)
+                       : script->at(before.t);
+    }
     trace.write(sim.step(v), mode);
     if (recorder) {
       recorder->observe(sim);
@@ -84,6 +106,7 @@ nlohmann::json runScene(const RunOptions& options) {
   nlohmann::json summary = summarize(sim, wall);
   summary["seed"] = options.seed;
   summary["input"] = use_operator ? "operator" : options.input;
+  if (use_human) summary["operator"] = "human";
   summary["dynamics"] = options.kinematic ? "kinematic" : "multibody";
   if (recorder) {
     summary["frames"] = frames;

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -17,7 +18,9 @@ struct RunOptions {
   std::string out;              // output directory
   bool compare = false;         // every mode on the same scene and seed
   bool kinematic = false;       // integrate joint velocities exactly instead of dynamics
-  bool one_axis = false;        // the operator drives one axis at a time
+  bool one_axis = false;        // the pursuit operator drives one axis at a time
+  std::string operator_kind = "pursuit";  // with input "operator": "pursuit" or "human"
+  std::vector<std::string> human;         // NAME=VALUE settings of the human model
   int render_every = 0;         // > 0: a PNG (view and panel) every N ticks in OUT/frames/
   int render_width = 640;       // [px]
   int render_height = 480;      // [px]

@@ -5,7 +5,11 @@
 
 #include "glissade/io/input_error.h"
 #include "glissade/scene/robot_file.h"
+#include "glissade/sim/operator_kind.h"
 #include "study_gui/study_gui.h"
+#include "cli/human_settings.h"
+#include "cli/study_power.h"
+#include "output/run_summary.h"
 #include "stress/shard.h"
 #include "study/protocol.h"
 #include "study/synthetic_study.h"
@@ -19,6 +23,19 @@ std::string resolveProtocolPath(const std::string& name_or_path) {
   throw InputError("protocol: " + name_or_path + ": expected a protocol file or a name in " +
                    assetDirectory() + "/studies/");
 }
+
+namespace {
+
+// The operator model --operator names; InputError for any other name.
+OperatorKind operatorKindOption(const std::string& name) {
+  OperatorKind kind = OperatorKind::kPursuit;
+  if (!parseOperatorKind(name, &kind)) {
+    throw InputError("--operator: " + name + ": expected pursuit or human");
+  }
+  return kind;
+}
+
+}  // namespace
 
 nlohmann::json runStudy(const StudyOptions& o) {
   const std::string protocol_path = resolveProtocolPath(o.protocol);
@@ -35,6 +52,11 @@ nlohmann::json runStudy(const StudyOptions& o) {
     if (o.participant.empty()) {
       throw InputError("study: expected --synthetic N (headless synthetic participants) or "
                        "--participant ID");
+    }
+    if (!o.operator_kind.empty() && operatorKindOption(o.operator_kind) != OperatorKind::kPursuit) {
+      throw InputError("--operator: " + o.operator_kind +
+                       ": expected pursuit with --participant (the app's study mode drives with "
+                       "the pursuit operator; the human model runs with --synthetic)");
     }
     StudyGuiOptions g;
     g.protocol = protocol_path;
@@ -63,10 +85,13 @@ nlohmann::json runStudy(const StudyOptions& o) {
     g.db_max_pages = o.db_max_pages;
     return runStudyGui(g);
   }
-  if (o.synthetic_operator || o.order_row >= 0 || !o.screenshot.empty() || !o.screens.empty() ||
+  // with --synthetic, --operator names the model; given bare, it is the app's demo flag
+  const bool operator_named = o.synthetic_operator && !o.operator_kind.empty();
+  if ((o.synthetic_operator && !operator_named) || o.order_row >= 0 || !o.screenshot.empty() || !o.screens.empty() ||
       !o.experimenter_script.empty() || !o.virtual_gamepad.empty()) {
     throw InputError("--operator/--order-row/--screenshot/--screens/--experimenter-script/--virtual-gamepad: "
-                     "expected with --participant, not --synthetic");
+                     "expected with --participant, not --synthetic (with --synthetic, --operator "
+                     "takes a model: pursuit or human)");
   }
   if (!o.participant.empty()) {
     throw InputError("--participant: " + o.participant + ": expected either it or --synthetic, not both");
@@ -77,6 +102,8 @@ nlohmann::json runStudy(const StudyOptions& o) {
   s.participants = o.synthetic;
   s.seed = o.seed;
   s.first_participant = o.first_participant;
+  if (operator_named) s.operator_kind = operatorKindOption(o.operator_kind);
+  applyHumanSettings(o.human, &s.population.nominal);
   if (!o.shard.empty()) {
     // the shard's participants: numbered as in the whole batch, so that their people, orders
     // and seeds are the whole batch's (glissade merge puts the shards' databases together)
@@ -94,6 +121,7 @@ nlohmann::json runStudy(const StudyOptions& o) {
       s, [](const std::string& id) { std::fprintf(stderr, "glissade study: participant %s\n", id.c_str()); });
   return {{"protocol", protocol_path},
           {"db", s.db},
+          {"operator", toString(s.operator_kind)},
           {"participants", r.participants},
           {"trials", r.trials},
           {"completed_trials", r.completed_trials},
@@ -103,6 +131,34 @@ nlohmann::json runStudy(const StudyOptions& o) {
           {"skipped_participants", r.skipped_participants},
           {"simulated_s", r.simulated_seconds},
           {"wall_s", r.wall_seconds}};
+}
+
+std::string runStudyPowerCommand(const StudyOptions& o) {
+  const std::string protocol_path = resolveProtocolPath(o.protocol);
+  if (o.synthetic != 0 || !o.participant.empty() || !o.shard.empty()) {
+    throw InputError("--power: expected without --synthetic, --participant and --shard (it runs "
+                     "its own synthetic studies, sized by --participants)");
+  }
+  StudyPowerOptions p;
+  p.protocol = protocol_path;
+  p.directory = o.db.empty() ? study::loadProtocol(protocol_path).name + "-power" : o.db;
+  p.participants = o.power_participants;
+  p.seeds = o.power_seeds;
+  p.first_seed = o.seed;
+  if (!o.operator_kind.empty()) p.operator_kind = operatorKindOption(o.operator_kind);
+  applyHumanSettings(o.human, &p.population.nominal);
+  if (o.decimation < 1) {
+    throw InputError("--decimation: " + std::to_string(o.decimation) + ": expected >= 1");
+  }
+  p.sample_decimation = o.decimation;
+  p.dynamics = o.kinematic ? Dynamics::kKinematic : Dynamics::kMultiBody;
+  if (!(o.timeout > 0.0 && o.timeout <= 3600.0)) {
+    throw InputError("--timeout: " + std::to_string(o.timeout) + ": expected (0, 3600] s");
+  }
+  p.trial_timeout = o.timeout;
+  const nlohmann::json result = runStudyPower(p);
+  writeJson(p.directory + "/power.json", result);
+  return studyPowerTable(result) + "written: " + p.directory + "/power.json\n";
 }
 
 }  // namespace glissade

@@ -57,6 +57,31 @@ inline TraitDraws traitDraws(unsigned seed, int number) {
   return d;
 }
 
+// The uniform draws in [0, 1) that make a synthetic participant's human-operator traits
+// (glissade/sim/human_operator_parameters.h, personOf), in the order they are drawn. Drawn
+// from an engine of their own, so that the pursuit operator's participants stay as they were.
+struct HumanTraitDraws {
+  double several_axes = 0.0;  // below the population's share: several axes at once
+  double speed = 0.0;         // reaction, decision and switch times
+  double rotation = 0.0;      // rotation trial time and perception noise
+  double stroop = 0.0;        // letting go of the stick at a Stroop word
+  double stall = 0.0;         // patience before trying something else
+};
+
+// The human trait draws of participant `number` of a study seeded `seed`: five uniform01 from
+// a RandomEngine seeded with std::seed_seq{seed, number, 0x4a4d}.
+inline HumanTraitDraws humanTraitDraws(unsigned seed, int number) {
+  std::seed_seq seq{seed, static_cast<unsigned>(number), 0x4a4du};
+  RandomEngine engine(seq);
+  HumanTraitDraws d;
+  d.several_axes = uniform01(engine);
+  d.speed = uniform01(engine);
+  d.rotation = uniform01(engine);
+  d.stroop = uniform01(engine);
+  d.stall = uniform01(engine);
+  return d;
+}
+
 // The seed of the synthetic operator (its normals: glissade/sim/synthetic_operator.h) in the
 // trial with ordinal `ordinal` of participant `number` of a study seeded `seed`.
 inline unsigned operatorSeed(unsigned seed, int number, int ordinal) {

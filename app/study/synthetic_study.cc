@@ -95,6 +95,18 @@ SyntheticParticipant syntheticParticipant(unsigned seed, int number) {
   return p;
 }
 
+HumanOperatorParameters syntheticHumanTraits(const HumanPopulation& population, unsigned seed,
+                                             int number) {
+  const HumanTraitDraws d = humanTraitDraws(seed, number);
+  return personOf(population, d.several_axes, d.speed, d.rotation, d.stroop, d.stall);
+}
+
+std::string syntheticNote(unsigned seed, OperatorKind kind) {
+  const std::string s = std::to_string(seed);
+  return kind == OperatorKind::kPursuit ? "synthetic (seed " + s + ")"
+                                        : "synthetic (seed " + s + ", operator " + toString(kind) + ")";
+}
+
 int syntheticRating(const SyntheticParticipant& p, double completion_time, double ideal_time,
                     int contacts, int scale_points, unsigned noise_seed) {
   // the rating falls as the task takes longer than a clean pursuit would; a task not done
@@ -121,11 +133,15 @@ SyntheticStudyResult runSyntheticStudy(const SyntheticStudyOptions& options,
   SyntheticStudyResult result;
   for (int k = 0; k < options.participants; ++k) {
     const int number = options.first_participant + k;
-    const SyntheticParticipant person = syntheticParticipant(options.seed, number);
+    SyntheticParticipant person = syntheticParticipant(options.seed, number);
+    const bool human = options.operator_kind == OperatorKind::kHuman;
+    if (human) person.human = syntheticHumanTraits(options.population, options.seed, number);
+    // the top speed the ratings compare a trial with
+    const double top_speed = human ? person.human.max_linear_speed : person.op.max_speed;
     // a new participant, or one whose session was cut short: resumed where it stopped
     StudySessionOptions session_options;
     session_options.participant = person.id;
-    session_options.note = "synthetic (seed " + std::to_string(options.seed) + ")";
+    session_options.note = syntheticNote(options.seed, options.operator_kind);
     session_options.order_row = number - 1;
     session_options.seed = options.seed;
     session_options.sample_decimation = options.sample_decimation;
@@ -168,20 +184,33 @@ SyntheticStudyResult runSyntheticStudy(const SyntheticStudyOptions& options,
         last_time = t.metrics && t.metrics->completion_time ? *t.metrics->completion_time : -1.0;
         last_contacts = t.metrics ? t.metrics->contacts : 0;
         ideal = idealTime(trialSetup(*session.part(), *session.condition(), options.dynamics).scene,
-                          person.op.max_speed);
+                          top_speed);
         ++result.skipped_trials;
       } else if (step.kind == SessionStepKind::kTrial) {
         const StudyTrialPlan plan = session.trialPlan();
         StudyTrial trial(db, *session.part(), *session.condition(), options.dynamics, plan);
-        SyntheticOperator op(trial.simulation().scene(), person.op,
-                             operatorSeed(options.seed, number, step.ordinal));
+        const unsigned op_seed = operatorSeed(options.seed, number, step.ordinal);
+        SyntheticOperator pursuit(trial.simulation().scene(), person.op, op_seed);
+        // the human model is told the task and nothing else of the trial (no mode, no scene)
+        HumanOperator person_model(humanTaskOf(trial.simulation().scene()), person.human, op_seed);
         StroopAnswerer answers(person, plan.stroop_seed + 1);
-        ideal = idealTime(trial.simulation().scene(), person.op.max_speed);
+        ideal = idealTime(trial.simulation().scene(), top_speed);
         while (!trial.done()) {
           const SimulationStep& before = trial.simulation().last();
           const double t = trial.simulation().time();
-          const SimulationStep& s =
-              trial.tick(op.command(t, before.X_W_E, before.target), secondsSince(start));
+          VectorT v;
+          if (human) {
+            HumanObservation seen;
+            seen.t = t;
+            seen.X_W_E = before.X_W_E;
+            seen.target = before.target;
+            const auto& stroop = trial.stroop();
+            seen.stroop_word = stroop && stroop->current() ? stroop->current()->number : -1;
+            v = person_model.command(seen);
+          } else {
+            v = pursuit.command(t, before.X_W_E, before.target);
+          }
+          const SimulationStep& s = trial.tick(v, secondsSince(start));
           answers.tick(trial, s.t);
         }
         trial.finish();

@@ -7,6 +7,8 @@
 #include <functional>
 #include <string>
 
+#include "glissade/sim/human_operator.h"
+#include "glissade/sim/operator_kind.h"
 #include "glissade/sim/simulation.h"
 #include "glissade/sim/synthetic_operator.h"
 #include "study/protocol.h"
@@ -22,12 +24,17 @@ struct SyntheticStudyOptions {
   int sample_decimation = 1;      // 1: every control tick is a sample
   Dynamics dynamics = Dynamics::kMultiBody;
   double trial_timeout = 180.0;   // a trial not done by then is aborted [s]
+  // Who drives: the pursuit (the default, the CI load) or the human-like model. A human batch
+  // is recorded as such in its participants' note ("synthetic (seed S, operator human)").
+  OperatorKind operator_kind = OperatorKind::kPursuit;
+  HumanPopulation population;     // the human model's population (operator_kind kHuman)
 };
 
 // One synthetic participant's traits, drawn from the study seed and the participant number.
 struct SyntheticParticipant {
   std::string id;
   OperatorParameters op;   // pursuit gain, speed, delay, noise, one axis at a time
+  HumanOperatorParameters human;  // the human model's traits (drawn by syntheticHumanTraits)
   double stroop_omission = 0.1;   // probability of leaving a word unnamed
   double stroop_wrong = 0.1;      // probability of naming the word instead of the ink
   double stroop_reaction = 0.8;   // time to answer a word [s]
@@ -36,6 +43,15 @@ struct SyntheticParticipant {
 
 // The traits of participant `number` (1-based) of a study seeded with `seed`.
 SyntheticParticipant syntheticParticipant(unsigned seed, int number);
+
+// The human-operator traits of participant `number` of a study seeded `seed`, drawn from
+// `population` (humanTraitDraws, study_draws.h).
+HumanOperatorParameters syntheticHumanTraits(const HumanPopulation& population, unsigned seed,
+                                             int number);
+
+// The participants' note of a synthetic batch: "synthetic (seed S)" for the pursuit operator,
+// "synthetic (seed S, operator human)" for the human model.
+std::string syntheticNote(unsigned seed, OperatorKind kind);
 
 // A Likert rating of a condition by the participant model: higher for a task done faster
 // relative to a straight-line pursuit at the participant's speed, lower per contact, with the
