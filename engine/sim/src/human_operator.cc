@@ -163,17 +163,67 @@ void HumanOperator::chooseRotationTrial(const Eigen::Vector3d& error_W, double a
     }
     const int k = best / 2;
     rot_sign_ = best % 2 ? -1.0 : 1.0;
+    // slowing as the tool comes round about this axis
+    const double axis_speed = params_.rotation_deflection * params_.max_angular_speed *
+                              aimedDeflection(std::abs(error_W[k]), params_.approach_angle,
+                                              params_.min_deflection);
     if (rot_axis_ >= 0 && rot_axis_ != k) {
       ++axis_switches_;
       beginSwitch(t, params_.axis_switch_time);
     }
     rot_axis_ = k;
     axis_ = 3 + k;
-    held_[3 + k] = rot_sign_ * speed;
+    held_[3 + k] = rot_sign_ * axis_speed;
   }
   rot_trial_start_angle_ = angle;
+  rot_best_angle_ = angle;
   rot_trial_end_ = std::max(t, switch_until_) + params_.rotation_trial_time;
   activity_ = HumanActivity::kRotating;
+}
+
+void HumanOperator::judgeRotationTrial(const Eigen::Vector3d& error_W, double angle, double t) {
+  if (rot_trial_end_ < 0.0) {
+    chooseRotationTrial(error_W, angle, t);
+    return;
+  }
+  rot_best_angle_ = std::min(rot_best_angle_, angle);
+  const bool improved = rot_trial_start_angle_ - rot_best_angle_ > params_.rotation_progress;
+  // getting worse again after getting better: the operator stops there, as a person does
+  const bool overshot = improved && angle > rot_best_angle_ + params_.rotation_progress;
+  // slowing as the angle closes (about the trial's axis, one axis at a time)
+  const double closing = params_.several_axes || rot_axis_ < 0 ? angle : std::abs(error_W[rot_axis_]);
+  const double speed = params_.rotation_deflection * params_.max_angular_speed *
+                       aimedDeflection(closing, params_.approach_angle, params_.min_deflection);
+  if (!overshot && t < rot_trial_end_) {
+    // the trial goes on, slowing as the angle closes
+    if (params_.several_axes) {
+      held_.tail<3>() = speed * rot_direction_;
+    } else {
+      held_[3 + rot_axis_] = rot_sign_ * speed;
+    }
+    return;
+  }
+  if (improved && !overshot && rot_trial_start_angle_ - angle > params_.rotation_progress) {
+    // still improving at the end: on the same way for another trial
+    rot_failed_ = 0;
+    rot_trial_start_angle_ = angle;
+    rot_best_angle_ = angle;
+    rot_trial_end_ = t + params_.rotation_trial_time;
+    if (params_.several_axes) {
+      held_.tail<3>() = speed * rot_direction_;
+    } else {
+      held_[3 + rot_axis_] = rot_sign_ * speed;
+    }
+    return;
+  }
+  if (improved) {
+    // it worked, up to a point: this axis is as good as it gets for now, another next
+    rot_failed_ = params_.several_axes ? 0 : 3 << (rot_axis_ * 2);
+  } else if (!params_.several_axes) {
+    // it did not: this axis and sign are ruled out until something works
+    rot_failed_ |= 1 << (rot_axis_ * 2 + (rot_sign_ < 0 ? 1 : 0));
+  }
+  chooseRotationTrial(error_W, angle, t);
 }
 
 void HumanOperator::decide(const HumanObservation& seen) {
@@ -232,21 +282,10 @@ void HumanOperator::decide(const HumanObservation& seen) {
                         e_W.normalized();
     }
     if (rotation_needed) {
-      if (rot_trial_end_ < 0.0 || now >= rot_trial_end_) {
-        const bool progressed =
-            rot_trial_end_ >= 0.0 && rot_trial_start_angle_ - angle > params_.rotation_progress;
-        const Eigen::Vector3d keep = rot_direction_;
-        chooseRotationTrial(e_R, angle, now);
-        // a direction that worked is kept, at the speed the angle now calls for
-        if (progressed) {
-          rot_direction_ = keep;
-          held_.tail<3>() = held_.tail<3>().norm() * keep;
-        }
-      } else {
-        held_.tail<3>() = params_.rotation_deflection * params_.max_angular_speed *
-                          aimedDeflection(angle, params_.approach_angle, params_.min_deflection) *
-                          rot_direction_;
-      }
+      // the translation just set is kept through the trial's choice
+      const Eigen::Vector3d v = held_.head<3>();
+      judgeRotationTrial(e_R, angle, now);
+      held_.head<3>() = v;
     } else {
       rot_trial_end_ = -1.0;
     }
@@ -283,24 +322,7 @@ void HumanOperator::decide(const HumanObservation& seen) {
       rot_trial_end_ = -1.0;
       return;
     }
-    if (rot_trial_end_ < 0.0) {
-      chooseRotationTrial(e_R, angle, now);
-    } else if (now >= rot_trial_end_) {
-      const double progress = rot_trial_start_angle_ - angle;
-      if (progress > params_.rotation_progress) {
-        // it worked: on about the same axis, at the speed the angle now calls for
-        rot_failed_ = 0;
-        held_.setZero();
-        held_[3 + rot_axis_] = rot_sign_ * params_.rotation_deflection * params_.max_angular_speed *
-                               aimedDeflection(angle, params_.approach_angle, params_.min_deflection);
-        rot_trial_start_angle_ = angle;
-        rot_trial_end_ = now + params_.rotation_trial_time;
-      } else {
-        // it did not: this axis and sign are ruled out until something works
-        rot_failed_ |= 1 << (rot_axis_ * 2 + (rot_sign_ < 0 ? 1 : 0));
-        chooseRotationTrial(e_R, angle, now);
-      }
-    }
+    judgeRotationTrial(e_R, angle, now);
     activity_ = HumanActivity::kRotating;
   } else {
     held_.setZero();
@@ -333,10 +355,14 @@ VectorT HumanOperator::command(const HumanObservation& seen_now) {
     glance_release_ = uniform01(rng_) < params_.stroop_release_probability;
   }
   if (t < glance_until_) {
-    distance_history_.clear();
+    // the eyes are away: nothing seen, nothing decided; what was being done resumes after
+    if (activity_ != HumanActivity::kGlancing) resume_ = activity_;
     activity_ = HumanActivity::kGlancing;
     return glance_release_ ? zero : held_;
   }
+  // back from a glance: a decision at once, on what was being done
+  const bool glanced = activity_ == HumanActivity::kGlancing;
+  if (glanced) activity_ = resume_;
   // the stick released for an axis switch or a toggle
   if (t < switch_until_) return zero;
   // progress watch for the blocked test, on what is seen
@@ -347,7 +373,7 @@ VectorT HumanOperator::command(const HumanObservation& seen_now) {
     while (distance_history_.size() > window) distance_history_.pop_front();
   }
   // the held command, reconsidered every decision period
-  if (t >= next_decision_ || activity_ == HumanActivity::kGlancing) {
+  if (t >= next_decision_ || glanced) {
     HumanObservation at = seen;
     at.t = t;
     decide(at);

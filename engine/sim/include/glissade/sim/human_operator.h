@@ -89,6 +89,9 @@ class HumanOperator {
   void beginSwitch(double t, double duration);
   // Starts a rotation trial: a base axis and sign (or a direction) from the perceived error.
   void chooseRotationTrial(const Eigen::Vector3d& error_W, double angle, double t);
+  // Judges the running rotation trial at a decision: on, ended a success, or ended a failure
+  // (ruled out); starts the next trial when it ended.
+  void judgeRotationTrial(const Eigen::Vector3d& error_W, double angle, double t);
   // Starts a detour: a step back, the blocked translation reversed, for back_off_time.
   void beginDetour(double t);
   // The detour's second move: another translation axis (or a sideways direction) or, every
@@ -108,6 +111,7 @@ class HumanOperator {
   double switch_until_ = -1.0;      // a switch (the stick released) lasts until then [s]
   double glance_until_ = -1.0;      // the eyes are on the Stroop word until then [s]
   bool glance_release_ = false;     // the stick is released during the glance
+  HumanActivity resume_ = HumanActivity::kIdle;  // what the glance interrupted
   int last_word_ = -1;
   int axis_ = -1;                   // the axis being driven (0..2 translation, 3..5 rotation)
   int target_ = -1;                 // the target the state below is about
@@ -124,6 +128,7 @@ class HumanOperator {
   Eigen::Vector3d rot_direction_ = Eigen::Vector3d::Zero();  // several axes: the tried direction
   double rot_trial_end_ = -1.0;     // [s]
   double rot_trial_start_angle_ = 0.0;  // [rad]
+  double rot_best_angle_ = 0.0;     // the smallest angle seen in the trial [rad]
   int rot_failed_ = 0;              // bit (axis * 2 + (sign < 0)) set for a failed trial
   long decisions_ = 0;
   int toggles_ = 0;

@@ -30,9 +30,10 @@ struct HumanOperatorParameters {
   // The arm is seen this late: the perceptual-motor loop of the Model Human Processor,
   // tau_P + tau_C + tau_M = 100 + 70 + 70 ms [HF: Card, Moran and Newell 1983, ch. 2].
   double reaction_time = 0.24;      // [s]
-  // A held command is reconsidered this often: intermittent manual control corrects at about
-  // 2 to 3 Hz [HF: Craik 1947; Navon and Gopher]; the value within that band [ch1].
-  double decision_period = 0.4;     // [s]
+  // A held command is reconsidered this often: intermittent manual control corrects about
+  // twice a second, each correction a ballistic move [HF: Craik 1947, 0.5 s]; the value
+  // chosen on chapter 1 among 0.4, 0.6 and 0.8 s [ch1].
+  double decision_period = 0.6;     // [s]
   // Changing to another axis or stick: the hand's homing time H = 0.4 s [HF: Card, Moran and
   // Newell 1983, Keystroke-Level Model] plus a task-switch cost of about 0.2 s [HF: Monsell
   // 2003]; the command is zero meanwhile.
@@ -44,7 +45,8 @@ struct HumanOperatorParameters {
   // --- translation ---------------------------------------------------------------------------
   // Deflection is full far from the target and falls in proportion to the distance below
   // approach_distance, never under min_deflection (an aimed movement slows near its end, as in
-  // Fitts's law) [guess: the distance; the slowing itself is HF, Fitts 1954].
+  // Fitts's law) [HF: the slowing, Fitts 1954; ch1: the distance, among 0.08, 0.16 and
+  // 0.3 m; guess: the floor].
   double approach_distance = 0.08;  // [m]
   double min_deflection = 0.2;      // [-]
   // The operator aims at the target's centre and counts it reached (stops that axis) within
@@ -53,8 +55,9 @@ struct HumanOperatorParameters {
   // Trial and error when blocked: if the tool came less than stall_distance nearer the target
   // over stall_time while commanding, the operator backs off (the blocked command reversed)
   // for back_off_time, then tries another axis or direction (sideways) for detour_time, both
-  // at detour_deflection, then goes back to the target [ch1: stall_time; guess: the rest].
-  double stall_time = 2.0;          // [s]
+  // at detour_deflection, then goes back to the target [ch1: stall_time, among 2, 4 and 6 s;
+  // guess: the rest].
+  double stall_time = 4.0;          // [s]
   double stall_distance = 0.01;     // [m]
   double back_off_time = 0.5;       // [s]
   double detour_time = 1.5;         // [s]
