@@ -1,8 +1,12 @@
 // The synthetic participants: reproducible from the seed, varied across participants, and
-// rating a condition lower the longer it took and the more it collided.
+// rating a condition lower the longer it took and the more it collided; the human model's
+// traits drawn from the population, and a batch noting which operator made it.
 #include "study/synthetic_study.h"
 
 #include <gtest/gtest.h>
+
+#include "record/study_database.h"
+#include "test_directory.h"
 
 namespace glissade::study {
 namespace {
@@ -42,6 +46,40 @@ TEST(SyntheticStudyTest, RatingsFallWithTimeAndContacts) {
   EXPECT_GT(fast, slow + 200);      // about 2.4 points apart on average
   EXPECT_GT(fast, touching + 200);  // about 2.1 points apart
   EXPECT_EQ(syntheticRating(p, -1.0, 10.0, 0, 7, 3), syntheticRating(p, 30.0, 10.0, 0, 7, 3));  // not done: 3x
+}
+
+TEST(SyntheticStudyTest, HumanTraitsAreReproducibleVariedAndTheBatchSaysWhichOperator) {
+  const HumanPopulation population;
+  const HumanOperatorParameters a = syntheticHumanTraits(population, 4, 1);
+  EXPECT_EQ(a.reaction_time, syntheticHumanTraits(population, 4, 1).reaction_time);
+  int differ = 0;
+  for (int n = 2; n <= 13; ++n) {
+    const HumanOperatorParameters p = syntheticHumanTraits(population, 4, n);
+    differ += p.reaction_time != a.reaction_time;
+    // within the population's stated spread
+    EXPECT_GE(p.reaction_time, population.nominal.reaction_time * (1 - population.timing_spread));
+    EXPECT_LE(p.reaction_time, population.nominal.reaction_time * (1 + population.timing_spread));
+  }
+  EXPECT_EQ(differ, 12);
+  // the pursuit participants are as they were: the human traits are drawn apart
+  EXPECT_EQ(syntheticNote(1, OperatorKind::kPursuit), "synthetic (seed 1)");
+  EXPECT_EQ(syntheticNote(1, OperatorKind::kHuman), "synthetic (seed 1, operator human)");
+
+  // a human batch of one runs and is noted as such in the database
+  const std::string dir = glissade::testing::testDirectory("synthetic_human_");
+  SyntheticStudyOptions options;
+  options.protocol = std::string(GLISSADE_TEST_ASSET_DIR) + "/studies/ch1-study.yaml";
+  options.db = dir + "/human.sqlite";
+  options.participants = 1;
+  options.sample_decimation = 50;
+  options.dynamics = Dynamics::kKinematic;
+  options.operator_kind = OperatorKind::kHuman;
+  const SyntheticStudyResult r = runSyntheticStudy(options);
+  EXPECT_EQ(r.trials, 4);
+  EXPECT_GE(r.completed_trials, 1);
+  record::StudyDatabase db(options.db);
+  ASSERT_TRUE(db.participant("S01").has_value());
+  EXPECT_EQ(db.participant("S01")->note, "synthetic (seed 1, operator human)");
 }
 
 }  // namespace
