@@ -55,9 +55,9 @@ struct HumanOperatorParameters {
   // Trial and error when blocked: if the tool came less than stall_distance nearer the target
   // over stall_time while commanding, the operator backs off (the blocked command reversed)
   // for back_off_time, then tries another axis or direction (sideways) for detour_time, both
-  // at detour_deflection, then goes back to the target [ch1: stall_time, among 2, 4 and 6 s;
-  // guess: the rest].
-  double stall_time = 4.0;          // [s]
+  // at detour_deflection, then goes back to the target [ch1: stall_time, among 2, 4 and 6 s
+  // for the nominal person, then 3 and 4 s for the population; guess: the rest].
+  double stall_time = 3.0;          // [s]
   double stall_distance = 0.01;     // [m]
   double back_off_time = 0.5;       // [s]
   double detour_time = 1.5;         // [s]
