@@ -53,6 +53,9 @@ void printSyntheticRun(unsigned seed) {
     const glissade::study::TraitDraws d = glissade::study::traitDraws(seed, n);
     std::printf("S%02d traits: %a %a %a %a %a %a %a %a\n", n, d.skill, d.max_speed, d.noise, d.one_axis,
                 d.stall_time, d.stroop_wrong, d.stroop_reaction, d.rating_bias);
+    const glissade::study::HumanTraitDraws h = glissade::study::humanTraitDraws(seed, n);
+    std::printf("S%02d human traits: %a %a %a %a %a\n", n, h.several_axes, h.speed, h.rotation,
+                h.stroop, h.stall);
   }
   for (int ordinal = 0; ordinal < 5; ++ordinal) {
     // the operator's first 120 normals: its noise of 40 ticks (fewer where a detour draws)
