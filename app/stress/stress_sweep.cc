@@ -15,6 +15,7 @@
 #include "glissade/geometry/triangle_mesh.h"
 #include "glissade/scene/robot_file.h"
 #include "glissade/sim/portable_random.h"
+#include "glissade/sim/standard_normal_vector.h"
 
 namespace glissade {
 namespace {
@@ -91,15 +92,6 @@ double clearanceTo(const RobotModel& robot, const KinematicsData& data, const st
   return clearance;
 }
 
-// Three standard normals as a vector, drawn x, then y, then z (as the arguments of one call
-// they would be drawn in whatever order the compiler evaluates them).
-Eigen::Vector3d normalVector(RandomEngine& rng) {
-  const double x = standardNormal(rng);
-  const double y = standardNormal(rng);
-  const double z = standardNormal(rng);
-  return Eigen::Vector3d(x, y, z);
-}
-
 VectorQ randomConfiguration(const RobotModel& robot, RandomEngine& rng, double inset) {
   VectorQ q(robot.dof());
   for (int i = 0; i < robot.dof(); ++i) {
@@ -156,7 +148,7 @@ Episode makeEpisode(const std::vector<RobotModel>& robots, const std::vector<Con
       const Eigen::Isometry3d& X = data.X_W_L[caps[idx].link];
       const Eigen::Vector3d p = X * (cap.p_L_a + uniform01(rng) * (cap.p_L_b - cap.p_L_a));
       const Eigen::Vector3d axis = (X.linear() * (cap.p_L_b - cap.p_L_a)).normalized();
-      Eigen::Vector3d dir = normalVector(rng);
+      Eigen::Vector3d dir = standardNormalVector(rng);
       if (axis.allFinite()) dir -= dir.dot(axis) * axis;
       dir.normalize();
       const double gap = inside ? -(0.002 + 0.008 * uniform01(rng)) : 0.005 + 0.045 * uniform01(rng);
@@ -188,7 +180,7 @@ Episode makeEpisode(const std::vector<RobotModel>& robots, const std::vector<Con
         // the scanned rock, turned at random (a quaternion's w, x, y, z drawn in that order),
         // its parts as hull obstacles
         const double w = standardNormal(rng);
-        const Eigen::Vector3d xyz = normalVector(rng);
+        const Eigen::Vector3d xyz = standardNormalVector(rng);
         const Eigen::Quaterniond turn = Eigen::Quaterniond(w, xyz.x(), xyz.y(), xyz.z()).normalized();
         const Eigen::Vector3d centre = p + dir * (cap.radius + gap + 0.1);
         for (const ConvexPart& part : rock) {

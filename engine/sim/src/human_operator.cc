@@ -4,16 +4,10 @@
 #include <cmath>
 #include <utility>
 
+#include "glissade/sim/standard_normal_vector.h"
+
 namespace glissade {
 namespace {
-
-// Three standard normals as a vector, drawn x, then y, then z.
-Eigen::Vector3d humanNormalVector(RandomEngine& rng) {
-  const double x = standardNormal(rng);
-  const double y = standardNormal(rng);
-  const double z = standardNormal(rng);
-  return Eigen::Vector3d(x, y, z);
-}
 
 // The deflection of an aimed movement with `error` left: full beyond `approach`, then in
 // proportion, never under `floor` [-].
@@ -95,7 +89,7 @@ void HumanOperator::beginSideways(const Eigen::Vector3d& e_W, double tolerance, 
   } else if (params_.several_axes) {
     // a sideways direction, at random
     const Eigen::Vector3d to_goal = e_W.normalized();
-    Eigen::Vector3d side = humanNormalVector(rng_);
+    Eigen::Vector3d side = standardNormalVector(rng_);
     side -= side.dot(to_goal) * to_goal;
     if (side.norm() > 1e-9) {
       held_.head<3>() = params_.detour_deflection * params_.max_linear_speed * side.normalized();
@@ -137,7 +131,7 @@ void HumanOperator::beginSideways(const Eigen::Vector3d& e_W, double tolerance, 
 void HumanOperator::chooseRotationTrial(const Eigen::Vector3d& error_W, double angle, double t) {
   // the perceived direction of the rotation to make: the true one, blurred
   const double noise = params_.rotation_perception_noise;
-  const Eigen::Vector3d perceived = error_W.normalized() + noise * humanNormalVector(rng_);
+  const Eigen::Vector3d perceived = error_W.normalized() + noise * standardNormalVector(rng_);
   const double speed = params_.rotation_deflection * params_.max_angular_speed *
                        aimedDeflection(angle, params_.approach_angle, params_.min_deflection);
   held_.setZero();

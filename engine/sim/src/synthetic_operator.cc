@@ -2,19 +2,9 @@
 
 #include <cmath>
 
+#include "glissade/sim/standard_normal_vector.h"
+
 namespace glissade {
-namespace {
-
-// Three standard normals as a vector, drawn x first, then y, then z (as the arguments of one
-// call they would be drawn in whatever order the compiler evaluates them).
-Eigen::Vector3d normalVector(RandomEngine& rng) {
-  const double x = standardNormal(rng);
-  const double y = standardNormal(rng);
-  const double z = standardNormal(rng);
-  return Eigen::Vector3d(x, y, z);
-}
-
-}  // namespace
 
 SyntheticOperator::SyntheticOperator(const Scene& scene, const OperatorParameters& params,
                                      unsigned seed)
@@ -66,14 +56,14 @@ VectorT SyntheticOperator::command(double t, const Eigen::Isometry3d& X_W_E, int
       error_history_.front() - error_history_.back() < params_.stall_distance) {
     detour_.setZero(dim);
     const Eigen::Vector3d to_goal = (goal.p_W - seen.translation()).normalized();
-    Eigen::Vector3d side = normalVector(rng_);
+    Eigen::Vector3d side = standardNormalVector(rng_);
     side -= side.dot(to_goal) * to_goal;
     if (side.norm() > 1e-9) detour_.head<3>() = params_.detour_speed * side.normalized();
     // and back away a little: a person stopped by the arm lets go of the stick and backs off
     // (under `stop` nothing that pushes on into the limitation moves the arm at all)
     detour_.head<3>() -= params_.detour_back_off * to_goal;
     if (dim == 6) {
-      const Eigen::Vector3d axis = normalVector(rng_);
+      const Eigen::Vector3d axis = standardNormalVector(rng_);
       detour_.tail<3>() = params_.detour_angular_speed * axis.normalized();
     }
     detour_until_ = t + params_.detour_time;
