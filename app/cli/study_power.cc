@@ -6,6 +6,7 @@
 #include <map>
 #include <sstream>
 
+#include "analysis/statistics.h"
 #include "analysis/study_report.h"
 #include "glissade/io/input_error.h"
 #include "study/synthetic_study.h"
@@ -13,16 +14,12 @@
 namespace glissade {
 namespace {
 
-// Mean and sample SD of `values` (SD 0 for fewer than two).
+// Mean and sample SD of `values` (statistics.h's summarize; SD 0 for fewer than two).
 std::pair<double, double> meanAndSd(const std::vector<double>& values) {
   if (values.empty()) return {0.0, 0.0};
-  double sum = 0.0;
-  for (double v : values) sum += v;
-  const double mean = sum / values.size();
-  if (values.size() < 2) return {mean, 0.0};
-  double ss = 0.0;
-  for (double v : values) ss += (v - mean) * (v - mean);
-  return {mean, std::sqrt(ss / (values.size() - 1))};
+  if (values.size() < 2) return {values[0], 0.0};
+  const analysis::Summary s = analysis::summarize(values);
+  return {s.mean, s.sd};
 }
 
 std::string joined(const std::vector<std::string>& names) {
