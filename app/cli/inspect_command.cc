@@ -178,6 +178,18 @@ nlohmann::json inspect(const InspectOptions& options) {
     joints.push_back(e);
   }
   out["joints"] = joints;
+  // joints that follow another (URDF's mimic joints in the chain): where they are now
+  nlohmann::json coupled = nlohmann::json::array();
+  for (const CoupledJointModel& c : robot.coupled) {
+    nlohmann::json e = {{"name", c.joint.name},
+                        {"leader", robot.joints[c.leader].name},
+                        {"multiplier", c.joint.sign},
+                        {"offset", c.joint.offset},
+                        {"position", jointAngle(c.joint, q[c.leader])}};
+    if (c.joint.type == JointType::kPrismatic) e["type"] = "prismatic";
+    coupled.push_back(e);
+  }
+  if (!robot.coupled.empty()) out["coupled_joints"] = coupled;
   if (!options.command.empty()) {
     out["command"] = {{"mode", toString(mode)},
                       {"user", toJson(command)},

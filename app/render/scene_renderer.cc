@@ -149,7 +149,7 @@ void addLine(std::vector<LineVertex>* out, const Eigen::Vector3d& a, const Eigen
 SceneRenderer::SceneRenderer(const Scene& scene) : scene_(scene) {
   lit_ = std::make_unique<ShaderProgram>(kLitVertex, kLitFragment);
   lines_program_ = std::make_unique<ShaderProgram>(kLineVertex, kLineFragment);
-  for (int i = 0; i < scene.robot.dof(); ++i) {
+  for (int i = 0; i < scene.robot.link_count(); ++i) {
     for (const CapsuleModel& c : scene.robot.links[i].capsules) {
       links_.push_back({i, std::make_unique<GpuMesh>(capsuleBetween(c.p_L_a, c.p_L_b, c.radius, 20))});
     }

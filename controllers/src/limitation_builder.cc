@@ -28,24 +28,37 @@ RowQ smallestSingularValueGradient(const RobotModel& robot, const KinematicsData
   const bool twist = robot.task_space == TaskSpace::kTwist;
   Matrix6Q J6;  // the end effector's full Jacobian: the rotation rows are needed even for a
                 // translation task
-  pointJacobian(robot, kinematics, n - 1, kinematics.X_W_E.translation(), &J6);
+  const Eigen::Vector3d p_W_E = kinematics.X_W_E.translation();
+  pointJacobian(robot, kinematics, kinematics.chain.back(), p_W_E, &J6);
   const VectorT& u = inverse.uMin();
   const VectorQ& v = inverse.vMin();
-  // with w_j = sum_{i < j} v_i Jw_i and s_j = sum_{i >= j} v_i J_i:
-  //   (dJ/dq_j) v = [a_j x s_j,lin + w_j x Jv_j ; a_j x s_j,ang],  a_j = Jw_j
-  // which holds for slides as it stands: a prismatic joint's Jw_j is zero, so it adds nothing
-  // to w, and its own derivative is [w_j x d_j; 0] with d_j = Jv_j its axis
+  // over the links of the chain c = 0, 1, ..., each with its joint's column J_c (of its own
+  // coordinate, d theta / d q included) and the rate v_c of the coordinate it follows; with
+  // w_c = sum_{b < c} v_b Jw_b and s_c = sum_{b >= c} v_b J_b:
+  //   (dJ/dq_c) v = [a_c x s_c,lin + w_c x Jv_c ; a_c x s_c,ang],  a_c = Jw_c
+  // which holds for slides as it stands: a prismatic joint's Jw_c is zero, so it adds nothing
+  // to w, and its own derivative is [w_c x d_c; 0] with d_c = Jv_c its axis. A coordinate that
+  // moves several links (a leader and its coupled joints) adds up their derivatives.
   Eigen::Matrix<double, 6, 1> suffix = J6 * v;  // s_0
   Eigen::Vector3d w = Eigen::Vector3d::Zero();
-  RowQ g(n);
-  for (int j = 0; j < n; ++j) {
-    const Eigen::Vector3d a = J6.block<3, 1>(3, j);
-    const Eigen::Vector3d Jv = J6.block<3, 1>(0, j);
+  RowQ g = RowQ::Zero(n);
+  for (const int link : kinematics.chain) {
+    const JointModel& joint = linkJoint(robot, link);
+    const int j = linkCoordinate(robot, link);
+    const Eigen::Vector3d z_W = kinematics.X_W_L[link].linear().col(2);
+    Eigen::Matrix<double, 6, 1> column;
+    if (joint.type == JointType::kPrismatic) {
+      column << joint.sign * z_W, Eigen::Vector3d::Zero();
+    } else {
+      column << joint.sign * z_W.cross(p_W_E - kinematics.X_W_L[link].translation()), joint.sign * z_W;
+    }
+    const Eigen::Vector3d a = column.tail<3>();
+    const Eigen::Vector3d Jv = column.head<3>();
     const Eigen::Vector3d d_lin = a.cross(suffix.head<3>()) + w.cross(Jv);
     double dsigma = u.head<3>().dot(d_lin);
     if (twist) dsigma += u.tail<3>().dot(a.cross(suffix.tail<3>()));
-    g[j] = dsigma;
-    suffix -= v[j] * J6.col(j);
+    g[j] += dsigma;
+    suffix -= v[j] * column;
     w += v[j] * a;
   }
   return g;
@@ -54,8 +67,8 @@ RowQ smallestSingularValueGradient(const RobotModel& robot, const KinematicsData
 LimitationBuilder::LimitationBuilder(const RobotModel& robot, const LimitationOptions& options)
     : robot_(robot), options_(options) {
   // a bound on the reach: every joint offset and every capsule end, added up
-  for (int i = 0; i < robot.dof(); ++i) {
-    reach_ += robot.joints[i].X_parent_joint.translation().norm();
+  for (int i = 0; i < robot.link_count(); ++i) {
+    reach_ += linkJoint(robot, i).X_parent_joint.translation().norm();
     double link_extent = 0.0;
     for (const CapsuleModel& c : robot.links[i].capsules) {
       link_extent = std::max({link_extent, c.p_L_a.norm() + c.radius, c.p_L_b.norm() + c.radius});
@@ -107,8 +120,10 @@ double LimitationBuilder::cullDistance() const {
   }
   double speed = 0.0;
   // a revolute joint moves a point at most its reach times its rate; a prismatic one at its rate
-  for (const JointModel& j : robot_.joints) {
-    speed += (j.type == JointType::kPrismatic ? 1.0 : reach_) * j.qd_max;
+  for (int i = 0; i < robot_.link_count(); ++i) {
+    const JointModel& j = linkJoint(robot_, i);
+    const double rate = std::abs(j.sign) * robot_.joints[linkCoordinate(robot_, i)].qd_max;
+    speed += (j.type == JointType::kPrismatic ? 1.0 : reach_) * rate;
   }
   return options_.clearance + options_.automatic_floor +
          options_.automatic_factor * options_.period * speed;
@@ -119,23 +134,26 @@ void LimitationBuilder::cullDistances(const KinematicsData& kinematics, const Ve
   const double at_rest = cullDistance();
   const double stopping = stoppingTime(qd);
   // the fastest point of a ball (centre p_W, radius r) or of a capsule (the hull of two balls)
-  // on link `link`: a revolute joint j turns it about an axis through X_W_L[j]'s origin, a
-  // prismatic one slides it, every point at the joint's rate
+  // on link `link`: the revolute joint of each link j before it in the chain turns it about an
+  // axis through X_W_L[j]'s origin, a prismatic one slides it, every point at the joint's rate
   auto speed = [&](int link, const Eigen::Vector3d& p_W_a, const Eigen::Vector3d& p_W_b, double r) {
     double v = 0.0;
-    for (int j = 0; j <= link; ++j) {
-      if (robot_.joints[j].type == JointType::kPrismatic) {
-        v += std::abs(qd[j]);
+    for (int c = 0; c <= kinematics.chain_position[link]; ++c) {
+      const int j = kinematics.chain[c];
+      const JointModel& joint = linkJoint(robot_, j);
+      const double rate = std::abs(joint.sign * qd[linkCoordinate(robot_, j)]);
+      if (joint.type == JointType::kPrismatic) {
+        v += rate;
         continue;
       }
       const Eigen::Vector3d& o = kinematics.X_W_L[j].translation();
-      v += std::abs(qd[j]) * (std::max((p_W_a - o).norm(), (p_W_b - o).norm()) + r);
+      v += rate * (std::max((p_W_a - o).norm(), (p_W_b - o).norm()) + r);
     }
     return v;
   };
   std::size_t g = 0;
   if (geometry == ArmGeometry::kCapsules) {
-    for (int i = 0; i < robot_.dof(); ++i) {
+    for (int i = 0; i < robot_.link_count(); ++i) {
       for (const CapsuleModel& c : robot_.links[i].capsules) {
         const double v = stopping > 0.0 ? speed(i, kinematics.X_W_L[i] * c.p_L_a,
                                                 kinematics.X_W_L[i] * c.p_L_b, c.radius)

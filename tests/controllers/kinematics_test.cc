@@ -13,6 +13,7 @@ namespace {
 
 using testing::loadAssetRobot;
 using testing::randomConfiguration;
+using testing::ur5WithCoupledJoints;
 
 // Standard DH link matrix, written out element by element (independent of the engine's
 // composition of elementary transforms).
@@ -108,7 +109,7 @@ void expectJacobianMatchesFiniteDifferences(const RobotModel& robot, unsigned se
   double worst = 0.0;
   for (int k = 0; k < 1000; ++k) {
     const VectorQ q = randomConfiguration(robot, &rng);
-    const int link = std::uniform_int_distribution<int>(0, robot.dof() - 1)(rng);
+    const int link = std::uniform_int_distribution<int>(0, robot.link_count() - 1)(rng);
     const Eigen::Vector3d p_L(coord(rng), coord(rng), coord(rng));
     forwardKinematics(robot, q, &data);
     const Eigen::Vector3d p_W = data.X_W_L[link] * p_L;
@@ -129,8 +130,12 @@ void expectJacobianMatchesFiniteDifferences(const RobotModel& robot, unsigned se
       J_fd.block<3, 1>(3, j) = rotationVector(Rp * Rm.transpose()) / (2 * h);
     }
     worst = std::max(worst, (J - J_fd).cwiseAbs().maxCoeff());
-    // columns past the link are zero
-    for (int j = link + 1; j < robot.dof(); ++j) EXPECT_EQ(J.col(j).norm(), 0.0);
+    // the columns of coordinates that move no link up to this one are zero
+    for (int j = 0; j < robot.dof(); ++j) {
+      bool moves = false;
+      for (int c = 0; c <= data.chain_position[link]; ++c) moves |= linkCoordinate(robot, data.chain[c]) == j;
+      if (!moves) EXPECT_EQ(J.col(j).norm(), 0.0) << robot.name << " link " << link << " column " << j;
+    }
   }
   EXPECT_LT(worst, 1e-8) << robot.name;
 }
@@ -167,6 +172,50 @@ TEST(Kinematics, PrismaticJointsSlideAlongTheirAxisAndTheirColumnIsTheAxis) {
   pointJacobian(robot, data, 5, data.X_W_E.translation(), &J);
   EXPECT_EQ((J.block<3, 1>(0, 4) + data.X_W_L[4].linear().col(2)).norm(), 0.0);
   EXPECT_EQ((J.block<3, 1>(3, 4).norm()), 0.0);
+}
+
+// Coupled joints in the chain: every link pose against the chain composed by hand in the order
+// the model states (0, 1, coupled 0, 2, 3, 4, 5, coupled 1), each coupled joint at
+// sign * q[leader] + offset; the Jacobian (the leader's column summing its own and its
+// followers' motion) against central differences.
+TEST(Kinematics, CoupledJointsFollowTheirLeaderInTheirPlaceInTheChain) {
+  const RobotModel robot = ur5WithCoupledJoints();
+  ASSERT_EQ(robot.dof(), 6);
+  ASSERT_EQ(robot.link_count(), 8);
+  KinematicsData data(robot);
+  EXPECT_EQ(data.chain, (std::vector<int>{0, 1, 6, 2, 3, 4, 5, 7}));
+  std::mt19937 rng(12);
+  for (int k = 0; k < 200; ++k) {
+    const VectorQ q = randomConfiguration(robot, &rng);
+    forwardKinematics(robot, q, &data);
+    auto move = [](const JointModel& j, double theta) {
+      Eigen::Isometry3d X = j.X_parent_joint;
+      if (j.type == JointType::kPrismatic) return Eigen::Isometry3d(X * Eigen::Translation3d(0, 0, theta));
+      return Eigen::Isometry3d(X * Eigen::AngleAxisd(theta, Eigen::Vector3d::UnitZ()));
+    };
+    std::vector<Eigen::Isometry3d> X(8);
+    const std::vector<CoupledJointModel>& c = robot.coupled;
+    X[0] = move(robot.joints[0], jointAngle(robot.joints[0], q[0]));
+    X[1] = X[0] * move(robot.joints[1], jointAngle(robot.joints[1], q[1]));
+    X[6] = X[1] * move(c[0].joint, -0.7 * q[4] + 0.2);
+    X[2] = X[6] * move(robot.joints[2], jointAngle(robot.joints[2], q[2]));
+    X[3] = X[2] * move(robot.joints[3], jointAngle(robot.joints[3], q[3]));
+    X[4] = X[3] * move(robot.joints[4], jointAngle(robot.joints[4], q[4]));
+    X[5] = X[4] * move(robot.joints[5], jointAngle(robot.joints[5], q[5]));
+    X[7] = X[5] * move(c[1].joint, 0.05 * q[1] + 0.01);
+    for (int i = 0; i < 8; ++i) {
+      ASSERT_LT((data.X_W_L[i].matrix() - X[i].matrix()).cwiseAbs().maxCoeff(), 1e-12) << "link " << i;
+    }
+    ASSERT_LT((data.X_W_E.matrix() - (X[7] * robot.X_Ln_E).matrix()).cwiseAbs().maxCoeff(), 1e-12);
+  }
+  expectJacobianMatchesFiniteDifferences(robot, 13);
+  // the end effector's Jacobian is its point's on the last link of the chain
+  forwardKinematics(robot, randomConfiguration(robot, &rng), &data);
+  MatrixTQ J_WE;
+  Matrix6Q J_WP;
+  endEffectorJacobian(robot, data, &J_WE);
+  pointJacobian(robot, data, 7, data.X_W_E.translation(), &J_WP);
+  EXPECT_EQ((J_WE - J_WP).norm(), 0.0);
 }
 
 TEST(Kinematics, EndEffectorJacobianShapes) {

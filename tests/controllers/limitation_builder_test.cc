@@ -22,6 +22,7 @@ namespace glissade {
 namespace {
 
 using testing::loadAssetRobot;
+using testing::ur5WithCoupledJoints;
 using testing::randomConfiguration;
 
 // Everything one tick needs, for tests that call the builder directly.
@@ -506,7 +507,8 @@ TEST(LimitationBuilder, SmallestSingularValueGradientMatchesCentralDifferences) 
       {"ur5", loadAssetRobot("ur5")},
       {"jaco3", loadAssetRobot("jaco3")},
       {"ur5 with slides", withSlides(loadAssetRobot("ur5"), {1, 4}, 0.5)},
-      {"jaco3 with slides", withSlides(loadAssetRobot("jaco3"), {0, 2}, 0.5)}};
+      {"jaco3 with slides", withSlides(loadAssetRobot("jaco3"), {0, 2}, 0.5)},
+      {"ur5 with coupled joints", ur5WithCoupledJoints()}};
   for (const auto& [name, robot] : robots) {
     std::mt19937 rng(31);
     KinematicsData data(robot);
@@ -539,7 +541,9 @@ TEST(LimitationBuilder, SmallestSingularValueGradientMatchesCentralDifferences) 
     }
     EXPECT_GT(compared, 200) << name;
     // the slides change the arm's conditioning: their terms are compared, not zeros
-    if (name.find("slides") != std::string::npos) EXPECT_GT(largest_slide_derivative, 0.05) << name;
+    if (name.find("slides") != std::string::npos) {
+      EXPECT_GT(largest_slide_derivative, 0.05) << name;
+    }
   }
 }
 

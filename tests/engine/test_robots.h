@@ -27,4 +27,52 @@ inline VectorQ randomConfiguration(const RobotModel& robot, std::mt19937* rng,
   return q;
 }
 
+// The UR5 with two coupled joints in its chain (as URDF's <mimic> makes them): a revolute one
+// between joints 1 and 2 that follows joint 4 (a leader further out, theta = -0.7 q4 + 0.2) and
+// a prismatic one after the last joint that follows joint 1 (theta = 0.05 q1 + 0.01 m), each
+// with a capsule of its own. The chain: 0, 1, coupled 0, 2, 3, 4, 5, coupled 1.
+inline RobotModel ur5WithCoupledJoints() {
+  RobotModel robot = loadAssetRobot("ur5");
+  robot.name = "ur5 with coupled joints";
+  CoupledJointModel elbow;
+  elbow.joint.name = "coupled_elbow";
+  elbow.joint.X_parent_joint = Eigen::Translation3d(0.02, -0.01, 0.04) *
+                               Eigen::AngleAxisd(0.4, Eigen::Vector3d::UnitX());
+  elbow.joint.sign = -0.7;
+  elbow.joint.offset = 0.2;
+  elbow.joint.continuous = true;
+  elbow.joint.qd_max = 3.0;
+  elbow.joint.torque_max = 150.0;  // N m, as the UR5's elbow
+  elbow.leader = 4;
+  elbow.after = 1;
+  CoupledJointModel slide;
+  slide.joint.name = "coupled_slide";
+  slide.joint.type = JointType::kPrismatic;
+  slide.joint.X_parent_joint = Eigen::Translation3d(0.0, 0.03, 0.02) *
+                               Eigen::AngleAxisd(-0.6, Eigen::Vector3d::UnitY());
+  slide.joint.sign = 0.05;
+  slide.joint.offset = 0.01;
+  slide.joint.q_min = -0.5;
+  slide.joint.q_max = 0.5;
+  slide.joint.qd_max = 0.5;
+  slide.joint.torque_max = 200.0;
+  slide.leader = 1;
+  slide.after = 5;
+  robot.coupled = {elbow, slide};
+  LinkModel elbow_link;
+  elbow_link.name = "coupled_elbow_link";
+  elbow_link.mass = 0.4;
+  elbow_link.p_L_com = Eigen::Vector3d(0.0, 0.0, 0.03);
+  elbow_link.I_com = Eigen::Vector3d(2e-3, 2e-3, 1e-3).asDiagonal();
+  elbow_link.capsules = {{{0.0, 0.0, 0.0}, {0.0, 0.0, 0.06}, 0.04}};
+  LinkModel slide_link = elbow_link;
+  slide_link.name = "coupled_slide_link";
+  slide_link.capsules = {{{0.0, 0.0, 0.0}, {0.05, 0.0, 0.03}, 0.02}};
+  robot.links.push_back(elbow_link);
+  robot.links.push_back(slide_link);
+  // the tool flange on the slide's link
+  robot.X_Ln_E = Eigen::Translation3d(0.01, 0.0, 0.05) * Eigen::Isometry3d::Identity();
+  return robot;
+}
+
 }  // namespace glissade::testing

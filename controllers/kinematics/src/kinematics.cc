@@ -2,22 +2,50 @@
 
 namespace glissade {
 
+std::vector<int> chainLinks(const RobotModel& model) {
+  const int n = model.dof();
+  std::vector<int> chain;
+  chain.reserve(model.joints.size() + model.coupled.size());
+  auto coupledAfter = [&](int after) {
+    for (std::size_t k = 0; k < model.coupled.size(); ++k) {
+      if (model.coupled[k].after == after) chain.push_back(n + static_cast<int>(k));
+    }
+  };
+  for (int i = 0; i < n; ++i) {
+    coupledAfter(i - 1);
+    chain.push_back(i);
+  }
+  coupledAfter(n - 1);
+  return chain;
+}
+
+const JointModel& linkJoint(const RobotModel& model, int link) {
+  return link < model.dof() ? model.joints[link] : model.coupled[link - model.dof()].joint;
+}
+
+int linkCoordinate(const RobotModel& model, int link) {
+  return link < model.dof() ? link : model.coupled[link - model.dof()].leader;
+}
+
 KinematicsData::KinematicsData(const RobotModel& model)
     : q(VectorQ::Zero(model.dof())),
-      X_W_L(model.dof(), Eigen::Isometry3d::Identity()) {}
+      X_W_L(model.joints.size() + model.coupled.size(), Eigen::Isometry3d::Identity()),
+      chain(chainLinks(model)),
+      chain_position(chain.size(), 0) {
+  for (std::size_t c = 0; c < chain.size(); ++c) chain_position[chain[c]] = static_cast<int>(c);
+}
 
 void forwardKinematics(const RobotModel& model, const VectorQ& q, KinematicsData* data) {
   data->q = q;
   Eigen::Isometry3d X_W_parent = Eigen::Isometry3d::Identity();
-  for (int i = 0; i < model.dof(); ++i) {
-    const JointModel& joint = model.joints[i];
+  for (const int i : data->chain) {
+    const JointModel& joint = linkJoint(model, i);
+    const double theta = jointAngle(joint, q[linkCoordinate(model, i)]);
     // the joint frame at theta = 0, then the rotation about (or the slide along) its z axis
     if (joint.type == JointType::kPrismatic) {
-      const Eigen::Translation3d p_J_L(0.0, 0.0, jointAngle(joint, q[i]));
-      data->X_W_L[i] = X_W_parent * joint.X_parent_joint * p_J_L;
+      data->X_W_L[i] = X_W_parent * joint.X_parent_joint * Eigen::Translation3d(0.0, 0.0, theta);
     } else {
-      const Eigen::AngleAxisd R_J_L(jointAngle(joint, q[i]), Eigen::Vector3d::UnitZ());
-      data->X_W_L[i] = X_W_parent * joint.X_parent_joint * R_J_L;
+      data->X_W_L[i] = X_W_parent * joint.X_parent_joint * Eigen::AngleAxisd(theta, Eigen::Vector3d::UnitZ());
     }
     X_W_parent = data->X_W_L[i];
   }
@@ -26,26 +54,28 @@ void forwardKinematics(const RobotModel& model, const VectorQ& q, KinematicsData
 
 void pointJacobian(const RobotModel& model, const KinematicsData& data, int link,
                    const Eigen::Vector3d& p_W, Matrix6Q* J_WP) {
-  const int n = model.dof();
-  J_WP->setZero(6, n);
-  for (int j = 0; j <= link && j < n; ++j) {
-    // joint j turns link j about the z axis of link frame j, through its origin, or slides it
-    // along that axis: the column [z; 0]
+  J_WP->setZero(6, model.dof());
+  const int last = data.chain_position[link];
+  for (int c = 0; c <= last; ++c) {
+    // the joint of link j turns it about the z axis of link frame j, through its origin, or
+    // slides it along that axis: the column [z; 0], times d theta / d q
+    const int j = data.chain[c];
+    const JointModel& joint = linkJoint(model, j);
+    const int col = linkCoordinate(model, j);
     const Eigen::Vector3d z_W = data.X_W_L[j].linear().col(2);
-    const double s = model.joints[j].sign;
-    if (model.joints[j].type == JointType::kPrismatic) {
-      J_WP->block<3, 1>(0, j) = s * z_W;
+    if (joint.type == JointType::kPrismatic) {
+      J_WP->block<3, 1>(0, col) += joint.sign * z_W;
       continue;
     }
     const Eigen::Vector3d o_W = data.X_W_L[j].translation();
-    J_WP->block<3, 1>(0, j) = s * z_W.cross(p_W - o_W);
-    J_WP->block<3, 1>(3, j) = s * z_W;
+    J_WP->block<3, 1>(0, col) += joint.sign * z_W.cross(p_W - o_W);
+    J_WP->block<3, 1>(3, col) += joint.sign * z_W;
   }
 }
 
 void endEffectorJacobian(const RobotModel& model, const KinematicsData& data, MatrixTQ* J_WE) {
   Matrix6Q J6;
-  pointJacobian(model, data, model.dof() - 1, data.X_W_E.translation(), &J6);
+  pointJacobian(model, data, data.chain.back(), data.X_W_E.translation(), &J6);
   if (model.task_space == TaskSpace::kTwist) {
     *J_WE = J6;
   } else {

@@ -66,7 +66,7 @@ CapsuleModel boxCapsule(const Eigen::Vector3d& h) {
 
 void placeCollisionPoints(const std::string& path, const std::string& text, const std::string& tag,
                           double spacing, RobotModel* robot) {
-  for (int i = 0; i < robot->dof(); ++i) {
+  for (int i = 0; i < robot->link_count(); ++i) {
     for (const CapsuleModel& cap : robot->links[i].capsules) {
       const double step = std::min(spacing, cap.radius);
       if (!placeSpheresAlongCapsule(i, cap, step, &robot->points)) {

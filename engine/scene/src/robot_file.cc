@@ -112,7 +112,7 @@ LinkModel readLink(const YamlField& f) {
 void placeCollisionPoints(const YamlField& f, RobotModel* robot) {
   f.expectKeys({"spacing"});
   const double spacing = f["spacing"].asDoubleIn(1e-3, 1.0, "a spacing in [1e-3, 1] m");
-  for (int i = 0; i < robot->dof(); ++i) {
+  for (int i = 0; i < robot->link_count(); ++i) {
     for (const CapsuleModel& cap : robot->links[i].capsules) {
       if (spacing > cap.radius) {
         f["spacing"].fail("a spacing no larger than every link radius (" +

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <map>
 #include <memory>
 #include <mutex>
 #include <set>
@@ -378,11 +379,6 @@ JointModel readJointLimits(const UrdfSource& src, const urdf::Joint& joint,
   const bool prismatic = joint.type == urdf::Joint::PRISMATIC;
   j.type = prismatic ? JointType::kPrismatic : JointType::kRevolute;
   j.continuous = joint.type == urdf::Joint::CONTINUOUS;
-  if (joint.mimic) {
-    src.fail("joint", joint.name, "mimic", joint.mimic->joint_name,
-             "an independent joint in the chain (glissade carries mimic joints below the tip "
-             "only: give a tip link above " + joint.name + ")");
-  }
   const urdf::JointLimits* lim = joint.limits.get();
   if (!j.continuous) {
     if (lim == nullptr) src.fail("joint", joint.name, "limit", "", "lower and upper limits");
@@ -406,6 +402,72 @@ JointModel readJointLimits(const UrdfSource& src, const urdf::Joint& joint,
              prismatic ? "a force limit in [0, 1e5] N" : "a torque limit in [0, 1e5] N m");
   }
   return j;
+}
+
+// The independent chain joint that a mimic joint in the chain follows (through other mimic
+// joints of the chain, if its leader is one), and theta = sign * q[leader] + offset.
+void coupledLeader(const UrdfSource& src, const urdf::ModelInterface& model, const urdf::Joint& joint,
+                   const std::map<std::string, int>& independent, int* leader, double* sign,
+                   double* offset) {
+  *sign = 1.0;
+  *offset = 0.0;
+  const urdf::Joint* follower = &joint;
+  for (int depth = 0; follower->mimic; ++depth) {
+    const std::string& leader_name = follower->mimic->joint_name;
+    const urdf::JointConstSharedPtr next = model.getJoint(leader_name);
+    const double multiplier = follower->mimic->multiplier;
+    const double mimic_offset = follower->mimic->offset;
+    if (!std::isfinite(multiplier) || !std::isfinite(mimic_offset)) {
+      src.fail("joint", follower->name, "mimic", number(multiplier) + " " + number(mimic_offset),
+               "a finite multiplier and offset");
+    }
+    if (!next) src.fail("joint", follower->name, "mimic", leader_name, "a joint of the URDF");
+    if (depth > 64) {
+      src.fail("joint", joint.name, "mimic", leader_name, "mimic joints that end in an independent joint");
+    }
+    // theta = sign * theta_follower + offset, and theta_follower = m * theta_leader + o
+    *offset += *sign * mimic_offset;
+    *sign *= multiplier;
+    if (!next->mimic) {
+      const auto found = independent.find(leader_name);
+      if (found == independent.end()) {
+        src.fail("joint", follower->name, "mimic", leader_name,
+                 "a leader in the chain (a revolute, continuous or prismatic joint between the "
+                 "base and the tip: " + leader_name + " is not one; --base and --tip choose the "
+                 "chain)");
+      }
+      *leader = found->second;
+      return;
+    }
+    follower = next.get();
+  }
+}
+
+// Folds a coupled joint's position and speed limits into its leader's: q[leader] keeps the
+// coupled joint within [q_min, q_max] and under qd_max.
+void foldCoupledLimits(const UrdfSource& src, const CoupledJointModel& c, JointModel* leader) {
+  const JointModel& j = c.joint;
+  if (j.sign == 0.0) return;  // a multiplier of 0: it does not move
+  if (!j.continuous) {
+    // theta = sign * q + offset in [q_min, q_max]
+    double lo = (j.q_min - j.offset) / j.sign;
+    double hi = (j.q_max - j.offset) / j.sign;
+    if (lo > hi) std::swap(lo, hi);
+    if (leader->continuous) {
+      leader->continuous = false;
+      leader->q_min = lo;
+      leader->q_max = hi;
+    } else {
+      leader->q_min = std::max(leader->q_min, lo);
+      leader->q_max = std::min(leader->q_max, hi);
+    }
+    if (!(leader->q_min < leader->q_max)) {
+      src.fail("joint", j.name, "limit", number(j.q_min) + " .. " + number(j.q_max),
+               "limits that its leader " + leader->name + " can keep (multiplier " + number(j.sign) +
+                   ", offset " + number(j.offset) + ": " + leader->name + " would have no range left)");
+    }
+  }
+  leader->qd_max = std::min(leader->qd_max, j.qd_max / std::abs(j.sign));
 }
 
 std::vector<std::string> linkNames(const urdf::ModelInterface& model) {
@@ -593,12 +655,22 @@ RobotModel loadUrdfRobot(const std::string& path, const UrdfOptions& options) {
     }
   }
 
+  // the chain's independent joints, numbered base first; a mimic joint in the chain follows one
+  std::map<std::string, int> independent;
+  for (const urdf::JointConstSharedPtr& joint : chain) {
+    if (joint->type != urdf::Joint::FIXED && !joint->mimic) {
+      const int index = static_cast<int>(independent.size());
+      independent[joint->name] = index;
+    }
+  }
+
   RobotModel robot;
   robot.name = model->getName();
   robot.source = path;
   robot.task_space = options.task_space;
   // X_G_U: the current URDF frame in the last glissade link frame (the base: identical)
   Eigen::Isometry3d X_G_U = Eigen::Isometry3d::Identity();
+  std::vector<LinkModel> coupled_links;  // links of the coupled joints, after the others
   for (const urdf::JointConstSharedPtr& joint : chain) {
     const Eigen::Isometry3d X_origin = toIsometry(joint->parent_to_joint_origin_transform);
     if (!X_origin.matrix().allFinite()) {
@@ -629,12 +701,24 @@ RobotModel loadUrdfRobot(const std::string& path, const UrdfOptions& options) {
             .toRotationMatrix();
     JointModel j = readJointLimits(src, *joint, options);
     j.X_parent_joint = X_G_U * X_origin * R_U_G;
-    robot.joints.push_back(j);
     X_G_U = R_U_G.inverse();
-    robot.links.push_back(readBody(src, *model, *model->getLink(joint->child_link_name), X_G_U,
-                                   chain_names, options));
+    LinkModel body = readBody(src, *model, *model->getLink(joint->child_link_name), X_G_U,
+                              chain_names, options);
+    if (joint->mimic) {
+      CoupledJointModel coupled;
+      coupled.after = robot.dof() - 1;
+      coupledLeader(src, *model, *joint, independent, &coupled.leader, &j.sign, &j.offset);
+      coupled.joint = j;
+      robot.coupled.push_back(coupled);
+      coupled_links.push_back(std::move(body));
+      continue;
+    }
+    robot.joints.push_back(j);
+    robot.links.push_back(std::move(body));
   }
   robot.X_Ln_E = X_G_U;
+  for (LinkModel& body : coupled_links) robot.links.push_back(std::move(body));
+  for (const CoupledJointModel& c : robot.coupled) foldCoupledLimits(src, c, &robot.joints[c.leader]);
 
   // the checks a YAML robot gets
   chain_parts::checkChain(path, base->name + " to " + (chain.empty() ? base->name : chain.back()->child_link_name),

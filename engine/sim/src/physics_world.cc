@@ -50,6 +50,7 @@ struct PhysicsWorld::Impl {
   std::vector<std::unique_ptr<btMultiBodyJointMotor>> motors;
   std::vector<std::unique_ptr<btCollisionObject>> obstacles;
   std::vector<std::pair<int, int>> excused;  // (link, obstacle) overlapping since the start
+  std::vector<int> bullet_link;  // bullet_link[link]: the multibody's link index (chain order)
   btAlignedObjectArray<btQuaternion> scratch_q;
   btAlignedObjectArray<btVector3> scratch_v;
 
@@ -75,33 +76,41 @@ PhysicsWorld::PhysicsWorld(const RobotModel& robot, const std::vector<ObstacleMo
   w.world->getDispatchInfo().m_deterministicOverlappingPairs = true;
   w.world->setGravity(btVector3(0, 0, -9.81));
 
-  // the arm: a fixed base at the world origin, one revolute or prismatic joint per link
+  // the arm: a fixed base at the world origin, one revolute or prismatic joint per link, the
+  // links in chain order (Bullet's link c is chain[c])
   const int n = robot.dof();
-  w.body = std::make_unique<btMultiBody>(n, 0.0, btVector3(0, 0, 0), true, false);
+  const std::vector<int> chain = chainLinks(robot);
+  const int links = static_cast<int>(chain.size());
+  w.bullet_link.assign(links, 0);
+  w.body = std::make_unique<btMultiBody>(links, 0.0, btVector3(0, 0, 0), true, false);
   w.body->setBaseWorldTransform(btTransform::getIdentity());
   Eigen::Vector3d parent_com = Eigen::Vector3d::Zero();
-  for (int i = 0; i < n; ++i) {
-    const JointModel& j = robot.joints[i];
+  for (int c = 0; c < links; ++c) {
+    const int i = chain[c];
+    w.bullet_link[i] = c;
+    const JointModel& j = linkJoint(robot, i);
     const LinkModel& l = robot.links[i];
     const double mass = std::max(l.mass, 1e-3);
     // Bullet takes principal moments in the link frame; off-diagonal terms are dropped
     Eigen::Vector3d inertia = l.I_com.diagonal();
     if (inertia.maxCoeff() <= 0) inertia = Eigen::Vector3d::Constant(1e-4);
     inertia = inertia.cwiseMax(1e-6);
+    // an independent joint's Bullet position is q (the axis carries the sign); a coupled
+    // joint's is sign * q[leader] (theta less its offset)
+    const double axis_z = i < n ? j.sign : 1.0;
     if (j.type == JointType::kPrismatic) {
-      // a slide along z of the joint frame: Bullet's joint position is then sign * q
       const Eigen::Isometry3d X_zero =
           j.X_parent_joint * Eigen::Translation3d(0.0, 0.0, j.offset);
       const Eigen::Quaterniond R_parent_this(X_zero.linear());
-      w.body->setupPrismatic(i, mass, toBt(inertia), i - 1, toBt(R_parent_this.inverse()),
-                             btVector3(0, 0, j.sign), toBt(X_zero.translation() - parent_com),
+      w.body->setupPrismatic(c, mass, toBt(inertia), c - 1, toBt(R_parent_this.inverse()),
+                             btVector3(0, 0, axis_z), toBt(X_zero.translation() - parent_com),
                              toBt(l.p_L_com), true);
     } else {
       const Eigen::Isometry3d X_zero =
           j.X_parent_joint * Eigen::AngleAxisd(j.offset, Eigen::Vector3d::UnitZ());
       const Eigen::Quaterniond R_parent_this(X_zero.linear());
-      w.body->setupRevolute(i, mass, toBt(inertia), i - 1, toBt(R_parent_this.inverse()),
-                            btVector3(0, 0, j.sign), toBt(X_zero.translation() - parent_com),
+      w.body->setupRevolute(c, mass, toBt(inertia), c - 1, toBt(R_parent_this.inverse()),
+                            btVector3(0, 0, axis_z), toBt(X_zero.translation() - parent_com),
                             toBt(l.p_L_com), true);
     }
     parent_com = l.p_L_com;
@@ -114,7 +123,7 @@ PhysicsWorld::PhysicsWorld(const RobotModel& robot, const std::vector<ObstacleMo
   w.world->addMultiBody(w.body.get());
 
   // link colliders: the capsules, in the link's centre-of-mass frame
-  for (int i = 0; i < n; ++i) {
+  for (int i = 0; i < links; ++i) {
     auto compound = std::make_unique<btCompoundShape>();
     for (const CapsuleModel& c : robot.links[i].capsules) {
       const Eigen::Vector3d axis = c.p_L_b - c.p_L_a;
@@ -128,15 +137,17 @@ PhysicsWorld::PhysicsWorld(const RobotModel& robot, const std::vector<ObstacleMo
       compound->addChildShape(toBt(X), capsule.get());
       w.shapes.push_back(std::move(capsule));
     }
-    auto collider = std::make_unique<btMultiBodyLinkCollider>(w.body.get(), i);
+    const int b = w.bullet_link[i];
+    auto collider = std::make_unique<btMultiBodyLinkCollider>(w.body.get(), b);
     collider->setCollisionShape(compound.get());
     w.shapes.push_back(std::move(compound));
     w.world->addCollisionObject(collider.get(), kLinkGroup, kObstacleGroup);
-    w.body->getLink(i).m_collider = collider.get();
+    w.body->getLink(b).m_collider = collider.get();
     w.colliders.push_back(std::move(collider));
-    // velocity motor with the joint's torque limit
-    auto motor = std::make_unique<btMultiBodyJointMotor>(w.body.get(), i, 0.0,
-                                                         robot.joints[i].torque_max * period / w.substeps);
+    // velocity motor with the joint's torque limit (a coupled joint's: its own servo, which
+    // follows its leader's reference)
+    auto motor = std::make_unique<btMultiBodyJointMotor>(
+        w.body.get(), b, 0.0, linkJoint(robot, i).torque_max * period / w.substeps);
     w.world->addMultiBodyConstraint(motor.get());
     w.motors.push_back(std::move(motor));
   }
@@ -163,9 +174,11 @@ PhysicsWorld::~PhysicsWorld() = default;
 
 void PhysicsWorld::setState(const VectorQ& q, const VectorQ& qd) {
   Impl& w = *impl_;
-  for (int i = 0; i < w.robot.dof(); ++i) {
-    w.body->setJointPos(i, q[i]);
-    w.body->setJointVel(i, qd[i]);
+  for (int i = 0; i < w.robot.link_count(); ++i) {
+    const int leader = linkCoordinate(w.robot, i);
+    const double rate = i < w.robot.dof() ? 1.0 : linkJoint(w.robot, i).sign;
+    w.body->setJointPos(w.bullet_link[i], rate * q[leader]);
+    w.body->setJointVel(w.bullet_link[i], rate * qd[leader]);
   }
   w.body->forwardKinematics(w.scratch_q, w.scratch_v);
   w.body->updateCollisionObjectWorldTransforms(w.scratch_q, w.scratch_v);
@@ -243,6 +256,15 @@ void PhysicsWorld::step(const VectorQ& qd_target) {
                                    kMaxFollowingError);
     w.motors[i]->setVelocityTarget(qd_ref_[i] + kPositionGain * (q_ref_[i] - q_[i] - qd_ref_[i] * w.period));
   }
+  for (int i = n; i < w.robot.link_count(); ++i) {
+    // a coupled joint's servo: its leader's reference, times the coupling
+    const double rate = linkJoint(w.robot, i).sign;
+    const int leader = linkCoordinate(w.robot, i);
+    const double p = w.body->getJointPos(w.bullet_link[i]);
+    w.motors[i]->setVelocityTarget(
+        rate * qd_ref_[leader] +
+        kPositionGain * (rate * q_ref_[leader] - p - rate * qd_ref_[leader] * w.period));
+  }
   const double h = w.period / w.substeps;
   w.world->stepSimulation(w.period, w.substeps, h);
   readState();
@@ -267,8 +289,8 @@ Eigen::Isometry3d PhysicsWorld::linkPose(int i) const {
 void PhysicsWorld::readState() {
   const Impl& w = *impl_;
   for (int i = 0; i < w.robot.dof(); ++i) {
-    q_[i] = w.body->getJointPos(i);
-    qd_[i] = w.body->getJointVel(i);
+    q_[i] = w.body->getJointPos(w.bullet_link[i]);
+    qd_[i] = w.body->getJointVel(w.bullet_link[i]);
   }
 }
 

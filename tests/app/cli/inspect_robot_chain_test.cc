@@ -5,7 +5,10 @@
 
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <string>
+
+#include <nlohmann/json.hpp>
 
 #include "app/run_glissade.h"
 #include "test_directory.h"
@@ -29,6 +32,27 @@ constexpr char kGripperArmUrdf[] = R"(<robot name="gripper_arm">
     <limit lower="0" upper="0.04" velocity="0.1" effort="10"/></joint>
   <joint name="fr" type="prismatic"><parent link="hand"/><child link="right"/><axis xyz="0 -1 0"/>
     <limit lower="0" upper="0.04" velocity="0.1" effort="10"/><mimic joint="fl"/></joint>
+</robot>
+)";
+
+// A parallel-linkage arm: the mimic joint j2m keeps link b2 level (-j3 + 0.1) between j2 and j3.
+constexpr char kLinkageArmUrdf[] = R"(<robot name="linkage_arm">
+  <link name="base"/>
+  <link name="a"><collision><origin xyz="0 0 0.1"/><geometry><box size="0.06 0.06 0.2"/></geometry></collision></link>
+  <link name="b"><collision><origin xyz="0.15 0 0"/><geometry><box size="0.3 0.05 0.05"/></geometry></collision></link>
+  <link name="b2"><collision><origin xyz="0.03 0 0"/><geometry><box size="0.06 0.05 0.05"/></geometry></collision></link>
+  <link name="c"><collision><origin xyz="0.12 0 0"/><geometry><box size="0.25 0.04 0.04"/></geometry></collision></link>
+  <link name="tool"/>
+  <joint name="j1" type="revolute"><parent link="base"/><child link="a"/><axis xyz="0 0 1"/>
+    <limit lower="-2" upper="2" velocity="1" effort="100"/></joint>
+  <joint name="j2" type="revolute"><parent link="a"/><child link="b"/><origin xyz="0 0 0.2" rpy="0 -0.8 0"/>
+    <axis xyz="0 1 0"/><limit lower="-1" upper="1" velocity="1" effort="100"/></joint>
+  <joint name="j2m" type="revolute"><parent link="b"/><child link="b2"/><origin xyz="0.3 0 0"/>
+    <axis xyz="0 1 0"/><limit lower="-1.5" upper="1.5" velocity="1" effort="50"/>
+    <mimic joint="j3" multiplier="-1" offset="0.1"/></joint>
+  <joint name="j3" type="revolute"><parent link="b2"/><child link="c"/><origin xyz="0.06 0 0"/>
+    <axis xyz="0 1 0"/><limit lower="-1.8" upper="1.8" velocity="1" effort="100"/></joint>
+  <joint name="t" type="fixed"><parent link="c"/><child link="tool"/><origin xyz="0.25 0 0"/></joint>
 </robot>
 )";
 
@@ -73,6 +97,60 @@ TEST_F(InspectRobotChain, AGripperNeedsATipAndTheChainThenLoads) {
   const auto [unknown, unknown_err] = inspectWith("--robot " + urdf + " --tip nowhere --task-space translation");
   EXPECT_EQ(unknown, 2);
   EXPECT_NE(unknown_err.find(urdf + ": tip: nowhere: expected a link of the URDF"), std::string::npos) << unknown_err;
+}
+
+TEST_F(InspectRobotChain, AMimicJointInTheChainFollowsItsLeaderInInspectAndInARun) {
+  const std::string urdf = write("linkage.urdf", kLinkageArmUrdf);
+  const auto [code, out] = testing::runGlissadeOut("inspect --robot " + urdf +
+                                                   " --task-space translation --q 0.2,0.5,0.7");
+  ASSERT_EQ(code, 0) << out;
+  const nlohmann::json r = nlohmann::json::parse(out);
+  ASSERT_EQ(r["joints"].size(), 3u);  // j1, j2, j3: the mimic has no coordinate of its own
+  ASSERT_EQ(r["coupled_joints"].size(), 1u);
+  EXPECT_EQ(r["coupled_joints"][0]["name"], "j2m");
+  EXPECT_EQ(r["coupled_joints"][0]["leader"], "j3");
+  EXPECT_NEAR(r["coupled_joints"][0]["position"].get<double>(), -0.7 + 0.1, 1e-12);
+  // j3's limits: its own [-1.8, 1.8] and the mimic's [-1.5, 1.5] at -j3 + 0.1: [-1.4, 1.6]
+  EXPECT_NEAR(r["joints"][2]["to_lower"].get<double>(), 0.7 + 1.4, 1e-12);
+  EXPECT_NEAR(r["joints"][2]["to_upper"].get<double>(), 1.6 - 0.7, 1e-12);
+
+  // headless runs with dynamics, a table under the arm: the operator reaches a target, and
+  // one past j3's folded limit 1.6 finds the limit held (the joint-limit limitation is the
+  // mimic's), the mimic's link among the links kept clear
+  for (const std::string target : {"[0.52, 0.13, 0.34]", "[0.4, 0.2, 0.15]"}) {
+    const bool reachable = target == "[0.52, 0.13, 0.34]";
+    const std::string scene = write("linkage.yaml", R"(name: linkage
+robot: {file: linkage.urdf, task_space: translation}
+start: [0.0, 0.3, 0.6]
+obstacles:
+  - {name: table, shape: box, size: [1.0, 1.0, 0.04], pose: {xyz: [0.4, 0.0, -0.08]}}
+task:
+  - {name: target, position: )" + target + R"(, tolerance: 0.03}
+)");
+    const std::string run_dir = (dir_ / (reachable ? "reach" : "limit")).string();
+    const auto [run_code, run_err] = testing::runGlissade("run --scene " + scene + " --mode tr-tr --input operator "
+                                                          "--duration 6 --out " + run_dir);
+    ASSERT_EQ(run_code, 0) << run_err;
+    std::ifstream in(run_dir + "/summary.json");
+    const nlohmann::json summary = nlohmann::json::parse(in);
+    EXPECT_EQ(summary["completed"].get<bool>(), reachable) << summary.dump(2);
+    EXPECT_EQ(summary["contacts"].get<int>(), 0) << summary.dump(2);
+    EXPECT_GE(summary["min_clearance_m"].get<double>(), 0.0) << summary.dump(2);
+    // j3 from the trace: never past 1.6, and pressed against it when the target is past it
+    std::ifstream trace(run_dir + "/trace.csv");
+    std::string line;
+    std::getline(trace, line);
+    ASSERT_EQ(line.rfind("t,q1,q2,q3,", 0), 0u) << line;
+    double q3_max = -10.0;
+    while (std::getline(trace, line)) {
+      std::stringstream row(line);
+      std::string cell;
+      for (int k = 0; k < 4; ++k) std::getline(row, cell, ',');
+      q3_max = std::max(q3_max, std::stod(cell));
+    }
+    EXPECT_LE(q3_max, 1.6 + 1e-3);
+    if (!reachable) EXPECT_GT(q3_max, 1.5);
+  }
 }
 
 TEST_F(InspectRobotChain, BadDescriptionsExitWithCode2NamingTheFile) {

@@ -409,11 +409,11 @@ TEST_F(UrdfWorldFilesTest, ATipOnAFingerTakesItsPrismaticJointAndRefusesTheMimic
   EXPECT_NE(error.find(mimic + ":"), std::string::npos) << error;
   EXPECT_NE(error.find("joint finger_joint2: mimic: finger_joint1: expected a leader off the chain"),
             std::string::npos) << error;
-  // and the mimic joint itself in the chain
+  // and the mimic joint itself in the chain, its leader off it
   o.tip_link = "rightfinger";
   const std::string in_chain = errorOf(mimic, o);
-  EXPECT_NE(in_chain.find("joint finger_joint2: mimic: finger_joint1: expected an independent joint in "
-                          "the chain"), std::string::npos) << in_chain;
+  EXPECT_NE(in_chain.find("joint finger_joint2: mimic: finger_joint1: expected a leader in the chain"),
+            std::string::npos) << in_chain;
 }
 
 // A lift (prismatic, along a skewed axis) under three revolute joints, a translation task.
@@ -472,6 +472,122 @@ TEST_F(UrdfWorldFilesTest, APrismaticLiftMatchesTheReferenceAndItsJacobianColumn
       EXPECT_LT((J.block<3, 1>(0, i) - dp).norm(), 1e-7) << "column " << i;
     }
   }
+}
+
+// An arm with mimic joints in its chain, as parallel-linkage arms and telescopes describe
+// them: a link that follows a joint further out (j2m = -j3 + 0.1), a second telescope stage
+// (stage2 = 2 telescope, limits [0, 0.15] m: the telescope keeps to [0, 0.075]) and a mimic of
+// a mimic (j5 = 0.5 j2m). The chain: j1 j2 (j2m) j3 telescope (stage2) j4 (j5).
+std::vector<FileJoint> linkageJoints() {
+  const double h = M_PI / 2;
+  std::vector<FileJoint> j = {
+      {"j1", "revolute", "base", "l1", {0, 0, 0.1}, {0, 0, 0.3}},
+      {"j2", "revolute", "l1", "l2", {0, 0.02, 0.1}, {-h, 0, 0}},
+      {"j2m", "revolute", "l2", "l2b", {0.3, 0, 0}, {0, 0, 0.2}, {0, 0, 1}},
+      {"j3", "revolute", "l2b", "l3", {0.05, 0, 0}, {0.1, 0, 0}, {0, 0, 1}},
+      {"telescope", "prismatic", "l3", "l4", {0.1, 0, 0}, {0, 0, 0}, {1, 0, 0.2}},
+      {"stage2", "prismatic", "l4", "l5", {0.05, 0, 0}, {0, 0.1, 0}, {1, 0, 0}},
+      {"j4", "revolute", "l5", "l6", {0.1, 0, 0}, {h, 0, 0}, {0, 0, 1}},
+      {"j5", "revolute", "l6", "l7", {0, 0, 0.05}, {0, 0, 0}, {1, 0, 0}},
+      {"tool_joint", "fixed", "l7", "tool", {0, 0, 0.04}, {0, 0, 0}},
+  };
+  j[2].mimic = "j3";
+  j[2].multiplier = -1.0;
+  j[2].offset = 0.1;
+  j[4].lower = 0.0;
+  j[4].upper = 0.2;
+  j[5].mimic = "telescope";
+  j[5].multiplier = 2.0;
+  j[5].lower = 0.0;
+  j[5].upper = 0.15;
+  j[7].mimic = "j2m";
+  j[7].multiplier = 0.5;
+  return j;
+}
+
+TEST_F(UrdfWorldFilesTest, MimicJointsInTheChainFollowTheirLeadersAndTheirLimitsFoldIn) {
+  const std::vector<FileJoint> joints = linkageJoints();
+  const std::vector<std::string> links = {"base", "l1", "l2", "l2b", "l3", "l4", "l5", "l6", "l7", "tool"};
+  std::vector<FileCollision> collisions;
+  for (std::size_t k = 1; k < links.size(); ++k) {
+    collisions.push_back({links[k], {0.02, 0.01 * static_cast<double>(k % 3), 0.01}, {0.1 * static_cast<double>(k), 0.2, 0},
+                          {0.06, 0.03 + 0.005 * static_cast<double>(k), 0.02}});
+  }
+  const std::string path = write("linkage.urdf", urdfText("linkage", links, joints, collisions));
+  UrdfOptions o = options();
+  o.task_space = TaskSpace::kTranslation;
+  const RobotModel robot = loadUrdfRobot(path, o);
+  ASSERT_EQ(robot.dof(), 5);
+  ASSERT_EQ(robot.coupled.size(), 3u);
+  ASSERT_EQ(robot.link_count(), 8);
+  const std::vector<std::string> independent = {"j1", "j2", "j3", "telescope", "j4"};
+  for (int i = 0; i < 5; ++i) EXPECT_EQ(robot.joints[i].name, independent[i]);
+  EXPECT_EQ(robot.coupled[0].joint.name, "j2m");
+  EXPECT_EQ(robot.coupled[0].leader, 2);
+  EXPECT_EQ(robot.coupled[0].after, 1);
+  EXPECT_EQ(robot.coupled[1].leader, 3);
+  EXPECT_EQ(robot.coupled[2].leader, 2);  // through j2m
+  EXPECT_DOUBLE_EQ(robot.coupled[2].joint.sign, -0.5);
+  EXPECT_DOUBLE_EQ(robot.coupled[2].joint.offset, 0.05);
+  // the limits folded into the leaders: -j3 + 0.1 in [-2.5, 2.5], 2 telescope in [0, 0.15],
+  // and the stage's speed 0.2 m/s at twice the telescope's
+  EXPECT_DOUBLE_EQ(robot.joints[2].q_min, -2.4);
+  EXPECT_DOUBLE_EQ(robot.joints[2].q_max, 2.5);
+  EXPECT_DOUBLE_EQ(robot.joints[3].q_min, 0.0);
+  EXPECT_DOUBLE_EQ(robot.joints[3].q_max, 0.075);
+  EXPECT_DOUBLE_EQ(robot.joints[3].qd_max, 0.1);
+
+  KinematicsData data(robot);
+  std::mt19937 rng(23);
+  for (int trial = 0; trial < 200; ++trial) {
+    const VectorQ q = testing::randomConfiguration(robot, &rng);
+    std::map<std::string, double> position;
+    for (int i = 0; i < 5; ++i) position[independent[i]] = q[i];
+    forwardKinematics(robot, q, &data);
+    const auto X_W = referencePoses("base", joints, position);
+    ASSERT_LT((data.X_W_E.matrix() - X_W.at("tool").matrix()).cwiseAbs().maxCoeff(), 1e-12) << trial;
+    // every link's box inside its own link's capsules, the coupled links' included
+    for (const FileCollision& c : collisions) {
+      const std::string& body = c.link == "tool" ? "l7" : c.link;
+      int link = -1;
+      for (int i = 0; i < robot.link_count(); ++i) {
+        if (robot.links[i].name == body) link = i;
+      }
+      ASSERT_GE(link, 0) << body;
+      for (const Vector3d& p : boxCorners(X_W.at(c.link) * originPose(c.xyz, c.rpy), c.box)) {
+        ASSERT_LE(outsideLinkCapsules(robot, data, link, p), 1e-9) << c.link << " trial " << trial;
+      }
+    }
+    // the end effector's columns against central differences of the reference, whose mimic
+    // joints follow the perturbed leader
+    MatrixTQ J;
+    endEffectorJacobian(robot, data, &J);
+    for (int i = 0; i < 5; ++i) {
+      const double h = 1e-6;
+      std::map<std::string, double> up = position, down = position;
+      up[independent[i]] += h;
+      down[independent[i]] -= h;
+      const Vector3d dp = (referencePoses("base", joints, up).at("tool").translation() -
+                           referencePoses("base", joints, down).at("tool").translation()) / (2 * h);
+      ASSERT_LT((J.col(i) - dp).norm(), 1e-7) << "column " << i << " trial " << trial;
+    }
+  }
+
+  // a mimic whose limits its leader cannot keep: the joint, its limits and why
+  std::vector<FileJoint> no_range = joints;
+  no_range[5].lower = 0.5;
+  no_range[5].upper = 0.6;  // the telescope would need [0.25, 0.3], past its 0.2
+  const std::string bad = write("no_range.urdf", urdfText("linkage", links, no_range, collisions));
+  const std::string error = errorOf(bad, o);
+  EXPECT_NE(error.find(bad + ":"), std::string::npos) << error;
+  EXPECT_NE(error.find("joint stage2: limit: 0.5 .. 0.6: expected limits that its leader telescope can keep"),
+            std::string::npos) << error;
+  // a mimic of a fixed joint in the chain
+  std::vector<FileJoint> fixed_leader = joints;
+  fixed_leader[7].mimic = "tool_joint";
+  const std::string fixed = write("fixed_leader.urdf", urdfText("linkage", links, fixed_leader, collisions));
+  EXPECT_NE(errorOf(fixed, o).find("joint j5: mimic: tool_joint: expected a leader in the chain"),
+            std::string::npos) << errorOf(fixed, o);
 }
 
 // A 7-joint arm whose every link carries a binary STL mesh of `around * along`-ish triangles,

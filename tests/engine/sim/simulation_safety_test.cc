@@ -85,13 +85,13 @@ struct SweepResult {
   long limited_ticks = 0;    // ticks with a limitation shaping the command
 };
 
-SweepResult sweep(FilterMode mode, int episodes, unsigned seed) {
-  const RobotModel robots[2] = {loadAssetRobot("ur5"), loadAssetRobot("jaco3")};
+SweepResult sweep(FilterMode mode, int episodes, unsigned seed,
+                  const std::vector<RobotModel>& robots = {loadAssetRobot("ur5"), loadAssetRobot("jaco3")}) {
   std::mt19937 rng(seed);
   std::normal_distribution<double> g;
   SweepResult result;
   for (int e = 0; e < episodes; ++e) {
-    const RobotModel& robot = robots[e % 2];
+    const RobotModel& robot = robots[e % robots.size()];
     const Scene scene = randomScene(robot, &rng);
     SimulationOptions options;
     options.mode = mode;
@@ -137,8 +137,9 @@ SweepResult sweep(FilterMode mode, int episodes, unsigned seed) {
   return result;
 }
 
-void expectSafe(FilterMode mode, unsigned seed) {
-  const SweepResult r = sweep(mode, 1000, seed);
+void expectSafe(FilterMode mode, unsigned seed, int episodes = 1000,
+                const std::vector<RobotModel>& robots = {loadAssetRobot("ur5"), loadAssetRobot("jaco3")}) {
+  const SweepResult r = sweep(mode, episodes, seed, robots);
   std::printf("%s: %d episodes, %d penetrations > 1 mm (worst %.5f m), %d contacts, "
               "%d joint-limit violations, %d NaN, %ld limited ticks\n",
               toString(mode), r.episodes, r.penetrations, r.worst_penetration, r.contacts,
@@ -147,11 +148,15 @@ void expectSafe(FilterMode mode, unsigned seed) {
   EXPECT_EQ(r.contacts, 0);
   EXPECT_EQ(r.joint_violations, 0);
   EXPECT_EQ(r.nan, 0);
-  EXPECT_GT(r.limited_ticks, 50000);  // the episodes do push into the limitations
+  EXPECT_GT(r.limited_ticks, 50 * episodes);  // the episodes do push into the limitations
 }
 
 TEST(SimulationSafety, TrTrAdversarialEpisodes) { expectSafe(FilterMode::kTrTr, 101); }
 TEST(SimulationSafety, TtRrAdversarialEpisodes) { expectSafe(FilterMode::kTtRr, 202); }
+// an arm with coupled (mimic) joints in its chain, their links among those kept clear
+TEST(SimulationSafety, CoupledJointsAdversarialEpisodes) {
+  expectSafe(FilterMode::kTrTr, 303, 300, {testing::ur5WithCoupledJoints()});
+}
 
 TEST(SimulationSafety, WithoutTheFilterTheSameEpisodesCollide) {
   // the sweep is able to fail: with the filter off, the same pushing runs into the obstacles

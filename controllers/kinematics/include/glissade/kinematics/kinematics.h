@@ -13,14 +13,27 @@ struct KinematicsData {
 
   VectorQ q;                              // the configuration these poses belong to [rad, m]
   std::vector<Eigen::Isometry3d> X_W_L;   // pose of every link frame in the world
+  std::vector<int> chain;                 // the links from the base outwards (chainLinks)
+  std::vector<int> chain_position;        // chain_position[link]: its place in `chain`
   Eigen::Isometry3d X_W_E = Eigen::Isometry3d::Identity();  // end-effector pose
 };
+
+// The links from the base outwards: 0 .. dof-1 with every coupled joint's link in its place.
+std::vector<int> chainLinks(const RobotModel& model);
+
+// The joint that moves link `link`: joints[link], or the coupled joint's.
+const JointModel& linkJoint(const RobotModel& model, int link);
+
+// The independent joint whose coordinate moves link `link`: the link's own, or the leader of
+// its coupled joint. d theta / d q of that coordinate is linkJoint(model, link).sign.
+int linkCoordinate(const RobotModel& model, int link);
 
 // Computes the pose of every link frame and of the end effector at q.
 void forwardKinematics(const RobotModel& model, const VectorQ& q, KinematicsData* data);
 
 // Jacobian of a point P rigidly attached to link `link`, given in the world, world-aligned
-// (6 x dof, rows [linear; angular]). Columns of joints past `link` are zero.
+// (6 x dof, rows [linear; angular]). Columns of joints past `link` in the chain are zero; a
+// leader's column adds what its coupled joints before P contribute.
 // Requires forwardKinematics for the same q.
 void pointJacobian(const RobotModel& model, const KinematicsData& data, int link,
                    const Eigen::Vector3d& p_W, Matrix6Q* J_WP);

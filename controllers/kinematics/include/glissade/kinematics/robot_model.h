@@ -43,6 +43,18 @@ struct JointModel {
   double qdd_max = std::numeric_limits<double>::infinity();
 };
 
+// A joint of the chain without a coordinate of its own (URDF's <mimic>): it moves with the
+// independent joint `leader`, theta = joint.sign * q[leader] + joint.offset (the mimic's
+// multiplier and offset folded into sign and offset). Its link is links[dof + k] for coupled[k].
+// It sits in the chain right after link `after` (-1: the base) and after the coupled joints
+// before it with the same `after`; the next joint's X_parent_joint is then in its frame. Its
+// position and speed limits are folded into the leader's; joint.torque_max drives its servo.
+struct CoupledJointModel {
+  JointModel joint;
+  int leader = 0;  // index of the independent joint it follows
+  int after = -1;  // the link it hangs from (-1: the base, or a coupled joint before it)
+};
+
 // A segment swept by a sphere, fixed in a link frame: a piece of the link's collision geometry.
 struct CapsuleModel {
   Eigen::Vector3d p_L_a = Eigen::Vector3d::Zero();  // first end, in the link frame [m]
@@ -87,14 +99,19 @@ struct RobotModel {
   std::string name;
   std::string source;  // the file it was read from
   TaskSpace task_space = TaskSpace::kTwist;
-  std::vector<JointModel> joints;             // from the base outwards
-  std::vector<LinkModel> links;               // links[i] is moved by joints[i]
-  Eigen::Isometry3d X_Ln_E = Eigen::Isometry3d::Identity();  // end effector in the last link
+  std::vector<JointModel> joints;             // the independent joints, from the base outwards
+  std::vector<CoupledJointModel> coupled;     // joints that follow one of them (usually none)
+  std::vector<LinkModel> links;               // links[i] is moved by joints[i] (i < dof), then
+                                              // links[dof + k] by coupled[k]
+  Eigen::Isometry3d X_Ln_E = Eigen::Isometry3d::Identity();  // end effector in the last link of
+                                                             // the chain
   std::vector<CollisionPointModel> points;    // the thesis's collision points
   std::vector<SingularityModel> singularities;
 
-  // Number of joints.
+  // Number of independent joints: the size of q.
   int dof() const { return static_cast<int>(joints.size()); }
+  // Number of moving links: dof() plus one per coupled joint.
+  int link_count() const { return static_cast<int>(links.size()); }
   // Task-space dimension: 3 for kTranslation, 6 for kTwist.
   int task_dim() const { return task_space == TaskSpace::kTwist ? 6 : 3; }
 };
