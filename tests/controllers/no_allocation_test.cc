@@ -238,6 +238,17 @@ TEST(NoAllocation, ControlTickDoesNotAllocate) {
   shoulder.link = 4;
   shoulder.tolerance = 0.03;
   robot.singularities = {wrist, shoulder};
+  // and a coupled joint (a mimic) between joints 2 and 3 that follows joint 4, with a capsule
+  CoupledJointModel coupled;
+  coupled.joint.name = "coupled";
+  coupled.joint.X_parent_joint.translation() = Eigen::Vector3d(0.0, 0.02, 0.05);
+  coupled.joint.sign = -0.5;
+  coupled.joint.continuous = true;
+  coupled.leader = 4;
+  coupled.after = 2;
+  robot.coupled.push_back(coupled);
+  robot.links.emplace_back();
+  robot.links.back().capsules.push_back({Eigen::Vector3d::Zero(), Eigen::Vector3d(0.0, 0.0, 0.05), 0.04});
   ProtectionZone zone;
   zone.half_extents = Eigen::Vector3d::Constant(2.0);
   Vector6d n = Vector6d::Zero();

@@ -79,6 +79,33 @@ void placeCollisionPoints(const std::string& path, const std::string& text, cons
   }
 }
 
+void foldCoupledLimits(const std::string& path, const std::string& text, const std::string& tag,
+                       const CoupledJointModel& c, JointModel* leader) {
+  const JointModel& j = c.joint;
+  if (j.sign == 0.0) return;  // a multiplier of 0: it does not move
+  if (!j.continuous) {
+    // theta = sign * q + offset in [q_min, q_max]
+    double lo = (j.q_min - j.offset) / j.sign;
+    double hi = (j.q_max - j.offset) / j.sign;
+    if (lo > hi) std::swap(lo, hi);
+    if (leader->continuous) {
+      leader->continuous = false;
+      leader->q_min = lo;
+      leader->q_max = hi;
+    } else {
+      leader->q_min = std::max(leader->q_min, lo);
+      leader->q_max = std::min(leader->q_max, hi);
+    }
+    if (!(leader->q_min < leader->q_max)) {
+      throw InputError(path, elementLine(text, tag, j.name), tag + " " + j.name + ": limit",
+                       number(j.q_min) + " .. " + number(j.q_max),
+                       "limits that its leader " + leader->name + " can keep (multiplier " + number(j.sign) +
+                           ", offset " + number(j.offset) + ": " + leader->name + " would have no range left)");
+    }
+  }
+  leader->qd_max = std::min(leader->qd_max, j.qd_max / std::abs(j.sign));
+}
+
 void checkChain(const std::string& path, const std::string& chain_name, const RobotModel& robot) {
   const int n = robot.dof();
   if (n < 1 || n > kMaxDof) {

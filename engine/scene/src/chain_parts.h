@@ -1,7 +1,8 @@
 // What the readers of robot descriptions (URDF: urdf_robot.cc, MJCF: mjcf_robot.cc) share once
 // they have walked their tree: numbers and names in messages, an element's line, merging the
 // rigid pieces a glissade link carries, the capsule around a box, collision points along the
-// capsules, and the checks every chain gets. Engine-internal.
+// capsules, a coupled joint's limits folded into its leader's, and the checks every chain gets.
+// Engine-internal.
 #pragma once
 
 #include <string>
@@ -42,6 +43,13 @@ CapsuleModel boxCapsule(const Eigen::Vector3d& h);
 // and the capsule's length when one needs more than placeSpheresAlongCapsule places.
 void placeCollisionPoints(const std::string& path, const std::string& text, const std::string& tag,
                           double spacing, RobotModel* robot);
+
+// Folds a coupled joint's position limits (c.joint.q_min and q_max, which bound its theta; none
+// when continuous) and speed limit into its leader's, so that q[leader] keeps the coupled joint
+// within them. An InputError naming `path`, the joint (the line of its <TAG name=...> in
+// `text`) and its limits when the leader would have no range left.
+void foldCoupledLimits(const std::string& path, const std::string& text, const std::string& tag,
+                       const CoupledJointModel& c, JointModel* leader);
 
 // The checks every chain `chain_name` of the file at `path` gets, as a YAML robot does: 1 to
 // kMaxDof joints, at least 6 for a twist task and 3 for a translation task.

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <map>
 #include <memory>
 #include <mutex>
 #include <set>
@@ -351,6 +352,48 @@ RobotModel loadMjcfRobot(const std::string& path, const UrdfOptions& options) {
     }
   }
 
+  // MJCF's mimic joints: a joint equality makes a chain joint follow another chain joint
+  std::map<int, int> follows;  // follower joint -> its equality
+  for (int e = 0; e < m.neq; ++e) {
+    if (m.eq_type[e] != mjEQ_JOINT || m.eq_active[e] == 0) continue;
+    const int j1 = m.eq_obj1id[e];
+    const int j2 = m.eq_obj2id[e];
+    const bool on1 = on_chain.count(m.jnt_bodyid[j1]) != 0;
+    const bool on2 = j2 >= 0 && on_chain.count(m.jnt_bodyid[j2]) != 0;
+    if (!on1 && !on2) continue;  // between joints off the chain: carried as they stand
+    if (!on1 || !on2) {
+      src.fail("joint", src.jointName(on1 ? j1 : j2), "equality",
+               src.jointName(j1) + (j2 >= 0 ? " follows " + src.jointName(j2) : " is held"),
+               "a joint equality between two joints of the chain (a joint off the chain is carried at "
+               "a fixed position; --base and --tip choose the chain)");
+    }
+    const mjtNum* poly = m.eq_data + mjNEQDATA * e;
+    if (poly[2] != 0.0 || poly[3] != 0.0 || poly[4] != 0.0) {
+      src.fail("joint", src.jointName(j1), "equality polycoef",
+               number(poly[0]) + " " + number(poly[1]) + " " + number(poly[2]) + " " + number(poly[3]) + " " +
+                   number(poly[4]),
+               "a linear coupling (polycoef=\"a0 a1 0 0 0\"), as URDF's mimic");
+    }
+    if (follows.count(j1) != 0 || follows.count(j2) != 0) {
+      src.fail("joint", src.jointName(j1), "equality", src.jointName(j2),
+               "a leader that follows no other joint and one equality per follower");
+    }
+    follows[j1] = e;
+  }
+  for (const auto& [follower, e] : follows) {
+    if (follows.count(m.eq_obj2id[e]) != 0) {
+      src.fail("joint", src.jointName(follower), "equality", src.jointName(m.eq_obj2id[e]),
+               "a leader that follows no other joint");
+    }
+  }
+  // the chain's independent joints, numbered base first
+  std::map<int, int> independent;
+  for (const int b : chain) {
+    if (m.body_jntnum[b] != 1 || follows.count(m.body_jntadr[b]) != 0) continue;
+    const int index = static_cast<int>(independent.size());
+    independent[m.body_jntadr[b]] = index;
+  }
+
   RobotModel robot;
   robot.name = std::filesystem::path(path).stem().string();
   if (const char* model_name = m.names; model_name != nullptr && model_name[0] != '\0') robot.name = model_name;
@@ -361,6 +404,9 @@ RobotModel loadMjcfRobot(const std::string& path, const UrdfOptions& options) {
   std::vector<int> link_of(chain.size(), -1);
   std::vector<Eigen::Isometry3d> X_L_B(chain.size(), Eigen::Isometry3d::Identity());
   Eigen::Isometry3d X_G_B = Eigen::Isometry3d::Identity();  // the last body in the last link frame
+  // the independent joints' links first, then the coupled joints'
+  robot.links.resize(independent.size() + follows.size());
+  int last_link = -1;
   for (std::size_t k = 0; k < chain.size(); ++k) {
     const int b = chain[k];
     const std::string body = src.bodyName(b);
@@ -385,13 +431,32 @@ RobotModel loadMjcfRobot(const std::string& path, const UrdfOptions& options) {
       X_B_J.linear() = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), axis.normalized()).toRotationMatrix();
       JointModel joint = readJoint(src, j, options);
       joint.X_parent_joint = X_G_B * X_P_B * X_B_J;
-      robot.joints.push_back(joint);
-      LinkModel link;
-      link.name = body;
-      robot.links.push_back(link);
+      const auto follower = follows.find(j);
+      if (follower == follows.end()) {
+        robot.joints.push_back(joint);
+        last_link = robot.dof() - 1;
+      } else {
+        // qpos - qpos0 = a0 + a1 (qpos_leader - qpos0_leader), MuJoCo's joint equality; theta is
+        // qpos - qpos0 (readJoint's offset), its limits the range less qpos0
+        const int e = follower->second;
+        const int leader = m.eq_obj2id[e];
+        const mjtNum* poly = m.eq_data + mjNEQDATA * e;
+        const double qpos0 = -joint.offset;
+        CoupledJointModel coupled;
+        coupled.leader = independent.at(leader);
+        coupled.after = robot.dof() - 1;
+        joint.sign = poly[1];
+        joint.offset = poly[0] - poly[1] * m.qpos0[m.jnt_qposadr[leader]];
+        joint.q_min -= qpos0;
+        joint.q_max -= qpos0;
+        coupled.joint = joint;
+        robot.coupled.push_back(coupled);
+        last_link = static_cast<int>(independent.size() + robot.coupled.size()) - 1;
+      }
+      robot.links[last_link].name = body;
       X_G_B = X_B_J.inverse();
     }
-    link_of[k] = robot.dof() - 1;
+    link_of[k] = last_link;
     X_L_B[k] = X_G_B;
   }
   robot.X_Ln_E = X_G_B;
@@ -408,6 +473,9 @@ RobotModel loadMjcfRobot(const std::string& path, const UrdfOptions& options) {
     }
   }
 
+  for (const CoupledJointModel& c : robot.coupled) {
+    chain_parts::foldCoupledLimits(path, src.text, "joint", c, &robot.joints[c.leader]);
+  }
   chain_parts::checkChain(path, src.bodyName(base) + " to " + src.bodyName(tip), robot);
   chain_parts::placeCollisionPoints(path, src.text, "body", options.point_spacing, &robot);
   return robot;

@@ -443,33 +443,6 @@ void coupledLeader(const UrdfSource& src, const urdf::ModelInterface& model, con
   }
 }
 
-// Folds a coupled joint's position and speed limits into its leader's: q[leader] keeps the
-// coupled joint within [q_min, q_max] and under qd_max.
-void foldCoupledLimits(const UrdfSource& src, const CoupledJointModel& c, JointModel* leader) {
-  const JointModel& j = c.joint;
-  if (j.sign == 0.0) return;  // a multiplier of 0: it does not move
-  if (!j.continuous) {
-    // theta = sign * q + offset in [q_min, q_max]
-    double lo = (j.q_min - j.offset) / j.sign;
-    double hi = (j.q_max - j.offset) / j.sign;
-    if (lo > hi) std::swap(lo, hi);
-    if (leader->continuous) {
-      leader->continuous = false;
-      leader->q_min = lo;
-      leader->q_max = hi;
-    } else {
-      leader->q_min = std::max(leader->q_min, lo);
-      leader->q_max = std::min(leader->q_max, hi);
-    }
-    if (!(leader->q_min < leader->q_max)) {
-      src.fail("joint", j.name, "limit", number(j.q_min) + " .. " + number(j.q_max),
-               "limits that its leader " + leader->name + " can keep (multiplier " + number(j.sign) +
-                   ", offset " + number(j.offset) + ": " + leader->name + " would have no range left)");
-    }
-  }
-  leader->qd_max = std::min(leader->qd_max, j.qd_max / std::abs(j.sign));
-}
-
 std::vector<std::string> linkNames(const urdf::ModelInterface& model) {
   std::vector<urdf::LinkSharedPtr> links;
   model.getLinks(links);
@@ -718,7 +691,9 @@ RobotModel loadUrdfRobot(const std::string& path, const UrdfOptions& options) {
   }
   robot.X_Ln_E = X_G_U;
   for (LinkModel& body : coupled_links) robot.links.push_back(std::move(body));
-  for (const CoupledJointModel& c : robot.coupled) foldCoupledLimits(src, c, &robot.joints[c.leader]);
+  for (const CoupledJointModel& c : robot.coupled) {
+    chain_parts::foldCoupledLimits(path, src.text, "joint", c, &robot.joints[c.leader]);
+  }
 
   // the checks a YAML robot gets
   chain_parts::checkChain(path, base->name + " to " + (chain.empty() ? base->name : chain.back()->child_link_name),

@@ -268,6 +268,95 @@ TEST_F(MjcfRobotTest, TheChainMatchesMujocosOwnKinematicsInRadiansAndDegrees) {
   }
 }
 
+// The arm with `equality` (MJCF's <equality> elements) before its actuators.
+std::string withEquality(const std::string& mjcf, const std::string& equality) {
+  std::string text = mjcf;
+  text.insert(text.find("  <actuator>"), "  <equality>\n    " + equality + "\n  </equality>\n");
+  return text;
+}
+
+// A joint equality in the chain (joint6 = 0.3 - 0.5 (joint3 - 0.4), joint3's ref 0.4 its qpos0):
+// joint6 is a coupled joint following joint3. Checked against MuJoCo: at glissade's coupling
+// MuJoCo's own equality residual is zero, and its kinematics there is glissade's.
+TEST_F(MjcfRobotTest, AJointEqualityInTheChainIsACoupledJointAsMujocoDefinesIt) {
+  const std::string path =
+      write("coupled.xml", withEquality(armMjcf("radian"), R"(<joint joint1="joint6" joint2="joint3" polycoef="0.3 -0.5 0 0 0"/>)"));
+  UrdfOptions options;
+  options.tip_link = "hand";
+  const RobotModel robot = loadRobotFile(path, options);
+  ASSERT_EQ(robot.dof(), 6);
+  ASSERT_EQ(robot.coupled.size(), 1u);
+  EXPECT_EQ(robot.coupled[0].joint.name, "joint6");
+  EXPECT_EQ(robot.joints[robot.coupled[0].leader].name, "joint3");
+  EXPECT_EQ(robot.links[6].name, "link6");
+  // joint6's range [-0.02, 3.75] keeps joint3 within [-6.5, 1.04], its own [-2.9, 2.9]: 1.04
+  EXPECT_NEAR(robot.joints[2].q_min, -2.9, 1e-9);
+  EXPECT_NEAR(robot.joints[2].q_max, 1.04, 1e-9);
+
+  const MjModelPtr m = compileWithMujoco(path);
+  ASSERT_NE(m, nullptr);
+  MjDataPtr d(mj_makeData(m.get()), mj_deleteData);
+  const int hand = mj_name2id(m.get(), mjOBJ_BODY, "hand");
+  const int joint6 = mj_name2id(m.get(), mjOBJ_JOINT, "joint6");
+  KinematicsData data(robot);
+  std::mt19937 rng(8);
+  // MuJoCo's residual of the equality at qpos, and whether glissade's tip is MuJoCo's there
+  auto residual = [&](const VectorQ& q, double follower_shift) {
+    mju_copy(d->qpos, m->qpos0, m->nq);
+    for (int i = 0; i < robot.dof(); ++i) {
+      d->qpos[m->jnt_qposadr[mj_name2id(m.get(), mjOBJ_JOINT, robot.joints[i].name.c_str())]] = q[i];
+    }
+    const CoupledJointModel& c = robot.coupled[0];
+    d->qpos[m->jnt_qposadr[joint6]] = m->qpos0[m->jnt_qposadr[joint6]] + jointAngle(c.joint, q[c.leader]) + follower_shift;
+    mj_forward(m.get(), d.get());
+    double worst = 0.0;
+    int rows = 0;
+    for (int r = 0; r < d->nefc; ++r) {
+      if (d->efc_type[r] != mjCNSTR_EQUALITY) continue;
+      worst = std::max(worst, std::abs(d->efc_pos[r]));
+      ++rows;
+    }
+    EXPECT_EQ(rows, 1);
+    return worst;
+  };
+  for (int trial = 0; trial < 200; ++trial) {
+    const VectorQ q = testing::randomConfiguration(robot, &rng);
+    ASSERT_LT(residual(q, 0.0), 1e-12) << "trial " << trial;
+    forwardKinematics(robot, q, &data);
+    const Isometry3d X_W_hand = mujocoBodyPose(*d, hand);
+    ASSERT_LT((data.X_W_E.translation() - X_W_hand.translation()).norm(), 1e-9) << "trial " << trial;
+    ASSERT_LT((data.X_W_E.linear() - X_W_hand.linear()).norm(), 1e-9) << "trial " << trial;
+    const Vector3d anchor(d->xanchor[3 * joint6], d->xanchor[3 * joint6 + 1], d->xanchor[3 * joint6 + 2]);
+    const Vector3d axis(d->xaxis[3 * joint6], d->xaxis[3 * joint6 + 1], d->xaxis[3 * joint6 + 2]);
+    EXPECT_LT((data.X_W_L[6].translation() - anchor).norm(), 1e-9);
+    EXPECT_LT((data.X_W_L[6].linear().col(2) - axis).norm(), 1e-9);
+  }
+  // and the residual does see a follower off its coupling
+  EXPECT_GT(residual(testing::randomConfiguration(robot, &rng), 0.01), 0.009);
+
+  // what is refused: a coupling that is not linear, a chain joint following a finger
+  const std::string quadratic =
+      write("quadratic.xml", withEquality(armMjcf("radian"), R"(<joint joint1="joint6" joint2="joint3" polycoef="0 1 0.5 0 0"/>)"));
+  try {
+    loadRobotFile(quadratic, options);
+    ADD_FAILURE() << "loaded";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(quadratic + ":"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("joint joint6: equality polycoef: 0 1 0.5 0 0: expected a linear coupling"),
+              std::string::npos) << e.what();
+  }
+  const std::string finger =
+      write("finger.xml", withEquality(armMjcf("radian"), R"(<joint joint1="joint7" joint2="finger_left"/>)"));
+  try {
+    loadRobotFile(finger, options);
+    ADD_FAILURE() << "loaded";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("joint joint7: equality: joint7 follows finger_left: expected a joint "
+                                         "equality between two joints of the chain"),
+              std::string::npos) << e.what();
+  }
+}
+
 TEST_F(MjcfRobotTest, EveryCollisionGeomIsInsideTheCapsulesOfTheLinkThatCarriesIt) {
   const std::string path = write("arm.xml", armMjcf("radian"));
   UrdfOptions options;

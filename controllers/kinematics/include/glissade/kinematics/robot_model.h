@@ -43,12 +43,14 @@ struct JointModel {
   double qdd_max = std::numeric_limits<double>::infinity();
 };
 
-// A joint of the chain without a coordinate of its own (URDF's <mimic>): it moves with the
-// independent joint `leader`, theta = joint.sign * q[leader] + joint.offset (the mimic's
-// multiplier and offset folded into sign and offset). Its link is links[dof + k] for coupled[k].
-// It sits in the chain right after link `after` (-1: the base) and after the coupled joints
-// before it with the same `after`; the next joint's X_parent_joint is then in its frame. Its
-// position and speed limits are folded into the leader's; joint.torque_max drives its servo.
+// A joint of the chain without a coordinate of its own (URDF's <mimic>, MJCF's joint equality):
+// it moves with the independent joint `leader`, theta = joint.sign * q[leader] + joint.offset
+// (the coupling's multiplier and offset folded into sign and offset). Its link is
+// links[dof + k] for coupled[k]. It sits in the chain right after link `after` (-1: the base)
+// and after the coupled joints before it with the same `after`; the next joint's
+// X_parent_joint is then in its frame. joint.q_min and q_max bound its theta and joint.qd_max
+// its speed: the readers fold them into the leader's limits. joint.torque_max drives its servo
+// in the simulation.
 struct CoupledJointModel {
   JointModel joint;
   int leader = 0;  // index of the independent joint it follows
