@@ -143,7 +143,7 @@ Episode makeEpisode(const std::vector<RobotModel>& robots, const std::vector<Con
       int idx;
       do {
         idx = static_cast<int>(uniformBelow(rng, caps.size()));
-      } while (caps[idx].link == 0);
+      } while (caps[idx].link == data.chain.front());  // not the link at the base
       const CapsuleModel& cap = caps[idx].capsule;
       const Eigen::Isometry3d& X = data.X_W_L[caps[idx].link];
       const Eigen::Vector3d p = X * (cap.p_L_a + uniform01(rng) * (cap.p_L_b - cap.p_L_a));

@@ -260,6 +260,40 @@ bool singularityPlaneOffset(const KinematicsData& kinematics, const SingularityM
   return true;
 }
 
+RowQ singularityPlaneGradient(const RobotModel& robot, const KinematicsData& kinematics,
+                              const SingularityModel& s, const Eigen::Vector3d& n_W,
+                              const Eigen::Vector3d& p_W) {
+  // d offset / dq for offset = n . (p - o_a), n = unit(z_a x z_b): over the joints of the links
+  // of the chain after link a, up to the point's (the plane and the point move rigidly with
+  // link a and what carries it). Each moves the point; a coupled joint between joints a and
+  // a + 1 also turns the axis z_b, and with it the plane.
+  const int a = s.joint;
+  const Eigen::Vector3d& o_a = kinematics.X_W_L[a].translation();
+  const Eigen::Vector3d z_a = kinematics.X_W_L[a].linear().col(2);
+  const Eigen::Vector3d z_b = kinematics.X_W_L[a + 1].linear().col(2);
+  const double cross = z_a.cross(z_b).norm();
+  RowQ g = RowQ::Zero(robot.dof());
+  const int from = kinematics.chain_position[a] + 1;
+  const int b = kinematics.chain_position[a + 1];
+  for (int c = from; c <= kinematics.chain_position[s.link]; ++c) {
+    const int link = kinematics.chain[c];
+    const JointModel& joint = linkJoint(robot, link);
+    const Eigen::Vector3d z_c = kinematics.X_W_L[link].linear().col(2);
+    double d = 0.0;
+    if (joint.type == JointType::kPrismatic) {
+      d = n_W.dot(z_c);
+    } else {
+      d = n_W.dot(z_c.cross(p_W - kinematics.X_W_L[link].translation()));
+      if (c < b) {
+        const Eigen::Vector3d dn = z_a.cross(z_c.cross(z_b)) / cross;
+        d += (dn - n_W.dot(dn) * n_W).dot(p_W - o_a);
+      }
+    }
+    g[linkCoordinate(robot, link)] += joint.sign * d;
+  }
+  return g;
+}
+
 double singularityDistance(const RobotModel& robot, const KinematicsData& kinematics, int k) {
   const SingularityModel& s = robot.singularities[k];
   if (s.kind == SingularityModel::Kind::kJointValue) {
@@ -301,9 +335,7 @@ void LimitationBuilder::addSingularities(const KinematicsData& kinematics, const
     if (!singularityPlaneOffset(kinematics, s, &offset, &n_W)) continue;
     const Eigen::Vector3d p_W = kinematics.X_W_L[s.link] * s.p_L;
     pointJacobian(robot_, kinematics, s.link, p_W, &J_WP);
-    // the plane moves rigidly with link a: joints up to a do not change the offset
-    RowQ g = (offset >= 0.0 ? 1.0 : -1.0) * n_W.transpose() * J_WP.topRows<3>();
-    g.head(a + 1).setZero();
+    const RowQ g = (offset >= 0.0 ? 1.0 : -1.0) * singularityPlaneGradient(robot_, kinematics, s, n_W, p_W);
     const double activation = pointActivation(J_WP) + braking(-g.dot(*qd_));
     const double distance = std::abs(offset) - s.tolerance;
     if (distance >= activation) continue;

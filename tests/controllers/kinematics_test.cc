@@ -175,15 +175,15 @@ TEST(Kinematics, PrismaticJointsSlideAlongTheirAxisAndTheirColumnIsTheAxis) {
 }
 
 // Coupled joints in the chain: every link pose against the chain composed by hand in the order
-// the model states (0, 1, coupled 0, 2, 3, 4, 5, coupled 1), each coupled joint at
-// sign * q[leader] + offset; the Jacobian (the leader's column summing its own and its
+// the model states (coupled 2, 0, 1, coupled 0, coupled 3, 2, 3, 4, 5, coupled 1), each coupled
+// joint at sign * q[leader] + offset; the Jacobian (the leader's column summing its own and its
 // followers' motion) against central differences.
 TEST(Kinematics, CoupledJointsFollowTheirLeaderInTheirPlaceInTheChain) {
   const RobotModel robot = ur5WithCoupledJoints();
   ASSERT_EQ(robot.dof(), 6);
-  ASSERT_EQ(robot.link_count(), 8);
+  ASSERT_EQ(robot.link_count(), 10);
   KinematicsData data(robot);
-  EXPECT_EQ(data.chain, (std::vector<int>{0, 1, 6, 2, 3, 4, 5, 7}));
+  EXPECT_EQ(data.chain, (std::vector<int>{8, 0, 1, 6, 9, 2, 3, 4, 5, 7}));
   std::mt19937 rng(12);
   for (int k = 0; k < 200; ++k) {
     const VectorQ q = randomConfiguration(robot, &rng);
@@ -193,23 +193,27 @@ TEST(Kinematics, CoupledJointsFollowTheirLeaderInTheirPlaceInTheChain) {
       if (j.type == JointType::kPrismatic) return Eigen::Isometry3d(X * Eigen::Translation3d(0, 0, theta));
       return Eigen::Isometry3d(X * Eigen::AngleAxisd(theta, Eigen::Vector3d::UnitZ()));
     };
-    std::vector<Eigen::Isometry3d> X(8);
+    auto theta = [&](int i) { return jointAngle(robot.joints[i], q[i]); };
+    std::vector<Eigen::Isometry3d> X(10);
     const std::vector<CoupledJointModel>& c = robot.coupled;
-    X[0] = move(robot.joints[0], jointAngle(robot.joints[0], q[0]));
-    X[1] = X[0] * move(robot.joints[1], jointAngle(robot.joints[1], q[1]));
+    X[8] = move(c[2].joint, 0.3 * q[5]);
+    X[0] = X[8] * move(robot.joints[0], theta(0));
+    X[1] = X[0] * move(robot.joints[1], theta(1));
     X[6] = X[1] * move(c[0].joint, -0.7 * q[4] + 0.2);
-    X[2] = X[6] * move(robot.joints[2], jointAngle(robot.joints[2], q[2]));
-    X[3] = X[2] * move(robot.joints[3], jointAngle(robot.joints[3], q[3]));
-    X[4] = X[3] * move(robot.joints[4], jointAngle(robot.joints[4], q[4]));
-    X[5] = X[4] * move(robot.joints[5], jointAngle(robot.joints[5], q[5]));
+    X[9] = X[6] * move(c[3].joint, 0.02 * q[0]);
+    X[2] = X[9] * move(robot.joints[2], theta(2));
+    X[3] = X[2] * move(robot.joints[3], theta(3));
+    X[4] = X[3] * move(robot.joints[4], theta(4));
+    X[5] = X[4] * move(robot.joints[5], theta(5));
     X[7] = X[5] * move(c[1].joint, 0.05 * q[1] + 0.01);
-    for (int i = 0; i < 8; ++i) {
+    for (int i = 0; i < 10; ++i) {
       ASSERT_LT((data.X_W_L[i].matrix() - X[i].matrix()).cwiseAbs().maxCoeff(), 1e-12) << "link " << i;
     }
     ASSERT_LT((data.X_W_E.matrix() - (X[7] * robot.X_Ln_E).matrix()).cwiseAbs().maxCoeff(), 1e-12);
   }
   expectJacobianMatchesFiniteDifferences(robot, 13);
-  // the end effector's Jacobian is its point's on the last link of the chain
+  // the end effector's Jacobian is its point's on the last link of the chain (link 7, not
+  // link dof - 1)
   forwardKinematics(robot, randomConfiguration(robot, &rng), &data);
   MatrixTQ J_WE;
   Matrix6Q J_WP;

@@ -483,6 +483,63 @@ TEST(LimitationBuilder, ClearanceLargerThanTheActivationDistanceStillActs) {
   EXPECT_GT(inside, 0);
 }
 
+// The gradient of a point-plane singularity's offset (the point's signed distance to the plane
+// of the axes of joints a and a + 1) against central differences of singularityPlaneOffset: the
+// UR5's shoulder, and on the UR5 with coupled joints the same and one whose plane a coupled
+// joint turns (a = 1: the coupled elbow sits between joints 1 and 2) and one on a coupled
+// joint's link.
+TEST(LimitationBuilder, PointPlaneSingularityGradientMatchesCentralDifferences) {
+  RobotModel coupled = ur5WithCoupledJoints();
+  SingularityModel turned;
+  turned.kind = SingularityModel::Kind::kPointPlane;
+  turned.joint = 1;
+  turned.link = 4;
+  turned.p_L = Eigen::Vector3d(0.05, -0.02, 0.1);
+  SingularityModel on_coupled = turned;
+  on_coupled.joint = 0;
+  on_coupled.link = 9;  // the coupled slide after the coupled elbow
+  coupled.singularities.push_back(turned);
+  coupled.singularities.push_back(on_coupled);
+  const std::vector<std::pair<std::string, RobotModel>> robots = {{"ur5", loadAssetRobot("ur5")},
+                                                                  {"ur5 with coupled joints", coupled}};
+  for (const auto& [name, robot] : robots) {
+    KinematicsData data(robot), probe(robot);
+    std::mt19937 rng(41);
+    int compared = 0;
+    double largest = 0.0;
+    for (int trial = 0; trial < 200; ++trial) {
+      const VectorQ q = randomConfiguration(robot, &rng);
+      forwardKinematics(robot, q, &data);
+      for (const SingularityModel& s : robot.singularities) {
+        if (s.kind != SingularityModel::Kind::kPointPlane) continue;
+        double offset = 0.0;
+        Eigen::Vector3d n_W;
+        if (!singularityPlaneOffset(data, s, &offset, &n_W)) continue;
+        const RowQ g = singularityPlaneGradient(robot, data, s, n_W, data.X_W_L[s.link] * s.p_L);
+        for (int j = 0; j < robot.dof(); ++j) {
+          const double h = 1e-6;
+          double up = 0.0, down = 0.0;
+          Eigen::Vector3d n;
+          VectorQ qp = q, qm = q;
+          qp[j] += h;
+          qm[j] -= h;
+          forwardKinematics(robot, qp, &probe);
+          ASSERT_TRUE(singularityPlaneOffset(probe, s, &up, &n));
+          forwardKinematics(robot, qm, &probe);
+          ASSERT_TRUE(singularityPlaneOffset(probe, s, &down, &n));
+          const double numeric = (up - down) / (2 * h);
+          ASSERT_NEAR(g[j], numeric, 1e-7 * std::max(1.0, std::abs(numeric)))
+              << name << " trial " << trial << " singularity on joint " << s.joint << " column " << j;
+          largest = std::max(largest, std::abs(numeric));
+          ++compared;
+        }
+      }
+    }
+    EXPECT_GT(compared, 1000) << name;
+    EXPECT_GT(largest, 0.1) << name;
+  }
+}
+
 // `robot` with the joints `slides` made prismatic (limits +-0.3 m, 0.5 m/s) and, with `tilt`,
 // their frames turned by that angle [rad] about their x axis (a slide along the axis of the
 // revolute joint it replaced often leaves the arm's conditioning unchanged: a tilted one does not).

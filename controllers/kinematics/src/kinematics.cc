@@ -31,7 +31,7 @@ KinematicsData::KinematicsData(const RobotModel& model)
     : q(VectorQ::Zero(model.dof())),
       X_W_L(model.joints.size() + model.coupled.size(), Eigen::Isometry3d::Identity()),
       chain(chainLinks(model)),
-      chain_position(chain.size(), 0) {
+      chain_position(model.joints.size() + model.coupled.size(), 0) {
   for (std::size_t c = 0; c < chain.size(); ++c) chain_position[chain[c]] = static_cast<int>(c);
 }
 

@@ -82,7 +82,15 @@ void placeCollisionPoints(const std::string& path, const std::string& text, cons
 void foldCoupledLimits(const std::string& path, const std::string& text, const std::string& tag,
                        const CoupledJointModel& c, JointModel* leader) {
   const JointModel& j = c.joint;
-  if (j.sign == 0.0) return;  // a multiplier of 0: it does not move
+  if (j.sign == 0.0) {
+    // a multiplier of 0: it stays at its offset, which its limits must allow
+    if (!j.continuous && (j.offset < j.q_min || j.offset > j.q_max)) {
+      throw InputError(path, elementLine(text, tag, j.name), tag + " " + j.name + ": limit",
+                       number(j.q_min) + " .. " + number(j.q_max),
+                       "limits that hold its fixed position " + number(j.offset) + " (multiplier 0)");
+    }
+    return;
+  }
   if (!j.continuous) {
     // theta = sign * q + offset in [q_min, q_max]
     double lo = (j.q_min - j.offset) / j.sign;
@@ -112,6 +120,16 @@ void checkChain(const std::string& path, const std::string& chain_name, const Ro
     throw InputError(path, 0, "chain", chain_name,
                      "1 to " + std::to_string(kMaxDof) + " revolute, continuous or prismatic joints (found " +
                          std::to_string(n) + ")");
+  }
+  // what the readers build: one link per joint, coupled joints placed and led within the chain
+  for (const CoupledJointModel& c : robot.coupled) {
+    if (c.leader < 0 || c.leader >= n || c.after < -1 || c.after >= n) {
+      throw InputError(path, 0, "chain", chain_name,
+                       "coupled joint " + c.joint.name + " led by a joint of the chain and placed in it");
+    }
+  }
+  if (robot.links.size() != robot.joints.size() + robot.coupled.size()) {
+    throw InputError(path, 0, "chain", chain_name, "one link per joint");
   }
   if (robot.task_space == TaskSpace::kTwist && n < 6) {
     throw InputError(path, 0, "task_space", "twist",

@@ -442,8 +442,13 @@ RobotModel loadMjcfRobot(const std::string& path, const UrdfOptions& options) {
         const int leader = m.eq_obj2id[e];
         const mjtNum* poly = m.eq_data + mjNEQDATA * e;
         const double qpos0 = -joint.offset;
+        const auto found = independent.find(leader);
+        if (found == independent.end()) {
+          src.fail("joint", joint.name, "equality", src.jointName(leader),
+                   "a leader that is the only joint of its chain body");
+        }
         CoupledJointModel coupled;
-        coupled.leader = independent.at(leader);
+        coupled.leader = found->second;
         coupled.after = robot.dof() - 1;
         joint.sign = poly[1];
         joint.offset = poly[0] - poly[1] * m.qpos0[m.jnt_qposadr[leader]];

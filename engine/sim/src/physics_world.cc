@@ -260,10 +260,11 @@ void PhysicsWorld::step(const VectorQ& qd_target) {
     // a coupled joint's servo: its leader's reference, times the coupling
     const double rate = linkJoint(w.robot, i).sign;
     const int leader = linkCoordinate(w.robot, i);
+    // (its following error bounded as the leaders' are)
     const double p = w.body->getJointPos(w.bullet_link[i]);
-    w.motors[i]->setVelocityTarget(
-        rate * qd_ref_[leader] +
-        kPositionGain * (rate * q_ref_[leader] - p - rate * qd_ref_[leader] * w.period));
+    const double gap = std::clamp(rate * q_ref_[leader] - p, -kMaxFollowingError, kMaxFollowingError);
+    w.motors[i]->setVelocityTarget(rate * qd_ref_[leader] +
+                                   kPositionGain * (gap - rate * qd_ref_[leader] * w.period));
   }
   const double h = w.period / w.substeps;
   w.world->stepSimulation(w.period, w.substeps, h);

@@ -275,64 +275,76 @@ std::string withEquality(const std::string& mjcf, const std::string& equality) {
   return text;
 }
 
-// A joint equality in the chain (joint6 = 0.3 - 0.5 (joint3 - 0.4), joint3's ref 0.4 its qpos0):
-// joint6 is a coupled joint following joint3. Checked against MuJoCo: at glissade's coupling
-// MuJoCo's own equality residual is zero, and its kinematics there is glissade's.
+// A joint equality in the chain is a coupled joint: joint6 = 0.3 - 0.5 (joint3 - 0.4) (the
+// leader's ref 0.4 its qpos0), and joint3 - 0.4 = 0.2 + 0.5 joint5 (the follower's ref, and a
+// continuous leader that its follower's range limits). Checked against MuJoCo: at glissade's
+// coupling MuJoCo's own equality residual is zero, and its kinematics there is glissade's.
 TEST_F(MjcfRobotTest, AJointEqualityInTheChainIsACoupledJointAsMujocoDefinesIt) {
-  const std::string path =
-      write("coupled.xml", withEquality(armMjcf("radian"), R"(<joint joint1="joint6" joint2="joint3" polycoef="0.3 -0.5 0 0 0"/>)"));
+  struct Case {
+    std::string equality, follower, leader;
+    int leader_index;              // among the independent joints
+    double leader_min, leader_max;  // its limits, the follower's folded in
+  };
+  const std::vector<Case> cases = {
+      {R"(<joint joint1="joint6" joint2="joint3" polycoef="0.3 -0.5 0 0 0"/>)", "joint6", "joint3", 2, -2.9, 1.04},
+      {R"(<joint joint1="joint3" joint2="joint5" polycoef="0.2 0.5 0 0 0"/>)", "joint3", "joint5", 3, -7.0, 4.6}};
   UrdfOptions options;
   options.tip_link = "hand";
-  const RobotModel robot = loadRobotFile(path, options);
-  ASSERT_EQ(robot.dof(), 6);
-  ASSERT_EQ(robot.coupled.size(), 1u);
-  EXPECT_EQ(robot.coupled[0].joint.name, "joint6");
-  EXPECT_EQ(robot.joints[robot.coupled[0].leader].name, "joint3");
-  EXPECT_EQ(robot.links[6].name, "link6");
-  // joint6's range [-0.02, 3.75] keeps joint3 within [-6.5, 1.04], its own [-2.9, 2.9]: 1.04
-  EXPECT_NEAR(robot.joints[2].q_min, -2.9, 1e-9);
-  EXPECT_NEAR(robot.joints[2].q_max, 1.04, 1e-9);
-
-  const MjModelPtr m = compileWithMujoco(path);
-  ASSERT_NE(m, nullptr);
-  MjDataPtr d(mj_makeData(m.get()), mj_deleteData);
-  const int hand = mj_name2id(m.get(), mjOBJ_BODY, "hand");
-  const int joint6 = mj_name2id(m.get(), mjOBJ_JOINT, "joint6");
-  KinematicsData data(robot);
-  std::mt19937 rng(8);
-  // MuJoCo's residual of the equality at qpos, and whether glissade's tip is MuJoCo's there
-  auto residual = [&](const VectorQ& q, double follower_shift) {
-    mju_copy(d->qpos, m->qpos0, m->nq);
-    for (int i = 0; i < robot.dof(); ++i) {
-      d->qpos[m->jnt_qposadr[mj_name2id(m.get(), mjOBJ_JOINT, robot.joints[i].name.c_str())]] = q[i];
-    }
+  for (const Case& k : cases) {
+    SCOPED_TRACE(k.follower);
+    const std::string path = write("coupled_" + k.follower + ".xml", withEquality(armMjcf("radian"), k.equality));
+    const RobotModel robot = loadRobotFile(path, options);
+    ASSERT_EQ(robot.dof(), 6);
+    ASSERT_EQ(robot.coupled.size(), 1u);
     const CoupledJointModel& c = robot.coupled[0];
-    d->qpos[m->jnt_qposadr[joint6]] = m->qpos0[m->jnt_qposadr[joint6]] + jointAngle(c.joint, q[c.leader]) + follower_shift;
-    mj_forward(m.get(), d.get());
-    double worst = 0.0;
-    int rows = 0;
-    for (int r = 0; r < d->nefc; ++r) {
-      if (d->efc_type[r] != mjCNSTR_EQUALITY) continue;
-      worst = std::max(worst, std::abs(d->efc_pos[r]));
-      ++rows;
+    EXPECT_EQ(c.joint.name, k.follower);
+    ASSERT_EQ(c.leader, k.leader_index);
+    EXPECT_EQ(robot.joints[c.leader].name, k.leader);
+    EXPECT_EQ(robot.links[6].name, "link" + k.follower.substr(5));
+    EXPECT_FALSE(robot.joints[c.leader].continuous);
+    EXPECT_NEAR(robot.joints[c.leader].q_min, k.leader_min, 1e-9);
+    EXPECT_NEAR(robot.joints[c.leader].q_max, k.leader_max, 1e-9);
+
+    const MjModelPtr m = compileWithMujoco(path);
+    ASSERT_NE(m, nullptr);
+    MjDataPtr d(mj_makeData(m.get()), mj_deleteData);
+    const int hand = mj_name2id(m.get(), mjOBJ_BODY, "hand");
+    const int follower = mj_name2id(m.get(), mjOBJ_JOINT, k.follower.c_str());
+    KinematicsData data(robot);
+    std::mt19937 rng(8);
+    // MuJoCo's residual of the equality at glissade's coupling (the follower moved by `shift`)
+    auto residual = [&](const VectorQ& q, double shift) {
+      mju_copy(d->qpos, m->qpos0, m->nq);
+      for (int i = 0; i < robot.dof(); ++i) {
+        d->qpos[m->jnt_qposadr[mj_name2id(m.get(), mjOBJ_JOINT, robot.joints[i].name.c_str())]] = q[i];
+      }
+      d->qpos[m->jnt_qposadr[follower]] = m->qpos0[m->jnt_qposadr[follower]] + jointAngle(c.joint, q[c.leader]) + shift;
+      mj_forward(m.get(), d.get());
+      double worst = 0.0;
+      int rows = 0;
+      for (int r = 0; r < d->nefc; ++r) {
+        if (d->efc_type[r] != mjCNSTR_EQUALITY) continue;
+        worst = std::max(worst, std::abs(d->efc_pos[r]));
+        ++rows;
+      }
+      EXPECT_EQ(rows, 1);
+      return worst;
+    };
+    for (int trial = 0; trial < 200; ++trial) {
+      const VectorQ q = testing::randomConfiguration(robot, &rng);
+      ASSERT_LT(residual(q, 0.0), 1e-12) << "trial " << trial;
+      forwardKinematics(robot, q, &data);
+      const Isometry3d X_W_hand = mujocoBodyPose(*d, hand);
+      ASSERT_LT((data.X_W_E.translation() - X_W_hand.translation()).norm(), 1e-9) << "trial " << trial;
+      ASSERT_LT((data.X_W_E.linear() - X_W_hand.linear()).norm(), 1e-9) << "trial " << trial;
+      const Vector3d anchor(d->xanchor[3 * follower], d->xanchor[3 * follower + 1], d->xanchor[3 * follower + 2]);
+      const Vector3d axis(d->xaxis[3 * follower], d->xaxis[3 * follower + 1], d->xaxis[3 * follower + 2]);
+      EXPECT_LT((data.X_W_L[6].translation() - anchor).norm(), 1e-9);
+      EXPECT_LT((data.X_W_L[6].linear().col(2) - axis).norm(), 1e-9);
     }
-    EXPECT_EQ(rows, 1);
-    return worst;
-  };
-  for (int trial = 0; trial < 200; ++trial) {
-    const VectorQ q = testing::randomConfiguration(robot, &rng);
-    ASSERT_LT(residual(q, 0.0), 1e-12) << "trial " << trial;
-    forwardKinematics(robot, q, &data);
-    const Isometry3d X_W_hand = mujocoBodyPose(*d, hand);
-    ASSERT_LT((data.X_W_E.translation() - X_W_hand.translation()).norm(), 1e-9) << "trial " << trial;
-    ASSERT_LT((data.X_W_E.linear() - X_W_hand.linear()).norm(), 1e-9) << "trial " << trial;
-    const Vector3d anchor(d->xanchor[3 * joint6], d->xanchor[3 * joint6 + 1], d->xanchor[3 * joint6 + 2]);
-    const Vector3d axis(d->xaxis[3 * joint6], d->xaxis[3 * joint6 + 1], d->xaxis[3 * joint6 + 2]);
-    EXPECT_LT((data.X_W_L[6].translation() - anchor).norm(), 1e-9);
-    EXPECT_LT((data.X_W_L[6].linear().col(2) - axis).norm(), 1e-9);
+    // and the residual does see a follower off its coupling
+    EXPECT_GT(residual(testing::randomConfiguration(robot, &rng), 0.01), 0.009);
   }
-  // and the residual does see a follower off its coupling
-  EXPECT_GT(residual(testing::randomConfiguration(robot, &rng), 0.01), 0.009);
 
   // what is refused: a coupling that is not linear, a chain joint following a finger
   const std::string quadratic =

@@ -582,6 +582,17 @@ TEST_F(UrdfWorldFilesTest, MimicJointsInTheChainFollowTheirLeadersAndTheirLimits
   EXPECT_NE(error.find(bad + ":"), std::string::npos) << error;
   EXPECT_NE(error.find("joint stage2: limit: 0.5 .. 0.6: expected limits that its leader telescope can keep"),
             std::string::npos) << error;
+  // a multiplier of 0 holds the stage at its offset, which must be within its limits
+  std::vector<FileJoint> held = joints;
+  held[5].multiplier = 0.0;
+  held[5].offset = 0.1;
+  const RobotModel held_robot = loadUrdfRobot(write("held.urdf", urdfText("linkage", links, held, collisions)), o);
+  EXPECT_DOUBLE_EQ(held_robot.joints[3].q_max, 0.2);  // the telescope keeps its own range
+  held[5].offset = 0.2;
+  const std::string outside = write("held_outside.urdf", urdfText("linkage", links, held, collisions));
+  EXPECT_NE(errorOf(outside, o).find("joint stage2: limit: 0 .. 0.15: expected limits that hold its fixed "
+                                     "position 0.2 (multiplier 0)"),
+            std::string::npos) << errorOf(outside, o);
   // a mimic of a fixed joint in the chain
   std::vector<FileJoint> fixed_leader = joints;
   fixed_leader[7].mimic = "tool_joint";

@@ -44,7 +44,7 @@ Scene randomScene(const RobotModel& robot, std::mt19937* rng) {
       int idx;
       do {
         idx = std::uniform_int_distribution<int>(0, static_cast<int>(caps.size()) - 1)(*rng);
-      } while (caps[idx].link == 0);
+      } while (caps[idx].link == data.chain.front());  // not the link at the base
       const CapsuleModel& cap = caps[idx].capsule;
       const Eigen::Isometry3d& X = data.X_W_L[caps[idx].link];
       const Eigen::Vector3d p = X * (cap.p_L_a + u(*rng) * (cap.p_L_b - cap.p_L_a));

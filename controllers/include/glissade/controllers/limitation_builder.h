@@ -128,6 +128,13 @@ double singularityDistance(const RobotModel& robot, const KinematicsData& kinema
 bool singularityPlaneOffset(const KinematicsData& kinematics, const SingularityModel& s,
                             double* offset, Eigen::Vector3d* n_W);
 
+// d offset / dq of singularityPlaneOffset's offset, given its normal n_W and the point p_W: the
+// joints of the links after link s.joint move the point, and a coupled joint between joints
+// s.joint and s.joint + 1 also turns the plane.
+RowQ singularityPlaneGradient(const RobotModel& robot, const KinematicsData& kinematics,
+                              const SingularityModel& s, const Eigen::Vector3d& n_W,
+                              const Eigen::Vector3d& p_W);
+
 // Smallest singular value of the end-effector Jacobian at q.
 double smallestSingularValue(const RobotModel& robot, const VectorQ& q, KinematicsData* scratch);
 

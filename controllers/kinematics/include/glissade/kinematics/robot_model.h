@@ -53,8 +53,9 @@ struct JointModel {
 // in the simulation.
 struct CoupledJointModel {
   JointModel joint;
-  int leader = 0;  // index of the independent joint it follows
-  int after = -1;  // the link it hangs from (-1: the base, or a coupled joint before it)
+  int leader = 0;  // index of the independent joint it follows, in [0, dof)
+  int after = -1;  // the independent joint whose link it follows in the chain, in [-1, dof)
+                   // (-1: before the first); several with the same `after` follow each other
 };
 
 // A segment swept by a sphere, fixed in a link frame: a piece of the link's collision geometry.
