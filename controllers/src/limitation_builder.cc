@@ -43,15 +43,8 @@ RowQ smallestSingularValueGradient(const RobotModel& robot, const KinematicsData
   Eigen::Vector3d w = Eigen::Vector3d::Zero();
   RowQ g = RowQ::Zero(n);
   for (const int link : kinematics.chain) {
-    const JointModel& joint = linkJoint(robot, link);
     const int j = linkCoordinate(robot, link);
-    const Eigen::Vector3d z_W = kinematics.X_W_L[link].linear().col(2);
-    Eigen::Matrix<double, 6, 1> column;
-    if (joint.type == JointType::kPrismatic) {
-      column << joint.sign * z_W, Eigen::Vector3d::Zero();
-    } else {
-      column << joint.sign * z_W.cross(p_W_E - kinematics.X_W_L[link].translation()), joint.sign * z_W;
-    }
+    const Eigen::Matrix<double, 6, 1> column = linkJointColumn(robot, kinematics, link, p_W_E);
     const Eigen::Vector3d a = column.tail<3>();
     const Eigen::Vector3d Jv = column.head<3>();
     const Eigen::Vector3d d_lin = a.cross(suffix.head<3>()) + w.cross(Jv);
@@ -278,18 +271,15 @@ RowQ singularityPlaneGradient(const RobotModel& robot, const KinematicsData& kin
   for (int c = from; c <= kinematics.chain_position[s.link]; ++c) {
     const int link = kinematics.chain[c];
     const JointModel& joint = linkJoint(robot, link);
-    const Eigen::Vector3d z_c = kinematics.X_W_L[link].linear().col(2);
-    double d = 0.0;
-    if (joint.type == JointType::kPrismatic) {
-      d = n_W.dot(z_c);
-    } else {
-      d = n_W.dot(z_c.cross(p_W - kinematics.X_W_L[link].translation()));
-      if (c < b) {
-        const Eigen::Vector3d dn = z_a.cross(z_c.cross(z_b)) / cross;
-        d += (dn - n_W.dot(dn) * n_W).dot(p_W - o_a);
-      }
+    // the point's motion
+    double d = n_W.dot(linkJointColumn(robot, kinematics, link, p_W).head<3>());
+    if (c < b && joint.type == JointType::kRevolute) {
+      // and the plane's, z_b turning about z_c
+      const Eigen::Vector3d z_c = kinematics.X_W_L[link].linear().col(2);
+      const Eigen::Vector3d dn = z_a.cross(z_c.cross(z_b)) / cross;
+      d += joint.sign * (dn - n_W.dot(dn) * n_W).dot(p_W - o_a);
     }
-    g[linkCoordinate(robot, link)] += joint.sign * d;
+    g[linkCoordinate(robot, link)] += d;
   }
   return g;
 }

@@ -52,24 +52,28 @@ void forwardKinematics(const RobotModel& model, const VectorQ& q, KinematicsData
   data->X_W_E = X_W_parent * model.X_Ln_E;
 }
 
+Eigen::Matrix<double, 6, 1> linkJointColumn(const RobotModel& model, const KinematicsData& data, int link,
+                                            const Eigen::Vector3d& p_W) {
+  // the joint of link j turns it about the z axis of link frame j, through its origin, or
+  // slides it along that axis
+  const JointModel& joint = linkJoint(model, link);
+  const Eigen::Vector3d z_W = data.X_W_L[link].linear().col(2);
+  Eigen::Matrix<double, 6, 1> column;
+  if (joint.type == JointType::kPrismatic) {
+    column << joint.sign * z_W, Eigen::Vector3d::Zero();
+  } else {
+    column << joint.sign * z_W.cross(p_W - data.X_W_L[link].translation()), joint.sign * z_W;
+  }
+  return column;
+}
+
 void pointJacobian(const RobotModel& model, const KinematicsData& data, int link,
                    const Eigen::Vector3d& p_W, Matrix6Q* J_WP) {
   J_WP->setZero(6, model.dof());
   const int last = data.chain_position[link];
   for (int c = 0; c <= last; ++c) {
-    // the joint of link j turns it about the z axis of link frame j, through its origin, or
-    // slides it along that axis: the column [z; 0], times d theta / d q
     const int j = data.chain[c];
-    const JointModel& joint = linkJoint(model, j);
-    const int col = linkCoordinate(model, j);
-    const Eigen::Vector3d z_W = data.X_W_L[j].linear().col(2);
-    if (joint.type == JointType::kPrismatic) {
-      J_WP->block<3, 1>(0, col) += joint.sign * z_W;
-      continue;
-    }
-    const Eigen::Vector3d o_W = data.X_W_L[j].translation();
-    J_WP->block<3, 1>(0, col) += joint.sign * z_W.cross(p_W - o_W);
-    J_WP->block<3, 1>(3, col) += joint.sign * z_W;
+    J_WP->col(linkCoordinate(model, j)) += linkJointColumn(model, data, j, p_W);
   }
 }
 

@@ -135,6 +135,18 @@ class MjcfRobotTest : public ::testing::Test {
     return path;
   }
 
+  // loadRobotFile's error for the file at `path` with tip body `tip`, or "loaded".
+  static std::string errorOf(const std::string& path, const std::string& tip) {
+    UrdfOptions options;
+    options.tip_link = tip;
+    try {
+      loadRobotFile(path, options);
+    } catch (const InputError& e) {
+      return e.what();
+    }
+    return "loaded";
+  }
+
   std::string dir_;
 };
 
@@ -349,24 +361,16 @@ TEST_F(MjcfRobotTest, AJointEqualityInTheChainIsACoupledJointAsMujocoDefinesIt) 
   // what is refused: a coupling that is not linear, a chain joint following a finger
   const std::string quadratic =
       write("quadratic.xml", withEquality(armMjcf("radian"), R"(<joint joint1="joint6" joint2="joint3" polycoef="0 1 0.5 0 0"/>)"));
-  try {
-    loadRobotFile(quadratic, options);
-    ADD_FAILURE() << "loaded";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find(quadratic + ":"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("joint joint6: equality polycoef: 0 1 0.5 0 0: expected a linear coupling"),
-              std::string::npos) << e.what();
-  }
+  const std::string nonlinear = errorOf(quadratic, "hand");
+  EXPECT_NE(nonlinear.find(quadratic + ":"), std::string::npos) << nonlinear;
+  EXPECT_NE(nonlinear.find("joint joint6: equality polycoef: 0 1 0.5 0 0: expected a linear coupling"),
+            std::string::npos) << nonlinear;
   const std::string finger =
       write("finger.xml", withEquality(armMjcf("radian"), R"(<joint joint1="joint7" joint2="finger_left"/>)"));
-  try {
-    loadRobotFile(finger, options);
-    ADD_FAILURE() << "loaded";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("joint joint7: equality: joint7 follows finger_left: expected a joint "
-                                         "equality between two joints of the chain"),
-              std::string::npos) << e.what();
-  }
+  const std::string off_chain = errorOf(finger, "hand");
+  EXPECT_NE(off_chain.find("joint joint7: equality: joint7 follows finger_left: expected a joint "
+                           "equality between two joints of the chain"),
+            std::string::npos) << off_chain;
 }
 
 TEST_F(MjcfRobotTest, EveryCollisionGeomIsInsideTheCapsulesOfTheLinkThatCarriesIt) {
@@ -461,15 +465,7 @@ TEST_F(MjcfRobotTest, AGripperArmNamesItsLeavesAndATipOnAFingerTakesItsSlide) {
 
 TEST_F(MjcfRobotTest, BadModelsAreClearErrorsNamingTheFile) {
   auto message = [&](const std::string& name, const std::string& text, const std::string& tip) {
-    const std::string path = write(name, text);
-    UrdfOptions options;
-    options.tip_link = tip;
-    try {
-      loadRobotFile(path, options);
-    } catch (const InputError& e) {
-      return std::string(e.what());
-    }
-    return std::string("loaded");
+    return errorOf(write(name, text), tip);
   };
   // not well-formed: MuJoCo's own reason, with the file
   const std::string broken = message("broken.xml", "<mujoco><worldbody><body name=\"a\"></worldbody></mujoco>", "a");

@@ -31,6 +31,13 @@ int linkCoordinate(const RobotModel& model, int link);
 // Computes the pose of every link frame and of the end effector at q.
 void forwardKinematics(const RobotModel& model, const VectorQ& q, KinematicsData* data);
 
+// The column that link `link`'s joint adds to the Jacobian of a point p_W it carries, world-
+// aligned, [linear; angular], per unit of the coordinate it follows (linkCoordinate; d theta /
+// d q included): [sign z x (p - o); sign z] for a revolute joint, [sign z; 0] for a prismatic
+// one, with z and o the link frame's axis and origin. Requires forwardKinematics.
+Eigen::Matrix<double, 6, 1> linkJointColumn(const RobotModel& model, const KinematicsData& data, int link,
+                                            const Eigen::Vector3d& p_W);
+
 // Jacobian of a point P rigidly attached to link `link`, given in the world, world-aligned
 // (6 x dof, rows [linear; angular]). Columns of joints past `link` in the chain are zero; a
 // leader's column adds what its coupled joints before P contribute.
