@@ -5,6 +5,9 @@
 
 #include <array>
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <string>
 #include <utility>
 
@@ -37,6 +40,30 @@ inline std::pair<int, std::string> runGlissade(const std::string& args) {
 // error goes to the test's log).
 inline std::pair<int, std::string> runGlissadeOut(const std::string& args) {
   return runShell(glissadeCommand(args));
+}
+
+// Runs a shell command under an X server of its own (xvfb-run -a picks a free display), killed
+// after two minutes rather than holding CI; returns the command's exit code and what it printed
+// on standard output. The code is the command's own, written by the script that runs it: xvfb-run
+// can end with a code of its own after the command (5 when it cannot remove its temporary
+// directory, seen once in CI with the command's work done), so its code is not the command's.
+// The X authority file and xvfb-run's messages stay in `dir`; when the command did not run to its
+// end, the code is -1 and the output ends with xvfb-run's code and messages.
+inline std::pair<int, std::string> runUnderXvfb(const std::string& command, const std::string& dir,
+                                                const std::string& screen) {
+  const std::string script = dir + "/xvfb-command.sh", code_file = dir + "/xvfb-command.code",
+                    log = dir + "/xvfb-run.log", authority = dir + "/Xauthority";
+  std::filesystem::remove(code_file);
+  std::ofstream(authority).close();
+  std::ofstream(script) << command << "\necho $? > " << code_file << "\n";
+  auto [xvfb_code, out] = runShell("timeout 120 xvfb-run -a -f " + authority + " -e " + log + " -s '-screen 0 " +
+                                   screen + "' sh " + script);
+  int code = -1;
+  if (std::ifstream(code_file) >> code) return {code, out};
+  std::ostringstream messages;
+  messages << std::ifstream(log).rdbuf();
+  return {-1, out + "\n[the command did not end: xvfb-run exited " + std::to_string(xvfb_code) + "; its log: " +
+                  messages.str() + "]"};
 }
 
 // One value from a SQLite database, read by Python's sqlite3 read-only (another reader, as R or

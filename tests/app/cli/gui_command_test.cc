@@ -49,13 +49,12 @@ Trace readTrace(const std::string& path) {
   return trace;
 }
 
-// Runs glissade with an X server of its own (xvfb-run picks a free display); a hang is killed
-// after two minutes rather than holding CI.
-int runUnderXvfb(const std::string& args) {
-  const std::string cmd =
-      "timeout 120 xvfb-run -a -s '-screen 0 1280x720x24' " + testing::glissadeCommand(args) + " > /dev/null 2>&1";
-  const int status = std::system(cmd.c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+// Runs glissade with an X server of its own, its output discarded; returns its exit code.
+int runUnderXvfb(const std::string& dir, const std::string& args) {
+  const auto [code, out] =
+      testing::runUnderXvfb(testing::glissadeCommand(args) + " > /dev/null 2>&1", dir, "1280x720x24");
+  if (code == -1) ADD_FAILURE() << out;
+  return code;
 }
 
 TEST(GuiCommand, VirtualPadMovesTheArmDetachHaltsItAndAButtonSwitchesTheMode) {
@@ -70,7 +69,7 @@ TEST(GuiCommand, VirtualPadMovesTheArmDetachHaltsItAndAButtonSwitchesTheMode) {
                                      "2.0,0,0,0,1\n"
                                      "2.2,0,0,1,1\n"
                                      "2.4,0,-1,0,1\n";
-  ASSERT_EQ(runUnderXvfb("gui --scene ch1-waypoints --virtual-gamepad " + dir +
+  ASSERT_EQ(runUnderXvfb(dir, "gui --scene ch1-waypoints --virtual-gamepad " + dir +
                          "/pad.csv --exit-after 2.8 --screenshot " + dir + "/last.png --out " + dir),
             0);
 
@@ -132,7 +131,7 @@ TEST(GuiCommand, AStudyTrialReplaysInTheAppExactly) {
   const std::string db = dir + "/study.sqlite";
   ASSERT_EQ(testing::runGlissade("study ch1-study --synthetic 1 --seed 3 --timeout 30 --db " + db).first, 0);
   ASSERT_EQ(testing::runGlissade("replay " + db + " --trial 1 --out " + dir + "/headless").first, 0);
-  ASSERT_EQ(runUnderXvfb("replay " + db + " --trial 1 --gui --out " + dir + "/gui"), 0);
+  ASSERT_EQ(runUnderXvfb(dir, "replay " + db + " --trial 1 --gui --out " + dir + "/gui"), 0);
   auto bytes = [](const std::string& path) {
     std::ifstream in(path, std::ios::binary);
     return std::string(std::istreambuf_iterator<char>(in), {});

@@ -149,7 +149,9 @@ task:
       q3_max = std::max(q3_max, std::stod(cell));
     }
     EXPECT_LE(q3_max, 1.6 + 1e-3);
-    if (!reachable) EXPECT_GT(q3_max, 1.5);
+    if (!reachable) {
+      EXPECT_GT(q3_max, 1.5);
+    }
   }
 }
 

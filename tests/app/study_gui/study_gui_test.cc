@@ -55,15 +55,14 @@ parts:
 }
 
 // Runs `glissade ARGS` with an X server of its own; returns the exit code and standard output.
-std::pair<int, std::string> underXvfb(const std::string& args) {
-  return testing::runShell("timeout 120 xvfb-run -a -s '-screen 0 1920x1080x24' " + testing::glissadeCommand(args) +
-                           " 2>/dev/null");
+std::pair<int, std::string> underXvfb(const std::string& dir, const std::string& args) {
+  return testing::runUnderXvfb(testing::glissadeCommand(args) + " 2>/dev/null", dir, "1920x1080x24");
 }
 
 TEST(StudyGui, ASessionRunsInTheAppAndItsTrialsReplayExactly) {
   const std::string dir = testing::testDirectory("study_gui_");
   const std::string protocol = writeProtocol(dir), db = dir + "/study.sqlite";
-  const auto [code, out] = underXvfb("study " + protocol + " --participant P01 --db " + db +
+  const auto [code, out] = underXvfb(dir, "study " + protocol + " --participant P01 --db " + db +
                                      " --operator --kinematic --screens " + dir + "/screens");
   ASSERT_EQ(code, 0) << out;
   const nlohmann::json summary = nlohmann::json::parse(out);
@@ -123,8 +122,7 @@ TEST(StudyGui, ASessionKilledMidTrialResumesInTheApp) {
                              "); [ \"$n\" -gt 0 ] && break; done; kill -9 $pid; wait $pid; "
                              "echo $? $n";
   std::ofstream(dir + "/kill.sh") << script << "\n";
-  const auto [code, out] =
-      testing::runShell("timeout 120 xvfb-run -a -s '-screen 0 1920x1080x24' sh " + dir + "/kill.sh");
+  const auto [code, out] = testing::runUnderXvfb("sh " + dir + "/kill.sh", dir, "1920x1080x24");
   ASSERT_EQ(code, 0) << out;
   int status = 0;
   long samples = 0;
@@ -143,7 +141,7 @@ TEST(StudyGui, ASessionKilledMidTrialResumesInTheApp) {
   // the same command resumes: the first trial kept, the interrupted one repeated in its place,
   // the first condition's answers not asked again
   const auto [resumed_code, resumed_out] =
-      underXvfb("study " + protocol + " --participant P07 --db " + db + " --operator --kinematic");
+      underXvfb(dir, "study " + protocol + " --participant P07 --db " + db + " --operator --kinematic");
   ASSERT_EQ(resumed_code, 0) << resumed_out;
   const nlohmann::json summary = nlohmann::json::parse(resumed_out);
   EXPECT_EQ(summary["resumed"], true);
@@ -170,7 +168,7 @@ TEST(StudyGui, TheExperimentersActionsAreRecorded) {
                                           "  - {trial: 0, t: 0.3, action: key, colour: red}\n"
                                           "  - {trial: 0, t: 0.6, action: repeat, reason: the participant sneezed}\n"
                                           "  - {trial: 1, t: 0.5, action: abort, reason: the participant felt unwell}\n";
-  const auto [code, out] = underXvfb("study " + protocol + " --participant P02 --db " + db +
+  const auto [code, out] = underXvfb(dir, "study " + protocol + " --participant P02 --db " + db +
                                      " --operator --kinematic --experimenter-script " + dir + "/actions.yaml");
   ASSERT_EQ(code, 0) << out;
   EXPECT_EQ(nlohmann::json::parse(out)["state"], "completed");
@@ -204,7 +202,7 @@ TEST(StudyGui, TheExperimentersActionsAreRecorded) {
 TEST(StudyGui, AFullDiskIsReportedAndNothingRecordedIsLost) {
   const std::string dir = testing::testDirectory("study_gui_");
   const std::string protocol = writeProtocol(dir), db = dir + "/study.sqlite";
-  const auto [code, out] = underXvfb("study " + protocol + " --participant P04 --db " + db +
+  const auto [code, out] = underXvfb(dir, "study " + protocol + " --participant P04 --db " + db +
                                      " --operator --kinematic --db-max-pages 36");
   ASSERT_EQ(code, 1) << out;
   const nlohmann::json summary = nlohmann::json::parse(out);
@@ -217,7 +215,7 @@ TEST(StudyGui, AFullDiskIsReportedAndNothingRecordedIsLost) {
   EXPECT_GT(committed, 0);
 
   // with room again, the same command resumes and keeps what was committed
-  const auto [again, again_out] = underXvfb("study " + protocol + " --participant P04 --db " + db +
+  const auto [again, again_out] = underXvfb(dir, "study " + protocol + " --participant P04 --db " + db +
                                             " --operator --kinematic");
   ASSERT_EQ(again, 0) << again_out;
   EXPECT_EQ(nlohmann::json::parse(again_out)["state"], "completed");
@@ -251,7 +249,7 @@ parts:
                                      "0.1,-0.8,0.3,1\n"
                                      "0.6,-0.8,0.3,0\n"
                                      "1.2,-0.8,0.3,1\n";
-  const auto [code, out] = underXvfb("study " + protocol + " --participant P05 --db " + db +
+  const auto [code, out] = underXvfb(dir, "study " + protocol + " --participant P05 --db " + db +
                                      " --kinematic --timeout 2 --virtual-gamepad " + dir + "/pad.csv");
   ASSERT_EQ(code, 0) << out;
   EXPECT_EQ(nlohmann::json::parse(out)["state"], "completed");
