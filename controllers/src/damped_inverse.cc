@@ -1,54 +1,143 @@
 #include "glissade/controllers/damped_inverse.h"
 
+#include <algorithm>
+#include <array>
+#include <utility>
 #include <cmath>
 #include <limits>
 
-#include <Eigen/SVD>
+#include <Eigen/Jacobi>
 
 namespace glissade {
+namespace {
+
+// Cyclic one-sided Jacobi sweeps (Hestenes): plane rotations of the columns of A, applied to V
+// alike, until every pair of columns is orthogonal to rounding. Pairs whose coupling is below
+// `floor` (rounding of the whole matrix) are left: they cannot change a singular value above
+// the rounding level. At most kMaxSweeps sweeps (only a J with NaNs in it needs them all).
+template <class MatrixA, class MatrixV>
+void orthogonaliseColumns(MatrixA* A, MatrixV* V, double floor) {
+  constexpr double kTolerance = 4.0 * std::numeric_limits<double>::epsilon();
+  const int n = static_cast<int>(A->cols());
+  Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, kMaxDof, 1> norm2(n);
+  for (int sweep = 0; sweep < DampedInverse::kMaxSweeps; ++sweep) {
+    bool rotated = false;
+    for (int i = 0; i < n; ++i) norm2[i] = A->col(i).squaredNorm();
+    for (int p = 0; p + 1 < n; ++p) {
+      for (int q = p + 1; q < n; ++q) {
+        const double app = norm2[p], aqq = norm2[q];
+        const double apq = A->col(p).dot(A->col(q));
+        if (std::abs(apq) <= std::max(floor, kTolerance * std::sqrt(app * aqq))) continue;
+        // the rotation that diagonalises the pair's Gram matrix [app apq; apq aqq]
+        Eigen::JacobiRotation<double> rotation;
+        rotation.makeJacobi(app, apq, aqq);
+        A->applyOnTheRight(p, q, rotation);
+        V->applyOnTheRight(p, q, rotation);
+        const double c = rotation.c(), s = rotation.s();
+        norm2[p] = c * c * app - 2.0 * c * s * apq + s * s * aqq;
+        norm2[q] = s * s * app + 2.0 * c * s * apq + c * c * aqq;
+        rotated = true;
+      }
+    }
+    if (!rotated) return;
+  }
+}
+
+}  // namespace
 
 void DampedInverse::compute(const MatrixTQ& J) {
-  const bool warm = computes_since_cold_start_ < kColdStartEvery && U_.rows() == J.rows() &&
-                    V_.rows() == J.cols();
-  MatrixTQ B;
+  const int rows = static_cast<int>(J.rows()), n = static_cast<int>(J.cols());
+  const int r = std::min(rows, n);
+  const bool warm = computes_since_cold_start_ < kColdStartEvery && V_.rows() == n;
   if (warm) {
-    B.noalias() = U_.transpose() * J * V_;
     ++computes_since_cold_start_;
   } else {
-    B = J;
+    V_.setIdentity(n, n);
     computes_since_cold_start_ = 0;
   }
-  const Eigen::JacobiSVD<MatrixTQ, Eigen::ColPivHouseholderQRPreconditioner> svd(
-      B, Eigen::ComputeFullU | Eigen::ComputeFullV);
-  if (warm) {
-    U_ = U_ * svd.matrixU();  // evaluated into a fixed-capacity temporary: no aliasing
-    V_ = V_ * svd.matrixV();
+  // A = J V: its columns are J's singular directions scaled, once orthogonal
+  const double floor = std::pow(std::numeric_limits<double>::epsilon() * J.norm(), 2);
+  if (rows == 6 && n == 6) {  // the common case, with fixed sizes
+    Eigen::Matrix<double, 6, 6> V = V_, A;
+    A.noalias() = J * V;
+    orthogonaliseColumns(&A, &V, floor);
+    V_ = V;
+    A_ = A;
   } else {
-    U_ = svd.matrixU();
-    V_ = svd.matrixV();
+    A_.noalias() = J * V_;
+    orthogonaliseColumns(&A_, &V_, floor);
   }
-  const auto& s = svd.singularValues();
-  const int r = static_cast<int>(s.size());
-  sigma_min_ = r > 0 ? s[r - 1] : 0.0;
-  if (r > 0) {
-    u_min_ = U_.col(r - 1);
-    v_min_ = V_.col(r - 1);
+
+  // singular values, largest first: the r longest columns (the others are J's null space)
+  std::array<int, kMaxDof> order{};
+  std::array<double, kMaxDof> sigma{};
+  for (int i = 0; i < n; ++i) {
+    sigma[i] = A_.col(i).norm();
+    order[i] = i;
   }
-  condition_number_ = sigma_min_ > 0.0 ? s[0] / sigma_min_
+  for (int i = 1; i < n; ++i) {  // insertion sort: n <= kMaxDof
+    for (int k = i; k > 0 && sigma[order[k]] > sigma[order[k - 1]]; --k) std::swap(order[k], order[k - 1]);
+  }
+  const int k_min = r > 0 ? order[r - 1] : 0;
+  sigma_min_ = r > 0 ? sigma[k_min] : 0.0;
+  condition_number_ = sigma_min_ > 0.0 ? sigma[order[0]] / sigma_min_
                                        : std::numeric_limits<double>::infinity();
+  if (r > 0) {
+    v_min_ = V_.col(k_min);
+    minLeftVector(order, sigma, r);
+  }
+
   // adaptive damping: zero away from singularities, lambda_max at a singular configuration
   lambda_ = 0.0;
   if (sigma_min_ < params_.sigma_threshold) {
     const double ratio = sigma_min_ / params_.sigma_threshold;
     lambda_ = params_.lambda_max * std::sqrt(1.0 - ratio * ratio);
   }
+  // J^+ = V diag(s / (s^2 + lambda^2)) U^T = sum over the r columns of v_i a_i^T / (s_i^2 + lambda^2)
+  // (u_i = a_i / s_i), 0 for a zero singular value without damping
   const double lambda2 = lambda_ * lambda_;
-  VectorT w(r);  // s / (s^2 + lambda^2), 0 for a zero singular value without damping
-  for (int i = 0; i < r; ++i) {
-    const double denom = s[i] * s[i] + lambda2;
-    w[i] = denom > 0.0 ? s[i] / denom : 0.0;
+  VectorQ w = VectorQ::Zero(n);
+  for (int c = 0; c < r; ++c) {
+    const int i = order[c];
+    const double denom = sigma[i] * sigma[i] + lambda2;
+    w[i] = denom > 0.0 ? 1.0 / denom : 0.0;
   }
-  J_pinv_.noalias() = V_.leftCols(r) * w.asDiagonal() * U_.leftCols(r).transpose();
+  J_pinv_.noalias() = V_ * w.asDiagonal() * A_.transpose();
+}
+
+void DampedInverse::minLeftVector(const std::array<int, kMaxDof>& order,
+                                  const std::array<double, kMaxDof>& sigma, int r) {
+  const int rows = static_cast<int>(A_.rows());
+  const int k_min = order[r - 1];
+  const double sigma_max = sigma[order[0]];
+  // a singular value above rounding: its column, normalised
+  if (sigma_min_ > 64.0 * std::numeric_limits<double>::epsilon() * sigma_max) {
+    u_min_ = A_.col(k_min) / sigma_min_;
+    return;
+  }
+  // numerically zero: its column is rounding noise, so u_min is taken orthogonal to the other
+  // left singular vectors (unique up to sign when J has as many columns as rows), starting from
+  // that column, else from the unit vector that keeps most of its length
+  VectorT best = VectorT::Unit(rows, 0);
+  double best_norm = 0.0;
+  for (int start = -1; start < rows && best_norm <= 0.5; ++start) {
+    VectorT u = start < 0 ? VectorT(A_.col(k_min)) : VectorT(VectorT::Unit(rows, start));
+    if (!(u.norm() > 0.0)) continue;
+    u.normalize();
+    for (int pass = 0; pass < 2; ++pass) {
+      for (int c = 0; c + 1 < r; ++c) {
+        const int i = order[c];
+        if (!(sigma[i] > 0.0)) continue;
+        u -= (A_.col(i).dot(u) / (sigma[i] * sigma[i])) * A_.col(i);
+      }
+    }
+    const double norm = u.norm();
+    if (norm > best_norm) {
+      best = u / norm;
+      best_norm = norm;
+    }
+  }
+  u_min_ = best;  // J = 0: any direction
 }
 
 bool DampedInverse::transfer(const RowQ& g, VectorT* normal, double* norm_out) const {

@@ -318,8 +318,7 @@ void LimitationBuilder::addSingularities(const KinematicsData& kinematics, const
       }
       continue;
     }
-    // the point's signed distance to the plane of the axes of joints a and a + 1
-    const int a = s.joint;
+    // the point's signed distance to the plane of the axes of joints s.joint and s.joint + 1
     Eigen::Vector3d n_W;
     double offset = 0.0;
     if (!singularityPlaneOffset(kinematics, s, &offset, &n_W)) continue;

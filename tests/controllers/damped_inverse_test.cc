@@ -37,9 +37,16 @@ MatrixTQ withSingularValues(const Eigen::MatrixXd& U, const Eigen::VectorXd& s,
   return U * S * V.transpose();
 }
 
-// The damped pseudo-inverse in closed form, independent of any SVD.
+// The damped pseudo-inverse in closed form, independent of any SVD: J^T (J J^T + lambda^2 I)^-1,
+// or (J^T J + lambda^2 I)^-1 J^T for a J with more rows than columns (the same matrix, where
+// J J^T is singular).
 Eigen::MatrixXd closedFormInverse(const MatrixTQ& J, double lambda) {
   const Eigen::MatrixXd Jd = J;
+  if (J.rows() > J.cols()) {
+    const Eigen::MatrixXd A =
+        Jd.transpose() * Jd + lambda * lambda * Eigen::MatrixXd::Identity(J.cols(), J.cols());
+    return A.inverse() * Jd.transpose();
+  }
   const Eigen::MatrixXd A =
       Jd * Jd.transpose() + lambda * lambda * Eigen::MatrixXd::Identity(J.rows(), J.rows());
   return Jd.transpose() * A.inverse();
@@ -62,12 +69,15 @@ void expectFactorisationOf(const MatrixTQ& J, const DampedInverse& inverse, doub
   EXPECT_NEAR(inverse.uMin().norm(), 1.0, 1e-12);
   EXPECT_NEAR(inverse.vMin().norm(), 1.0, 1e-12);
   EXPECT_LT((J * inverse.vMin() - inverse.sigmaMin() * inverse.uMin()).norm(), 1e-12);
+  // and u_min a left singular vector: J^T u_min = sigma_min v_min (a zero singular value's u_min
+  // is orthogonal to J's range)
+  EXPECT_LT((J.transpose() * inverse.uMin() - inverse.sigmaMin() * inverse.vMin()).norm(), 1e-12);
 }
 
 TEST(DampedInverse, MatchesTheClosedFormWithAndWithoutDamping) {
   std::mt19937_64 rng(7);
   DampingParameters params;
-  for (const auto& [rows, cols] : {std::pair{6, 6}, {3, 3}, {6, 7}, {3, 6}, {6, 8}}) {
+  for (const auto& [rows, cols] : {std::pair{6, 6}, {3, 3}, {6, 7}, {3, 6}, {6, 8}, {6, 3}, {6, 4}}) {
     const int r = std::min(rows, cols);
     for (const double smallest : {0.5, params.sigma_threshold * 0.5, 0.0}) {
       Eigen::VectorXd s = Eigen::VectorXd::LinSpaced(r, 2.0, 0.7);

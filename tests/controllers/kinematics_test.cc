@@ -134,7 +134,9 @@ void expectJacobianMatchesFiniteDifferences(const RobotModel& robot, unsigned se
     for (int j = 0; j < robot.dof(); ++j) {
       bool moves = false;
       for (int c = 0; c <= data.chain_position[link]; ++c) moves |= linkCoordinate(robot, data.chain[c]) == j;
-      if (!moves) EXPECT_EQ(J.col(j).norm(), 0.0) << robot.name << " link " << link << " column " << j;
+      if (!moves) {
+        EXPECT_EQ(J.col(j).norm(), 0.0) << robot.name << " link " << link << " column " << j;
+      }
     }
   }
   EXPECT_LT(worst, 1e-8) << robot.name;

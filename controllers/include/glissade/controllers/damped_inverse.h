@@ -1,6 +1,8 @@
 // A damped pseudo-inverse of the end-effector Jacobian, computed once per tick.
 #pragma once
 
+#include <array>
+
 #include "glissade/kinematics/notation.h"
 
 namespace glissade {
@@ -15,18 +17,21 @@ struct DampingParameters {
 // J^+ = V diag(s / (s^2 + lambda^2)) U^T, with lambda from DampingParameters.
 // compute() never allocates (fixed-capacity Eigen storage).
 //
-// The SVD is warm-started: J is first rotated into the previous call's singular bases,
-// B = U_prev^T J V_prev, which is nearly diagonal when J moved little since (one control tick),
-// so Eigen's two-sided Jacobi SVD of B converges in a sweep or two instead of six to eight; then
-// U = U_prev U_B, V = V_prev V_B. The result is the SVD of J either way, to rounding: a far J
-// only costs the cold number of sweeps. Every kColdStartEvery calls (and after reset() or a
-// change of dimensions) the SVD starts from J itself, so rounding in the accumulated bases
-// cannot build up.
+// The SVD is a one-sided Jacobi SVD (Hestenes), warm-started: the columns of A = J V_prev, with
+// the previous call's right singular vectors, are nearly orthogonal when J moved little since
+// (one control tick), and cyclic plane rotations of column pairs (Eigen's Jacobi rotations,
+// applied to V alike) make them orthogonal to rounding in two or three sweeps instead of the
+// six to eight a start from V = I takes. Then A = U diag(s) with s the column lengths, and
+// J^+ = V diag(1 / (s^2 + lambda^2)) A^T needs no U. The result is the SVD of J either way, to
+// rounding: a far J only costs the cold number of sweeps. Every kColdStartEvery calls (and after
+// reset() or a change of dimensions) V starts from the identity, so rounding in the accumulated
+// basis cannot build up.
 class DampedInverse {
  public:
   explicit DampedInverse(DampingParameters params = {}) : params_(params) {}
 
   static constexpr int kColdStartEvery = 1000;
+  static constexpr int kMaxSweeps = 30;
 
   // Factorises J (task dim x dof) and forms its damped pseudo-inverse.
   void compute(const MatrixTQ& J);
@@ -52,10 +57,13 @@ class DampedInverse {
   bool transfer(const RowQ& g, VectorT* normal, double* norm = nullptr) const;
 
  private:
+  // u_min from the columns of A (`order`: columns by decreasing length `sigma`, r singular values)
+  void minLeftVector(const std::array<int, kMaxDof>& order, const std::array<double, kMaxDof>& sigma, int r);
+
   DampingParameters params_;
   MatrixQT J_pinv_;
-  // the last factorisation's singular bases, J = U_ diag(s) V_^T
-  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor, kMaxTaskDim, kMaxTaskDim> U_;
+  // the last factorisation: J V_ = A_, with orthogonal columns of lengths the singular values
+  MatrixTQ A_;
   Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor, kMaxDof, kMaxDof> V_;
   int computes_since_cold_start_ = kColdStartEvery;
   double condition_number_ = 1.0;
