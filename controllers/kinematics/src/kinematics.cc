@@ -1,5 +1,7 @@
 #include "glissade/kinematics/kinematics.h"
 
+#include <cmath>
+
 namespace glissade {
 
 std::vector<int> chainLinks(const RobotModel& model) {
@@ -41,13 +43,19 @@ void forwardKinematics(const RobotModel& model, const VectorQ& q, KinematicsData
   for (const int i : data->chain) {
     const JointModel& joint = linkJoint(model, i);
     const double theta = jointAngle(joint, q[linkCoordinate(model, i)]);
-    // the joint frame at theta = 0, then the rotation about (or the slide along) its z axis
+    // the joint frame at theta = 0, then the rotation about (or the slide along) its z axis:
+    // X Rz(theta) turns the x and y columns of X's rotation, X Tz(theta) moves along its z column
+    Eigen::Isometry3d& X_W_L = data->X_W_L[i];
+    X_W_L = X_W_parent * joint.X_parent_joint;
     if (joint.type == JointType::kPrismatic) {
-      data->X_W_L[i] = X_W_parent * joint.X_parent_joint * Eigen::Translation3d(0.0, 0.0, theta);
+      X_W_L.translation() += theta * X_W_L.linear().col(2);
     } else {
-      data->X_W_L[i] = X_W_parent * joint.X_parent_joint * Eigen::AngleAxisd(theta, Eigen::Vector3d::UnitZ());
+      const double c = std::cos(theta), s = std::sin(theta);
+      const Eigen::Vector3d x = X_W_L.linear().col(0), y = X_W_L.linear().col(1);
+      X_W_L.linear().col(0) = c * x + s * y;
+      X_W_L.linear().col(1) = c * y - s * x;
     }
-    X_W_parent = data->X_W_L[i];
+    X_W_parent = X_W_L;
   }
   data->X_W_E = X_W_parent * model.X_Ln_E;
 }

@@ -69,6 +69,11 @@ struct CollisionWorld::Impl {
   std::vector<btTransform> capsule_poses;
   std::vector<std::unique_ptr<btSphereShape>> point_shapes;
   std::vector<btTransform> point_poses;
+  // the link poses of the last setArmPose(); each geometry's poses are formed from them when a
+  // query first needs them (a tick queries one geometry: the other costs nothing)
+  std::vector<Eigen::Isometry3d> X_W_L;
+  bool capsule_poses_stale = true;
+  bool point_poses_stale = true;
 
   explicit Impl(const RobotModel& r) : robot(r) {}
   ~Impl() {
@@ -87,6 +92,21 @@ struct CollisionWorld::Impl {
   }
   const btTransform& armPose(ArmGeometry g, int index) const {
     return g == ArmGeometry::kCapsules ? capsule_poses[index] : point_poses[index];
+  }
+
+  // Brings the poses of geometry `g` up to the last setArmPose().
+  void updatePoses(ArmGeometry g, const std::vector<ArmCapsule>& capsules) {
+    if (g == ArmGeometry::kCapsules && capsule_poses_stale) {
+      for (std::size_t i = 0; i < capsules.size(); ++i) {
+        capsule_poses[i] = toBt(X_W_L[capsules[i].link] * X_L_capsule[i]);
+      }
+      capsule_poses_stale = false;
+    } else if (g == ArmGeometry::kPoints && point_poses_stale) {
+      for (std::size_t i = 0; i < robot.points.size(); ++i) {
+        point_poses[i] = btTransform(btMatrix3x3::getIdentity(), toBt(X_W_L[robot.points[i].link] * robot.points[i].p_L));
+      }
+      point_poses_stale = false;
+    }
   }
 };
 
@@ -112,6 +132,7 @@ CollisionWorld::CollisionWorld(const RobotModel& robot, std::vector<ObstacleMode
     impl_->point_shapes.push_back(std::make_unique<btSphereShape>(p.radius));
   }
   impl_->point_poses.resize(robot.points.size());
+  impl_->X_W_L.assign(robot.link_count(), Eigen::Isometry3d::Identity());
   impl_->hits.reserve(obstacles_.size());
   impl_->candidates.reserve(std::max(capsules_.size(), robot.points.size()) * obstacles_.size());
   impl_->stack.reserve(128);
@@ -120,14 +141,9 @@ CollisionWorld::CollisionWorld(const RobotModel& robot, std::vector<ObstacleMode
 CollisionWorld::~CollisionWorld() = default;
 
 void CollisionWorld::setArmPose(const KinematicsData& kinematics) {
-  for (std::size_t i = 0; i < capsules_.size(); ++i) {
-    impl_->capsule_poses[i] = toBt(kinematics.X_W_L[capsules_[i].link] * impl_->X_L_capsule[i]);
-  }
-  const auto& points = impl_->robot.points;
-  for (std::size_t i = 0; i < points.size(); ++i) {
-    impl_->point_poses[i] = btTransform(btMatrix3x3::getIdentity(),
-                                        toBt(kinematics.X_W_L[points[i].link] * points[i].p_L));
-  }
+  std::copy_n(kinematics.X_W_L.begin(), impl_->X_W_L.size(), impl_->X_W_L.begin());
+  impl_->capsule_poses_stale = true;
+  impl_->point_poses_stale = true;
 }
 
 void CollisionWorld::setObstaclePose(int i, const Eigen::Isometry3d& X_W_O) {
@@ -144,6 +160,7 @@ void CollisionWorld::setObstacleVelocity(int i, const Eigen::Vector3d& v_W,
 }
 
 GeometryDistance CollisionWorld::distance(ArmGeometry geometry, int index, int obstacle) const {
+  impl_->updatePoses(geometry, capsules_);  // a cache: the answer is that of the last setArmPose()
   const ShapeDistance d =
       signedDistance(impl_->armShape(geometry, index), impl_->armPose(geometry, index),
                      *impl_->obstacle_shapes[obstacle], impl_->obstacle_poses[obstacle]);
@@ -176,6 +193,7 @@ template <typename Cull>
 void CollisionWorld::query(ArmGeometry geometry, Cull cull, bool protected_only,
                            std::vector<GeometryDistance>* out) {
   out->clear();
+  impl_->updatePoses(geometry, capsules_);
   const int count = geometry == ArmGeometry::kCapsules ? static_cast<int>(capsules_.size())
                                                        : static_cast<int>(impl_->robot.points.size());
   LeafCollector collector;
@@ -196,6 +214,7 @@ void CollisionWorld::query(ArmGeometry geometry, Cull cull, bool protected_only,
 }
 
 CollisionWorld::Clearance CollisionWorld::clearance(ArmGeometry geometry, double horizon) {
+  impl_->updatePoses(geometry, capsules_);
   const int count = geometry == ArmGeometry::kCapsules ? static_cast<int>(capsules_.size())
                                                        : static_cast<int>(impl_->robot.points.size());
   std::vector<Impl::Candidate>& candidates = impl_->candidates;

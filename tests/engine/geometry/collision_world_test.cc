@@ -118,23 +118,35 @@ TEST(CollisionWorld, GeometryOfEveryLinkFollowsTheJoints) {
     const VectorQ q = jointValues({rng.uniform(-std::numbers::pi, std::numbers::pi), rng.uniform(-std::numbers::pi, std::numbers::pi)});
     const std::vector<Isometry3d> X_W_L = poseArm(robot, q, &world);
     const Isometry3d X_O_W = box.X_W_O.inverse();
-    for (int i = 0; i < 3; ++i) {
-      const ArmCapsule& c = world.capsules()[i];
-      const GeometryDistance g = world.distance(ArmGeometry::kCapsules, i, 0);
-      EXPECT_EQ(g.link, c.link);
-      EXPECT_EQ(g.geometry, i);
-      EXPECT_EQ(g.obstacle, 0);
-      const CoreSd core = segmentBox(X_O_W * (X_W_L[c.link] * c.capsule.p_L_a),
-                                     X_O_W * (X_W_L[c.link] * c.capsule.p_L_b), box.half_extents);
-      worst = std::max(worst, std::abs(g.distance - (core.sd - c.capsule.radius)));
-    }
-    for (int i = 0; i < 2; ++i) {
-      const CollisionPointModel& p = robot.points[i];
-      const GeometryDistance g = world.distance(ArmGeometry::kPoints, i, 0);
-      EXPECT_EQ(g.link, p.link);
-      EXPECT_EQ(g.geometry, i);
-      const Vector3d c_O = X_O_W * (X_W_L[p.link] * p.p_L);
-      worst = std::max(worst, std::abs(g.distance - (pointBox(c_O, box.half_extents).sd - p.radius)));
+    auto checkCapsules = [&] {
+      for (int i = 0; i < 3; ++i) {
+        const ArmCapsule& c = world.capsules()[i];
+        const GeometryDistance g = world.distance(ArmGeometry::kCapsules, i, 0);
+        EXPECT_EQ(g.link, c.link);
+        EXPECT_EQ(g.geometry, i);
+        EXPECT_EQ(g.obstacle, 0);
+        const CoreSd core = segmentBox(X_O_W * (X_W_L[c.link] * c.capsule.p_L_a),
+                                       X_O_W * (X_W_L[c.link] * c.capsule.p_L_b), box.half_extents);
+        worst = std::max(worst, std::abs(g.distance - (core.sd - c.capsule.radius)));
+      }
+    };
+    auto checkPoints = [&] {
+      for (int i = 0; i < 2; ++i) {
+        const CollisionPointModel& p = robot.points[i];
+        const GeometryDistance g = world.distance(ArmGeometry::kPoints, i, 0);
+        EXPECT_EQ(g.link, p.link);
+        EXPECT_EQ(g.geometry, i);
+        const Vector3d c_O = X_O_W * (X_W_L[p.link] * p.p_L);
+        worst = std::max(worst, std::abs(g.distance - (pointBox(c_O, box.half_extents).sd - p.radius)));
+      }
+    };
+    // each geometry is placed when first asked for after a move: in either order, and after
+    // poses at which it was not asked for at all
+    switch (k % 4) {
+      case 0: checkCapsules(), checkPoints(); break;
+      case 1: checkPoints(), checkCapsules(); break;
+      case 2: checkPoints(); break;
+      default: checkCapsules(); break;
     }
   }
   EXPECT_LT(worst, kTol);

@@ -19,7 +19,8 @@ class CollisionWorld {
   CollisionWorld(const CollisionWorld&) = delete;
   CollisionWorld& operator=(const CollisionWorld&) = delete;
 
-  // Places the arm geometry from the link poses of `kinematics`.
+  // Places the arm geometry from the link poses of `kinematics` (kept; the pieces of a geometry
+  // are placed from them when a query first asks for that geometry).
   void setArmPose(const KinematicsData& kinematics);
   // Moves obstacle i (a scripted obstacle).
   void setObstaclePose(int i, const Eigen::Isometry3d& X_W_O);
