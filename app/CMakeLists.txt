@@ -158,6 +158,7 @@ add_library(glissade_app_commands
   cli/merge_command.cc
   cli/render_command.cc
   cli/replay_command.cc
+  cli/robot_option.cc
   cli/run_command.cc
   cli/scan_command.cc
   cli/stress_command.cc

@@ -2,8 +2,8 @@
 
 #include <cmath>
 
+#include "cli/robot_option.h"
 #include "glissade/io/input_error.h"
-#include "glissade/scene/robot_file.h"
 #include "glissade/scene/scene.h"
 #include "glissade/scene/scene_scans.h"
 #include "glissade/sim/teleop_controller.h"
@@ -31,16 +31,7 @@ nlohmann::json inspect(const InspectOptions& options) {
     }
     scene = loadSceneWithScans(resolveScenePath(options.scene));
   } else {
-    UrdfOptions chain;
-    chain.base_link = options.base;
-    chain.tip_link = options.tip;
-    if (!options.task_space.empty()) {
-      if (options.task_space != "twist" && options.task_space != "translation") {
-        throw InputError("--task-space: " + options.task_space + ": expected twist or translation");
-      }
-      chain.task_space = options.task_space == "twist" ? TaskSpace::kTwist : TaskSpace::kTranslation;
-    }
-    scene.robot = loadRobotFile(resolveRobotPath(options.robot), chain);
+    scene.robot = loadRobotOption(options.robot, options.base, options.tip, options.task_space);
     scene.q_start = VectorQ::Zero(scene.robot.dof());
   }
   const RobotModel& robot = scene.robot;

@@ -231,6 +231,14 @@ int main(int argc, char** argv) {
   stress_cmd->add_flag("--json", stress.json, "print the report as JSON (the file --merge reads)");
   stress_cmd->add_option("--shard", stress.shard,
                          "K/N: run only shard K of N of the episodes (merge the N reports with --merge)");
+  stress_cmd->add_option("--robot", stress.robot,
+                         "the arm to sweep: a robot name in assets/robots/ or a file (default: the UR5 and the "
+                         "3-DOF Jaco in turn)");
+  stress_cmd->add_option("--base", stress.base, "with --robot: the URDF link (MJCF body) the chain starts at");
+  stress_cmd->add_option("--tip", stress.tip,
+                         "with --robot: the URDF link (MJCF body) the chain ends at (links below it: fixed)");
+  stress_cmd->add_option("--task-space", stress.task_space,
+                         "with --robot: a URDF's or MJCF's task space, twist (>= 6 joints) or translation");
   stress_cmd->add_option("--merge", stress.merge,
                          "the --json reports of a sweep's shards: print the whole sweep's report")
       ->expected(1, -1);

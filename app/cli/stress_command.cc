@@ -6,6 +6,7 @@
 
 #include <unistd.h>
 
+#include "cli/robot_option.h"
 #include "glissade/io/input_error.h"
 #include "stress/shard.h"
 #include "stress/stress_merge.h"
@@ -34,6 +35,7 @@ int finish(const StressReport& report, bool json) {
 int stress(const StressCommandOptions& o) {
   if (!o.merge.empty()) {
     if (!o.shard.empty()) throw InputError("--merge: expected no --shard with it (it runs nothing)");
+    if (!o.robot.empty()) throw InputError("--merge: expected no --robot with it (the reports name their robots)");
     std::vector<StressReport> shards;
     for (const std::string& file : o.merge) shards.push_back(readStressFile(file));
     return finish(mergeStress(shards, o.merge), o.json);
@@ -50,7 +52,14 @@ int stress(const StressCommandOptions& o) {
   if (o.threads < 0 || o.threads > 256) {
     throw InputError("--threads: " + std::to_string(o.threads) + ": expected 0 (all cores) to 256");
   }
+  if (o.robot.empty() && (!o.base.empty() || !o.tip.empty() || !o.task_space.empty())) {
+    const std::string given = !o.base.empty() ? "--base: " + o.base
+                              : !o.tip.empty() ? "--tip: " + o.tip
+                                               : "--task-space: " + o.task_space;
+    throw InputError(given + ": expected --robot with it (the UR5 and the Jaco have their own chains)");
+  }
   StressOptions s;
+  if (!o.robot.empty()) s.robots = {loadRobotOption(o.robot, o.base, o.tip, o.task_space)};
   s.episodes = o.episodes;
   s.seed = o.seed;
   s.first_episode = o.first_episode;

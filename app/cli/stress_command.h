@@ -17,6 +17,8 @@ struct StressCommandOptions {
   bool json = false;
   std::string shard;               // "K/N": only shard K of N of the episodes
   std::vector<std::string> merge;  // reports of a sweep's shards to merge instead of running
+  std::string robot;               // the arm swept (a name or a file); empty: the UR5 and the Jaco
+  std::string base, tip, task_space;  // with `robot`: its chain and task space
 };
 
 // Runs the sweep (or its shard, or merges shards' reports) and prints its table (or JSON).

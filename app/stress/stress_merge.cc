@@ -47,6 +47,8 @@ StressReport stressFromJson(const nlohmann::json& json, const std::string& file)
   }
   o.dynamics = dynamics == "kinematic" ? Dynamics::kKinematic : Dynamics::kMultiBody;
   r.wall_s = field<double>(sweep, "wall_s", "sweep", file);
+  // the arms swept (not in the reports of versions before `stress --robot`: "")
+  if (sweep.contains("robots")) r.robots = field<std::string>(sweep, "robots", "sweep", file);
   if (o.episodes < 0 || o.first_episode < 0) {
     throw InputError(file, 0, "sweep.episodes", std::to_string(o.episodes), "a count >= 0 from an episode >= 0");
   }
@@ -113,7 +115,7 @@ StressReport mergeStress(const std::vector<StressReport>& shards, const std::vec
     const StressOptions& o = shards[i].options;
     const auto differs = [&](const std::string& what, const std::string& a, const std::string& b) {
       throw InputError("--merge: " + files[i] + ": " + what + " " + b + ", " + files[0] + ": " + a +
-                       ": expected shards of one sweep (same seed, episode length, dynamics and modes)");
+                       ": expected shards of one sweep (same seed, episode length, dynamics, modes and robots)");
     };
     if (o.seed != first.seed) differs("seed", std::to_string(first.seed), std::to_string(o.seed));
     if (o.episode_s != first.episode_s) {
@@ -127,6 +129,7 @@ StressReport mergeStress(const std::vector<StressReport>& shards, const std::vec
       return names;
     };
     if (o.modes != first.modes) differs("modes", modes(first.modes), modes(o.modes));
+    if (shards[i].robots != shards[0].robots) differs("robots", shards[0].robots, shards[i].robots);
   }
   // the shards in episode order: they must tile one range
   std::vector<std::size_t> order(shards.size());
@@ -151,6 +154,7 @@ StressReport mergeStress(const std::vector<StressReport>& shards, const std::vec
   }
   StressReport merged;
   merged.options = first;
+  merged.robots = shards[0].robots;
   merged.options.first_episode = shards[order[0]].options.first_episode;
   merged.options.episodes = 0;
   merged.modes = shards[order[0]].modes;

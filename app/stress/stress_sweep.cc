@@ -13,6 +13,7 @@
 #include "glissade/geometry/collision_world.h"
 #include "glissade/geometry/convex_decomposition.h"
 #include "glissade/geometry/triangle_mesh.h"
+#include "glissade/io/input_error.h"
 #include "glissade/scene/robot_file.h"
 #include "glissade/sim/portable_random.h"
 #include "glissade/sim/standard_normal_vector.h"
@@ -404,10 +405,35 @@ EpisodeResult runEpisode(const Episode& ep, FilterMode mode, const StressOptions
 
 }  // namespace
 
+std::string robotsLabel(const std::vector<RobotModel>& robots) {
+  std::string label;
+  for (const RobotModel& robot : robots) {
+    const std::vector<int> chain = chainLinks(robot);
+    if (!label.empty()) label += "; ";
+    label += robot.name + " (" + std::to_string(robot.dof()) + " joints";
+    if (!chain.empty()) label += ", " + robot.links[chain.front()].name + " to " + robot.links[chain.back()].name;
+    label += ")";
+  }
+  return label;
+}
+
 StressReport runStress(const StressOptions& options, const std::function<void(int)>& progress) {
   const auto t0 = std::chrono::steady_clock::now();
-  const std::vector<RobotModel> robots = {loadRobotFile(resolveRobotPath("ur5")),
-                                          loadRobotFile(resolveRobotPath("jaco3"))};
+  const std::vector<RobotModel> robots =
+      !options.robots.empty() ? options.robots
+                              : std::vector<RobotModel>{loadRobotFile(resolveRobotPath("ur5")),
+                                                        loadRobotFile(resolveRobotPath("jaco3"))};
+  for (const RobotModel& robot : robots) {
+    // the episodes place obstacles beside the capsules of the links that move
+    const std::vector<int> chain = chainLinks(robot);
+    bool beside = false;
+    for (const ArmCapsule& c : armCapsules(robot)) beside |= chain.empty() || c.link != chain.front();
+    if (!beside) {
+      throw InputError("--robot: " + robot.name +
+                       ": expected capsules on a link past the first of its chain (the sweep places "
+                       "obstacles beside the links that move)");
+    }
+  }
   const std::vector<ConvexPart> rock = scannedRock();
   const int n = options.episodes;
   const int modes = static_cast<int>(options.modes.size());
@@ -438,6 +464,8 @@ StressReport runStress(const StressOptions& options, const std::function<void(in
   // summed in episode order: the same report whatever the threads
   StressReport report;
   report.options = options;
+  report.options.robots.clear();
+  report.robots = robotsLabel(robots);
   for (int m = 0; m < modes; ++m) {
     ModeStress s;
     s.mode = options.modes[m];
@@ -478,11 +506,12 @@ std::string stressTable(const StressReport& report) {
   std::string out;
   char line[512];
   std::snprintf(line, sizeof line,
-                "%d episodes from %d, of %.1f s, seed %u, %s, in %.0f s\n"
-                "%-7s %8s %8s %9s %6s %5s %8s %9s %12s %12s %9s\n",
+                "%d episodes from %d, of %.1f s, seed %u, %s, in %.0f s\n",
                 report.options.episodes, report.options.first_episode, report.options.episode_s, report.options.seed,
-                report.options.dynamics == Dynamics::kKinematic ? "kinematic" : "dynamics", report.wall_s,
-                "mode", "penetr.", "joint", "NaN", "speed", "", "stuck[s]", "limited", "inside out",
+                report.options.dynamics == Dynamics::kKinematic ? "kinematic" : "dynamics", report.wall_s);
+  out += line;
+  if (!report.robots.empty()) out += "robots: " + report.robots + "\n";
+  std::snprintf(line, sizeof line, "%-7s %8s %8s %9s %6s %5s %8s %9s %12s %12s %9s\n", "mode", "penetr.", "joint", "NaN", "speed", "", "stuck[s]", "limited", "inside out",
                 "past lim. out", "garbage");
   out += line;
   for (const ModeStress& s : report.modes) {
@@ -537,6 +566,7 @@ nlohmann::json stressJson(const StressReport& report) {
             {"episode_s", o.episode_s},
             {"dynamics", o.dynamics == Dynamics::kKinematic ? "kinematic" : "multibody"},
             {"modes", names},
+            {"robots", report.robots},
             {"wall_s", report.wall_s}}},
           {"modes", modes}};
 }

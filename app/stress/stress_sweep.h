@@ -1,6 +1,6 @@
 // The adversarial safety sweep (`glissade stress`): seeded random episodes, each run under every
 // filter mode from the same start with the same commands, with dynamics. An episode has a
-// random robot (UR5 or 3-DOF Jaco), random obstacles (primitives, and convex hulls that the scan
+// robot (the UR5 and the 3-DOF Jaco in turn, or the one arm given), random obstacles (primitives, and convex hulls that the scan
 // pipeline's decomposition made of a bumpy scanned-like rock), a random start (free, inside an
 // obstacle, or past a joint limit) and commands chosen to push into the limitations: toward the
 // nearest obstacle, toward a joint limit, toward a singularity, random, sign flips at a high
@@ -15,6 +15,7 @@
 #pragma once
 
 #include <functional>
+#include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -32,6 +33,9 @@ struct StressOptions {
   double episode_s = 1.0;  // simulated time per episode [s]
   Dynamics dynamics = Dynamics::kMultiBody;
   int threads = 0;         // 0: the machine's cores
+  // the arms, in turn (episode e runs robots[e % size]); empty: the UR5 and the 3-DOF Jaco. Each
+  // needs a capsule on a link past the first of its chain (obstacles are placed beside them).
+  std::vector<RobotModel> robots;
 };
 
 // What one mode did over the sweep.
@@ -64,17 +68,22 @@ struct ModeStress {
 };
 
 struct StressReport {
-  StressOptions options;
+  StressOptions options;  // (its robots left empty: `robots` names them)
+  std::string robots;     // the arms swept, as robotsLabel() names them
   std::vector<ModeStress> modes;
   double wall_s = 0;
 };
+
+// "NAME (N joints, FIRST to TIP)" for each arm, joined by "; ": what a report and its merge check
+// say was swept.
+std::string robotsLabel(const std::vector<RobotModel>& robots);
 
 // Runs the sweep; `progress` (if set) is told the episodes done so far, from any thread.
 StressReport runStress(const StressOptions& options,
                        const std::function<void(int done)>& progress = {});
 
 // The report as a table (one row per mode), and as JSON: {"sweep": {seed, first_episode,
-// episodes, episode_s, dynamics, modes, wall_s}, "modes": {MODE: {...}, ...}}, which
+// episodes, episode_s, dynamics, modes, robots, wall_s}, "modes": {MODE: {...}, ...}}, which
 // stressFromJson (stress_merge.h) reads back.
 std::string stressTable(const StressReport& report);
 nlohmann::json stressJson(const StressReport& report);

@@ -78,6 +78,10 @@ TEST(CliArguments, EveryBadArgumentExitsWithCodeTwoAndSaysWhy) {
       {"stress --threads -1", "--threads: -1"},
       {"stress --modes tr-tr,fly", "fly"},
       {"stress --seed abc", "--seed"},
+      {"stress --tip hand", "--tip: hand: expected --robot"},
+      {"stress --robot no-such-arm.urdf", "no-such-arm.urdf"},
+      {"stress --robot ur5 --task-space sideways", "--task-space: sideways"},
+      {"stress --merge a.json --robot ur5", "--merge: expected no --robot"},
       // render
       {"render", "--out"},
       {"render --out DIR/x.png --q 1", "--q"},

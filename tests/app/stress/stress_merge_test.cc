@@ -103,6 +103,12 @@ TEST(StressMerge, RefusesShardsThatAreNotOneSweep) {
   EXPECT_NE(refusal([&] { mergeStress({a, other_seed}, {"a", "s"}); }).find("s: seed 6, a: 5"),
             std::string::npos);
   EXPECT_NE(refusal([&] { mergeStress({}, {}); }).find("--merge"), std::string::npos);
+  // a shard of another arm's sweep
+  StressReport other_robot = b;
+  other_robot.robots = "lift_arm (4 joints, column to fore)";
+  EXPECT_NE(refusal([&] { mergeStress({a, other_robot}, {"a", "r"}); })
+                .find("r: robots lift_arm (4 joints, column to fore), a: ur5 (6 joints"),
+            std::string::npos);
 }
 
 TEST(StressMerge, AMalformedReportIsRefusedNamingItsFileAndField) {
