@@ -511,8 +511,8 @@ std::string stressTable(const StressReport& report) {
                 report.options.dynamics == Dynamics::kKinematic ? "kinematic" : "dynamics", report.wall_s);
   out += line;
   if (!report.robots.empty()) out += "robots: " + report.robots + "\n";
-  std::snprintf(line, sizeof line, "%-7s %8s %8s %9s %6s %5s %8s %9s %12s %12s %9s\n", "mode", "penetr.", "joint", "NaN", "speed", "", "stuck[s]", "limited", "inside out",
-                "past lim. out", "garbage");
+  std::snprintf(line, sizeof line, "%-7s %8s %8s %9s %6s %5s %8s %9s %12s %12s %9s\n", "mode", "penetr.", "joint",
+                "NaN", "speed", "", "stuck[s]", "limited", "inside out", "past lim. out", "garbage");
   out += line;
   for (const ModeStress& s : report.modes) {
     std::snprintf(line, sizeof line, "%-7s %8d %8d %9d %6ld %5s %8.1f %8.0f%% %5d of %-4d %5d of %-4d %3d of %d\n",
