@@ -73,6 +73,13 @@ StressReport stressFromJson(const nlohmann::json& json, const std::string& file)
     s.limited_ticks = field<long>(m, "limited_ticks", at, file);
     s.penetrations = field<int>(m, "penetrations", at, file);
     s.worst_penetration = field<double>(m, "worst_penetration_m", at, file);
+    // the worst cases' episodes (not in the reports of versions before them: -1)
+    if (m.contains("worst_penetration_episode")) {
+      s.worst_penetration_episode = field<int>(m, "worst_penetration_episode", at, file);
+    }
+    if (m.contains("worst_joint_excess_episode")) {
+      s.worst_joint_excess_episode = field<int>(m, "worst_joint_excess_episode", at, file);
+    }
     s.joint_limit_violations = field<int>(m, "joint_limit_violations", at, file);
     s.worst_joint_excess = field<double>(m, "worst_joint_excess_rad", at, file);
     s.nan = field<int>(m, "nan", at, file);
@@ -174,9 +181,16 @@ StressReport mergeStress(const std::vector<StressReport>& shards, const std::vec
       m.ticks += s.ticks;
       m.limited_ticks += s.limited_ticks;
       m.penetrations += s.penetrations;
-      m.worst_penetration = std::max(m.worst_penetration, s.worst_penetration);
+      // in episode order, so the first of equal worst cases is kept, as in one sweep
+      if (s.worst_penetration > m.worst_penetration) {
+        m.worst_penetration = s.worst_penetration;
+        m.worst_penetration_episode = s.worst_penetration_episode;
+      }
       m.joint_limit_violations += s.joint_limit_violations;
-      m.worst_joint_excess = std::max(m.worst_joint_excess, s.worst_joint_excess);
+      if (s.worst_joint_excess > m.worst_joint_excess) {
+        m.worst_joint_excess = s.worst_joint_excess;
+        m.worst_joint_excess_episode = s.worst_joint_excess_episode;
+      }
       m.nan += s.nan;
       m.speed_excess_ticks += s.speed_excess_ticks;
       m.worst_speed_excess = std::max(m.worst_speed_excess, s.worst_speed_excess);

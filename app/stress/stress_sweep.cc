@@ -475,9 +475,15 @@ StressReport runStress(const StressOptions& options, const std::function<void(in
       s.ticks += r.ticks;
       s.limited_ticks += r.limited_ticks;
       s.penetrations += r.penetration > 1e-3;
-      s.worst_penetration = std::max(s.worst_penetration, r.penetration);
+      if (r.penetration > s.worst_penetration) {
+        s.worst_penetration = r.penetration;
+        s.worst_penetration_episode = options.first_episode + e;
+      }
       s.joint_limit_violations += r.joint_excess > 1e-3;
-      s.worst_joint_excess = std::max(s.worst_joint_excess, r.joint_excess);
+      if (r.joint_excess > s.worst_joint_excess) {
+        s.worst_joint_excess = r.joint_excess;
+        s.worst_joint_excess_episode = options.first_episode + e;
+      }
       s.nan += r.nan;
       s.speed_excess_ticks += r.speed_excess_ticks;
       s.worst_speed_excess = std::max(s.worst_speed_excess, r.speed_excess);
@@ -545,8 +551,10 @@ nlohmann::json stressJson(const StressReport& report) {
                                {"limited_ticks", s.limited_ticks},
                                {"penetrations", s.penetrations},
                                {"worst_penetration_m", s.worst_penetration},
+                               {"worst_penetration_episode", s.worst_penetration_episode},
                                {"joint_limit_violations", s.joint_limit_violations},
                                {"worst_joint_excess_rad", s.worst_joint_excess},
+                               {"worst_joint_excess_episode", s.worst_joint_excess_episode},
                                {"nan", s.nan},
                                {"speed_excess_ticks", s.speed_excess_ticks},
                                {"worst_speed_excess", s.worst_speed_excess},

@@ -46,8 +46,10 @@ struct ModeStress {
   long limited_ticks = 0;       // a limitation shaped the command (the sweep does push)
   int penetrations = 0;         // episodes with a protected obstacle penetrated > 1 mm beyond the start
   double worst_penetration = 0; // the deepest, beyond the start [m]
+  int worst_penetration_episode = -1;  // the episode it was in (the first of equals); -1: none
   int joint_limit_violations = 0;  // episodes with a joint > 1 mrad past its limit beyond the start
   double worst_joint_excess = 0;   // [rad]
+  int worst_joint_excess_episode = -1;  // the episode it was in (the first of equals); -1: none
   int nan = 0;                  // episodes with a non-finite state
   long speed_excess_ticks = 0;  // ticks where |J qd| > |the command| (the whole twist)
   double worst_speed_excess = 0;   // [m/s or rad/s]

@@ -59,6 +59,13 @@ TEST(StressSweep, TheSlidingAndQpModesNeverViolateAndTheSweepCanFail) {
   EXPECT_GT(again.penetrations + again.joint_limit_violations + again.speed_excess_ticks, 0)
       << "episode " << alone.first_episode;
   EXPECT_EQ(again.violating, std::vector<int>{alone.first_episode});
+  // the worst cases name their episodes, which give them again when run alone
+  ASSERT_GE(off.worst_penetration_episode, 0);
+  alone.first_episode = off.worst_penetration_episode;
+  EXPECT_NEAR(runStress(alone).modes[0].worst_penetration, off.worst_penetration, 1e-6 * off.worst_penetration);
+  ASSERT_GE(off.worst_joint_excess_episode, 0);
+  alone.first_episode = off.worst_joint_excess_episode;
+  EXPECT_NEAR(runStress(alone).modes[0].worst_joint_excess, off.worst_joint_excess, 1e-6 * off.worst_joint_excess);
   for (FilterMode mode : {FilterMode::kTrTr, FilterMode::kTtRr, FilterMode::kQp}) {
     EXPECT_TRUE(modeOf(r, mode).violating.empty()) << toString(mode);
   }
