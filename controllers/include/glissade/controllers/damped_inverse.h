@@ -20,9 +20,9 @@ struct DampingParameters {
 // The SVD is a one-sided Jacobi SVD (Hestenes), warm-started: the columns of A = J V_prev, with
 // the previous call's right singular vectors, are nearly orthogonal when J moved little since
 // (one control tick), and cyclic plane rotations of column pairs (Eigen's Jacobi rotations,
-// applied to V alike) make them orthogonal to rounding in two or three sweeps instead of the
-// six to eight a start from V = I takes. Then A = U diag(s) with s the column lengths, and
-// J^+ = V diag(1 / (s^2 + lambda^2)) A^T needs no U. The result is the SVD of J either way, to
+// applied to V alike) make them orthogonal to rounding in three or four sweeps (the last finds
+// nothing left to turn) instead of the six or seven a start from V = I takes. Then
+// A = U diag(s) with s the column lengths, and J^+ = V diag(1 / (s^2 + lambda^2)) A^T needs no U. The result is the SVD of J either way, to
 // rounding: a far J only costs the cold number of sweeps. Every kColdStartEvery calls (and after
 // reset() or a change of dimensions) V starts from the identity, so rounding in the accumulated
 // basis cannot build up.
@@ -35,7 +35,7 @@ class DampedInverse {
 
   // Factorises J (task dim x dof) and forms its damped pseudo-inverse.
   void compute(const MatrixTQ& J);
-  // Forgets the previous factorisation: the next compute() starts from J itself.
+  // Forgets the previous factorisation: the next compute() starts from V = I.
   void reset() { computes_since_cold_start_ = kColdStartEvery; }
 
   // The damped pseudo-inverse (dof x task dim).
