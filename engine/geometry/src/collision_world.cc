@@ -103,7 +103,8 @@ struct CollisionWorld::Impl {
       capsule_poses_stale = false;
     } else if (g == ArmGeometry::kPoints && point_poses_stale) {
       for (std::size_t i = 0; i < robot.points.size(); ++i) {
-        point_poses[i] = btTransform(btMatrix3x3::getIdentity(), toBt(X_W_L[robot.points[i].link] * robot.points[i].p_L));
+        const CollisionPointModel& p = robot.points[i];
+        point_poses[i] = btTransform(btMatrix3x3::getIdentity(), toBt(X_W_L[p.link] * p.p_L));
       }
       point_poses_stale = false;
     }
