@@ -22,10 +22,8 @@ nlohmann::json toJson(const Eigen::Ref<const Eigen::VectorXd>& v) {
 nlohmann::json inspect(const InspectOptions& options) {
   Scene scene;
   if (!options.scene.empty()) {
-    if (!options.base.empty() || !options.tip.empty() || !options.task_space.empty()) {
-      const std::string given = !options.base.empty() ? "--base: " + options.base
-                                : !options.tip.empty() ? "--tip: " + options.tip
-                                                       : "--task-space: " + options.task_space;
+    if (const std::string given = givenChainOption(options.base, options.tip, options.task_space);
+        !given.empty()) {
       throw InputError(given + ": expected --robot (a scene chooses its chain with robot: {file, "
                                "base, tip, task_space})");
     }

@@ -19,4 +19,11 @@ RobotModel loadRobotOption(const std::string& robot, const std::string& base, co
   return loadRobotFile(resolveRobotPath(robot), chain);
 }
 
+std::string givenChainOption(const std::string& base, const std::string& tip, const std::string& task_space) {
+  if (!base.empty()) return "--base: " + base;
+  if (!tip.empty()) return "--tip: " + tip;
+  if (!task_space.empty()) return "--task-space: " + task_space;
+  return "";
+}
+
 }  // namespace glissade

@@ -15,4 +15,8 @@ namespace glissade {
 RobotModel loadRobotOption(const std::string& robot, const std::string& base, const std::string& tip,
                            const std::string& task_space);
 
+// The first of `--base`, `--tip` and `--task-space` given, as "--OPTION: VALUE" for a message;
+// "" when none is.
+std::string givenChainOption(const std::string& base, const std::string& tip, const std::string& task_space);
+
 }  // namespace glissade

@@ -52,10 +52,7 @@ int stress(const StressCommandOptions& o) {
   if (o.threads < 0 || o.threads > 256) {
     throw InputError("--threads: " + std::to_string(o.threads) + ": expected 0 (all cores) to 256");
   }
-  if (o.robot.empty() && (!o.base.empty() || !o.tip.empty() || !o.task_space.empty())) {
-    const std::string given = !o.base.empty() ? "--base: " + o.base
-                              : !o.tip.empty() ? "--tip: " + o.tip
-                                               : "--task-space: " + o.task_space;
+  if (const std::string given = givenChainOption(o.base, o.tip, o.task_space); o.robot.empty() && !given.empty()) {
     throw InputError(given + ": expected --robot with it (the UR5 and the Jaco have their own chains)");
   }
   StressOptions s;
