@@ -59,13 +59,20 @@ TEST(StressSweep, TheSlidingAndQpModesNeverViolateAndTheSweepCanFail) {
   EXPECT_GT(again.penetrations + again.joint_limit_violations + again.speed_excess_ticks, 0)
       << "episode " << alone.first_episode;
   EXPECT_EQ(again.violating, std::vector<int>{alone.first_episode});
-  // the worst cases name their episodes, which give them again when run alone
-  ASSERT_GE(off.worst_penetration_episode, 0);
-  alone.first_episode = off.worst_penetration_episode;
-  EXPECT_NEAR(runStress(alone).modes[0].worst_penetration, off.worst_penetration, 1e-6 * off.worst_penetration);
-  ASSERT_GE(off.worst_joint_excess_episode, 0);
-  alone.first_episode = off.worst_joint_excess_episode;
-  EXPECT_NEAR(runStress(alone).modes[0].worst_joint_excess, off.worst_joint_excess, 1e-6 * off.worst_joint_excess);
+  // the worst cases name their episodes, which give them again when run alone: exactly, on one
+  // thread as the sweep was (on several threads Bullet's contacts can change a worst case's
+  // digits; docs/large-runs.md)
+  StressOptions single = options;
+  single.modes = {FilterMode::kOff};
+  single.threads = 1;
+  const ModeStress worst = runStress(single).modes[0];
+  alone.threads = 1;
+  ASSERT_GE(worst.worst_penetration_episode, 0);
+  alone.first_episode = worst.worst_penetration_episode;
+  EXPECT_EQ(runStress(alone).modes[0].worst_penetration, worst.worst_penetration);
+  ASSERT_GE(worst.worst_joint_excess_episode, 0);
+  alone.first_episode = worst.worst_joint_excess_episode;
+  EXPECT_EQ(runStress(alone).modes[0].worst_joint_excess, worst.worst_joint_excess);
   for (FilterMode mode : {FilterMode::kTrTr, FilterMode::kTtRr, FilterMode::kQp}) {
     EXPECT_TRUE(modeOf(r, mode).violating.empty()) << toString(mode);
   }
