@@ -234,7 +234,7 @@ nlohmann::json bench(const BenchOptions& options) {
       const SimulationStep& next = sim.step(person.command(s.t, s.X_W_E, s.target));
       if (trace) trace->write(next, sim.controller().mode());
     }
-    trace.reset();  // flushed and closed: its cost is counted
+    if (trace) trace->close();  // every row written and the file closed: its cost is counted
     const double wall = std::chrono::duration<double>(Clock::now() - t0).count();
     out[traced ? "realtime_factor_traced" : "realtime_factor"] = sim.time() / wall;
   }

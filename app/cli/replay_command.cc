@@ -29,7 +29,7 @@ nlohmann::json replay(const ReplayOptions& o) {
     }
     trace->write(s, mode);
   });
-  if (trace) trace->flush();
+  if (trace) trace->close();
   return {{"trial", r.trial},
           {"ticks", r.ticks},
           {"identical", r.identical()},

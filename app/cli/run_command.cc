@@ -102,6 +102,7 @@ nlohmann::json runScene(const RunOptions& options) {
   }
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  trace.close();  // every row on disk, or the error that kept one off it
 
   nlohmann::json summary = summarize(sim, wall);
   summary["seed"] = options.seed;

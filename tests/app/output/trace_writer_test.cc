@@ -3,12 +3,14 @@
 
 #include <gtest/gtest.h>
 
+#include <cerrno>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <random>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -35,7 +37,8 @@ TEST(TraceWriter, NumbersReadBackExactly) {
   std::vector<SimulationStep> steps;
   {
     TraceWriter trace(path, robot);
-    for (int k = 0; k < 200; ++k) {
+    // more than two of the writer's blocks, the last one partly filled
+    for (int k = 0; k < 2 * TraceWriter::kBlockTicks + 77; ++k) {
       SimulationStep s;
       s.t = 0.002 * (k + 1);
       s.q = VectorQ::Zero(6);
@@ -97,6 +100,78 @@ TEST(TraceWriter, NumbersReadBackExactly) {
     EXPECT_EQ(f[c++], "tt-rr");
   }
   EXPECT_FALSE(std::getline(in, line));
+}
+
+RobotModel threeJointArm() {
+  RobotModel robot;
+  robot.task_space = TaskSpace::kTranslation;
+  robot.joints.resize(3);
+  robot.links.resize(3);
+  return robot;
+}
+
+SimulationStep stepAt(int k) {
+  SimulationStep s;
+  s.t = 0.002 * (k + 1);
+  s.q = VectorQ::Constant(3, 0.001 * k);
+  s.qd = VectorQ::Zero(3);
+  s.v_user = VectorT::Zero(3);
+  s.v_executed = VectorT::Zero(3);
+  return s;
+}
+
+long lineCount(const std::string& path) {
+  std::ifstream in(path);
+  long lines = 0;
+  std::string line;
+  while (std::getline(in, line)) ++lines;
+  return lines;
+}
+
+TEST(TraceWriter, FlushPutsEveryRowQueuedSoFarOnDisk) {
+  const std::string path = glissade::testing::freshTestDirectory() + "/trace.csv";
+  TraceWriter trace(path, threeJointArm());
+  int k = 0;
+  // a partial block, a block and a bit, exactly two blocks
+  for (const int rows : {5, TraceWriter::kBlockTicks + 3, 2 * TraceWriter::kBlockTicks}) {
+    for (int i = 0; i < rows; ++i) trace.write(stepAt(k++), FilterMode::kTrTr);
+    trace.flush();
+    EXPECT_EQ(lineCount(path), 1 + k) << "after " << k << " rows";
+  }
+  // the rows in the order written
+  std::ifstream in(path);
+  std::string line;
+  std::getline(in, line);
+  for (int i = 0; i < k; ++i) {
+    ASSERT_TRUE(std::getline(in, line));
+    EXPECT_EQ(std::strtod(line.c_str() + line.find(',') + 1, nullptr), 0.001 * i) << line;
+  }
+  trace.close();
+  trace.close();  // a second close does nothing
+  EXPECT_EQ(lineCount(path), 1 + k);
+}
+
+TEST(TraceWriter, TheDestructorWritesWhatIsLeft) {
+  const std::string path = glissade::testing::freshTestDirectory() + "/trace.csv";
+  {
+    TraceWriter trace(path, threeJointArm());
+    for (int k = 0; k < TraceWriter::kBlockTicks + 10; ++k) trace.write(stepAt(k), FilterMode::kStop);
+  }
+  EXPECT_EQ(lineCount(path), 1 + TraceWriter::kBlockTicks + 10);
+}
+
+TEST(TraceWriter, AFullDiskIsReportedByCloseWithTheFile) {
+  // /dev/full takes the open and fails every write with ENOSPC, as a full disk does
+  TraceWriter trace("/dev/full", threeJointArm());
+  for (int k = 0; k < 3 * TraceWriter::kBlockTicks; ++k) trace.write(stepAt(k), FilterMode::kTrTr);
+  try {
+    trace.close();
+    FAIL() << "a trace on a full disk closed without an error";
+  } catch (const std::runtime_error& e) {
+    const std::string what = e.what();
+    EXPECT_EQ(what.rfind("/dev/full: ", 0), 0u) << what;
+    EXPECT_NE(what.find(std::strerror(ENOSPC)), std::string::npos) << what;
+  }
 }
 
 }  // namespace
