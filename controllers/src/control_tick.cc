@@ -53,10 +53,11 @@ ControlTick::ControlTick(const RobotModel& robot, std::vector<ProtectionZone> zo
   result_.v_executed = VectorT::Zero(robot.task_dim());
 }
 
-void ControlTick::kinematicsAt(const VectorQ& q) {
-  if ((q.array() == q_kinematics_.array()).all()) return;  // never true for a NaN
+const KinematicsData& ControlTick::kinematicsAt(const VectorQ& q) {
+  if ((q.array() == q_kinematics_.array()).all()) return kinematics_;  // never true for a NaN
   forwardKinematics(robot_, q, &kinematics_);
   q_kinematics_ = q;
+  return kinematics_;
 }
 
 const std::vector<double>& ControlTick::cullDistances(const VectorQ& q, const VectorQ& qd) {

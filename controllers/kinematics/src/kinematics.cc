@@ -21,14 +21,6 @@ std::vector<int> chainLinks(const RobotModel& model) {
   return chain;
 }
 
-const JointModel& linkJoint(const RobotModel& model, int link) {
-  return link < model.dof() ? model.joints[link] : model.coupled[link - model.dof()].joint;
-}
-
-int linkCoordinate(const RobotModel& model, int link) {
-  return link < model.dof() ? link : model.coupled[link - model.dof()].leader;
-}
-
 KinematicsData::KinematicsData(const RobotModel& model)
     : q(VectorQ::Zero(model.dof())),
       X_W_L(model.joints.size() + model.coupled.size(), Eigen::Isometry3d::Identity()),
@@ -68,9 +60,11 @@ Eigen::Matrix<double, 6, 1> linkJointColumn(const RobotModel& model, const Kinem
   const Eigen::Vector3d z_W = data.X_W_L[link].linear().col(2);
   Eigen::Matrix<double, 6, 1> column;
   if (joint.type == JointType::kPrismatic) {
-    column << joint.sign * z_W, Eigen::Vector3d::Zero();
+    column.head<3>() = joint.sign * z_W;
+    column.tail<3>().setZero();
   } else {
-    column << joint.sign * z_W.cross(p_W - data.X_W_L[link].translation()), joint.sign * z_W;
+    column.head<3>() = joint.sign * z_W.cross(p_W - data.X_W_L[link].translation());
+    column.tail<3>() = joint.sign * z_W;
   }
   return column;
 }

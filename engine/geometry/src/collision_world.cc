@@ -142,7 +142,15 @@ CollisionWorld::CollisionWorld(const RobotModel& robot, std::vector<ObstacleMode
 CollisionWorld::~CollisionWorld() = default;
 
 void CollisionWorld::setArmPose(const KinematicsData& kinematics) {
-  std::copy_n(kinematics.X_W_L.begin(), impl_->X_W_L.size(), impl_->X_W_L.begin());
+  // the same poses again (a simulation measures the pose that its next tick starts from): the
+  // placed geometry stays valid
+  const std::size_t links = impl_->X_W_L.size();
+  bool same = true;
+  for (std::size_t i = 0; i < links && same; ++i) {
+    same = impl_->X_W_L[i].matrix() == kinematics.X_W_L[i].matrix();
+  }
+  if (same) return;
+  std::copy_n(kinematics.X_W_L.begin(), links, impl_->X_W_L.begin());
   impl_->capsule_poses_stale = true;
   impl_->point_poses_stale = true;
 }

@@ -22,7 +22,7 @@ TeleopConfig teleopConfig(const Scene& scene, const SimulationOptions& options) 
 }  // namespace
 
 Simulation::Simulation(const Scene& scene, const SimulationOptions& options)
-    : scene_(scene), options_(options), kinematics_(scene_.robot) {
+    : scene_(scene), options_(options) {
   world_ = std::make_unique<CollisionWorld>(scene_.robot, scene_.obstacles);
   controller_ = std::make_unique<TeleopController>(scene_.robot, world_.get(), scene_.zones,
                                                    teleopConfig(scene_, options_));
@@ -45,9 +45,10 @@ Simulation::Simulation(const Scene& scene, const SimulationOptions& options)
 Simulation::~Simulation() = default;
 
 void Simulation::measure() {
-  forwardKinematics(scene_.robot, last_.q, &kinematics_);
-  last_.X_W_E = kinematics_.X_W_E;
-  world_->setArmPose(kinematics_);
+  // the controller's kinematics, which its next tick (at this q) uses as they are
+  const KinematicsData& kinematics = controller_->kinematicsAt(last_.q);
+  last_.X_W_E = kinematics.X_W_E;
+  world_->setArmPose(kinematics);
   const CollisionWorld::Clearance clearance = world_->clearance(ArmGeometry::kCapsules, kClearanceHorizon);
   last_.min_clearance = clearance.any;
   last_.min_clearance_protected = clearance.protected_only;
@@ -108,7 +109,7 @@ const SimulationStep& Simulation::step(const VectorT& v_user) {
   measure();
   // executed end-effector velocity at the new state
   MatrixTQ J;
-  endEffectorJacobian(scene_.robot, kinematics_, &J);
+  endEffectorJacobian(scene_.robot, controller_->kinematics(), &J);
   last_.v_executed = J * last_.qd;
   return last_;
 }

@@ -60,6 +60,10 @@ class ControlTick {
   const TickResult& tick(const VectorQ& q, const VectorQ& qd, const VectorT& v_user,
                          const std::vector<GeometryDistance>& distances);
 
+  // Forward kinematics at q, unless the last call computed it at exactly this q (a simulation
+  // that measures the state it reached makes the next tick's kinematics this way).
+  const KinematicsData& kinematicsAt(const VectorQ& q);
+
   void setMode(FilterMode mode) { filter_.setMode(mode); }
   FilterMode mode() const { return filter_.mode(); }
   void reset() { filter_.reset(); }
@@ -80,8 +84,6 @@ class ControlTick {
 
  private:
   void holdStill();
-  // forward kinematics at q, unless the last call computed it at exactly this q
-  void kinematicsAt(const VectorQ& q);
 
   const RobotModel& robot_;
   std::vector<ProtectionZone> zones_;

@@ -22,11 +22,15 @@ struct KinematicsData {
 std::vector<int> chainLinks(const RobotModel& model);
 
 // The joint that moves link `link`: joints[link], or the coupled joint's.
-const JointModel& linkJoint(const RobotModel& model, int link);
+inline const JointModel& linkJoint(const RobotModel& model, int link) {
+  return link < model.dof() ? model.joints[link] : model.coupled[link - model.dof()].joint;
+}
 
 // The independent joint whose coordinate moves link `link`: the link's own, or the leader of
 // its coupled joint. d theta / d q of that coordinate is linkJoint(model, link).sign.
-int linkCoordinate(const RobotModel& model, int link);
+inline int linkCoordinate(const RobotModel& model, int link) {
+  return link < model.dof() ? link : model.coupled[link - model.dof()].leader;
+}
 
 // Computes the pose of every link frame and of the end effector at q.
 void forwardKinematics(const RobotModel& model, const VectorQ& q, KinematicsData* data);

@@ -79,7 +79,6 @@ class Simulation {
   std::unique_ptr<CollisionWorld> world_;
   std::unique_ptr<TeleopController> controller_;
   std::unique_ptr<PhysicsWorld> physics_;
-  KinematicsData kinematics_;
   std::vector<double> last_contact_time_;  // per obstacle, -inf if never [s]
   SimulationStep last_;
   long ticks_ = 0;
