@@ -22,7 +22,10 @@ enum class Dynamics {
 struct SimulationOptions {
   FilterMode mode = FilterMode::kTrTr;
   Dynamics dynamics = Dynamics::kMultiBody;
-  int substeps = 2;          // physics steps per control period
+  // physics steps per control period: one, the 2 ms of the thesis's 500 Hz tick (a UR5
+  // e-series controller's period, and MuJoCo's default time step); the velocity servo is solved
+  // implicitly with the contacts, so a longer step stays stable
+  int substeps = 1;
   double contact_debounce = 0.1;  // a contact counts as a new onset after this long apart [s]
   VsdParameters vsd;         // spring-damper baseline parameters
 };
