@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 
 #include <BulletCollision/BroadphaseCollision/btDbvt.h>
 #include <BulletCollision/CollisionShapes/btCapsuleShape.h>
@@ -64,6 +65,21 @@ struct CollisionWorld::Impl {
   };
   std::vector<Candidate> candidates;
 
+  // The signed distances computed since the arm and each obstacle last moved, per pair of arm
+  // geometry and obstacle: a simulation measures the clearance of the pose that its next tick's
+  // query starts from, so the near pairs are computed once. Every change of pose starts a new
+  // epoch; a pair's distance is current if computed in or after the epochs of the last changes
+  // of the arm and of its obstacle.
+  struct Known {
+    std::uint64_t epoch = 0;  // when it was computed (0: never)
+    ShapeDistance d;
+  };
+  std::uint64_t epoch = 1;
+  std::uint64_t arm_moved = 1;
+  std::vector<std::uint64_t> obstacle_moved;
+  std::vector<Known> known_capsules;  // [capsule * obstacles + obstacle]
+  std::vector<Known> known_points;    // [point * obstacles + obstacle]
+
   std::vector<std::unique_ptr<btCapsuleShapeZ>> capsule_shapes;
   std::vector<Eigen::Isometry3d> X_L_capsule;
   std::vector<btTransform> capsule_poses;
@@ -92,6 +108,19 @@ struct CollisionWorld::Impl {
   }
   const btTransform& armPose(ArmGeometry g, int index) const {
     return g == ArmGeometry::kCapsules ? capsule_poses[index] : point_poses[index];
+  }
+
+  // The signed distance of arm geometry `g`'s piece `index` to obstacle `obstacle`, computed
+  // unless it is current; updatePoses(g) first.
+  const ShapeDistance& distance(ArmGeometry g, int index, int obstacle) {
+    std::vector<Known>& known = g == ArmGeometry::kCapsules ? known_capsules : known_points;
+    Known& k = known[static_cast<std::size_t>(index) * obstacle_shapes.size() + obstacle];
+    if (k.epoch < arm_moved || k.epoch < obstacle_moved[obstacle]) {
+      k.d = signedDistance(armShape(g, index), armPose(g, index), *obstacle_shapes[obstacle],
+                           obstacle_poses[obstacle]);
+      k.epoch = epoch;
+    }
+    return k.d;
   }
 
   // Brings the poses of geometry `g` up to the last setArmPose().
@@ -137,6 +166,9 @@ CollisionWorld::CollisionWorld(const RobotModel& robot, std::vector<ObstacleMode
   impl_->hits.reserve(obstacles_.size());
   impl_->candidates.reserve(std::max(capsules_.size(), robot.points.size()) * obstacles_.size());
   impl_->stack.reserve(128);
+  impl_->obstacle_moved.assign(obstacles_.size(), 1);
+  impl_->known_capsules.resize(capsules_.size() * obstacles_.size());
+  impl_->known_points.resize(robot.points.size() * obstacles_.size());
 }
 
 CollisionWorld::~CollisionWorld() = default;
@@ -150,6 +182,7 @@ void CollisionWorld::setArmPose(const KinematicsData& kinematics) {
     same = impl_->X_W_L[i].matrix() == kinematics.X_W_L[i].matrix();
   }
   if (same) return;
+  impl_->arm_moved = ++impl_->epoch;
   std::copy_n(kinematics.X_W_L.begin(), links, impl_->X_W_L.begin());
   impl_->capsule_poses_stale = true;
   impl_->point_poses_stale = true;
@@ -158,6 +191,7 @@ void CollisionWorld::setArmPose(const KinematicsData& kinematics) {
 void CollisionWorld::setObstaclePose(int i, const Eigen::Isometry3d& X_W_O) {
   obstacles_[i].X_W_O = X_W_O;
   impl_->obstacle_poses[i] = toBt(X_W_O);
+  impl_->obstacle_moved[i] = ++impl_->epoch;
   btDbvtVolume volume = impl_->obstacleVolume(i);
   impl_->tree.update(impl_->leaves[i], volume);
 }
@@ -170,9 +204,7 @@ void CollisionWorld::setObstacleVelocity(int i, const Eigen::Vector3d& v_W,
 
 GeometryDistance CollisionWorld::distance(ArmGeometry geometry, int index, int obstacle) const {
   impl_->updatePoses(geometry, capsules_);  // a cache: the answer is that of the last setArmPose()
-  const ShapeDistance d =
-      signedDistance(impl_->armShape(geometry, index), impl_->armPose(geometry, index),
-                     *impl_->obstacle_shapes[obstacle], impl_->obstacle_poses[obstacle]);
+  const ShapeDistance& d = impl_->distance(geometry, index, obstacle);
   GeometryDistance out;
   out.link = geometry == ArmGeometry::kCapsules ? capsules_[index].link
                                                  : impl_->robot.points[index].link;
@@ -258,9 +290,7 @@ CollisionWorld::Clearance CollisionWorld::clearance(ArmGeometry geometry, double
     if (k.gap > 0.0 && k.gap >= c.protected_only) break;  // protected_only >= any
     const bool is_protected = obstacles_[k.obstacle].is_protected;
     if (!is_protected && k.gap > 0.0 && k.gap >= c.any) continue;
-    const ShapeDistance d =
-        signedDistance(impl_->armShape(geometry, k.geometry), impl_->armPose(geometry, k.geometry),
-                       *impl_->obstacle_shapes[k.obstacle], impl_->obstacle_poses[k.obstacle]);
+    const ShapeDistance& d = impl_->distance(geometry, k.geometry, k.obstacle);
     if (!d.valid) continue;
     c.any = std::min(c.any, d.distance);
     if (is_protected) c.protected_only = std::min(c.protected_only, d.distance);

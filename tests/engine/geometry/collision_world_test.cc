@@ -299,6 +299,75 @@ TEST(CollisionWorld, SetObstaclePoseMovesTheObstacle) {
 }
 
 
+// The world keeps each pair's distance until the arm or that obstacle moves: after any sequence
+// of arm moves (some to the same pose again), obstacle moves, queries and clearances, in any
+// order, every answer is exactly that of a new world made at the current poses.
+TEST(CollisionWorld, KeptDistancesAreThoseOfANewWorldAtTheSamePoses) {
+  Rng rng(77);
+  const RobotModel robot = twoLinkRobot();
+  std::vector<ObstacleModel> obstacles;
+  for (int i = 0; i < 4; ++i) {
+    const Isometry3d X = pose(rng.inBox(Vector3d(0.6, 0.6, 0.2)), rng.uniform(0, 3), rng.unit());
+    obstacles.push_back(i % 2 ? sphereObstacle(0.08, X) : boxObstacle(Vector3d(0.1, 0.05, 0.08), X));
+  }
+  CollisionWorld world(robot, obstacles);
+  VectorQ q = jointValues({0.3, -0.4});
+  poseArm(robot, q, &world);
+  int arm_moves = 0, obstacle_moves = 0, compared = 0;
+  for (int step = 0; step < 400; ++step) {
+    switch (static_cast<int>(rng.uniform(0, 4))) {
+      case 0:  // the arm moves, or is given the pose it has
+        if (rng.uniform(0, 1) < 0.7) {
+          q = jointValues({rng.uniform(-2, 2), rng.uniform(-2, 2)});
+          ++arm_moves;
+        }
+        poseArm(robot, q, &world);
+        break;
+      case 1: {  // one obstacle moves
+        const int o = static_cast<int>(rng.uniform(0, 4));
+        obstacles[o].X_W_O = pose(rng.inBox(Vector3d(0.6, 0.6, 0.2)), rng.uniform(0, 3), rng.unit());
+        world.setObstaclePose(o, obstacles[o].X_W_O);
+        ++obstacle_moves;
+        break;
+      }
+      default: {  // a question, against a new world
+        CollisionWorld fresh(robot, obstacles);
+        poseArm(robot, q, &fresh);
+        const ArmGeometry g = rng.uniform(0, 1) < 0.5 ? ArmGeometry::kCapsules : ArmGeometry::kPoints;
+        SCOPED_TRACE(::testing::Message() << "step " << step);
+        if (rng.uniform(0, 1) < 0.5) {
+          const CollisionWorld::Clearance c = world.clearance(g, 0.25);
+          const CollisionWorld::Clearance e = fresh.clearance(g, 0.25);
+          EXPECT_EQ(c.any, e.any);
+          EXPECT_EQ(c.protected_only, e.protected_only);
+        } else {
+          std::vector<GeometryDistance> rows, expected;
+          world.queryDistances(g, 0.3, false, &rows);
+          fresh.queryDistances(g, 0.3, false, &expected);
+          // the same rows, in the order of each world's own bounding-volume tree
+          for (std::vector<GeometryDistance>* v : {&rows, &expected}) {
+            std::sort(v->begin(), v->end(), [](const GeometryDistance& a, const GeometryDistance& b) {
+              return std::make_pair(a.geometry, a.obstacle) < std::make_pair(b.geometry, b.obstacle);
+            });
+          }
+          ASSERT_EQ(rows.size(), expected.size());
+          for (std::size_t r = 0; r < rows.size(); ++r) {
+            EXPECT_EQ(rows[r].geometry, expected[r].geometry);
+            EXPECT_EQ(rows[r].obstacle, expected[r].obstacle);
+            EXPECT_EQ(rows[r].distance, expected[r].distance);
+            EXPECT_EQ(rows[r].p_W_arm, expected[r].p_W_arm);
+            EXPECT_EQ(rows[r].p_W_obstacle, expected[r].p_W_obstacle);
+            ++compared;
+          }
+        }
+      }
+    }
+  }
+  EXPECT_GT(arm_moves, 30);
+  EXPECT_GT(obstacle_moves, 30);
+  EXPECT_GT(compared, 100);
+}
+
 // One obstacle of each shape 0.2 above the arm (its lowest point at z = 0.25 over x = 0.2): the
 // capsule and the collision point of link 0 report the distance, the normal and the witness
 // points of each on the arm (below) and on the obstacle (above), with their indices.
