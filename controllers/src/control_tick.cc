@@ -57,7 +57,17 @@ const KinematicsData& ControlTick::kinematicsAt(const VectorQ& q) {
   if ((q.array() == q_kinematics_.array()).all()) return kinematics_;  // never true for a NaN
   forwardKinematics(robot_, q, &kinematics_);
   q_kinematics_ = q;
+  jacobian_current_ = false;
   return kinematics_;
+}
+
+const MatrixTQ& ControlTick::jacobianAt(const VectorQ& q) {
+  kinematicsAt(q);
+  if (!jacobian_current_) {
+    endEffectorJacobian(robot_, kinematics_, &J_);
+    jacobian_current_ = true;
+  }
+  return J_;
 }
 
 const std::vector<double>& ControlTick::cullDistances(const VectorQ& q, const VectorQ& qd) {
@@ -82,8 +92,7 @@ void ControlTick::holdStill() {
 const TickResult& ControlTick::tick(const VectorQ& q, const VectorQ& qd, const VectorT& v_user,
                                     const std::vector<GeometryDistance>& distances) {
   // kinematics and the damped inverse
-  kinematicsAt(q);
-  endEffectorJacobian(robot_, kinematics_, &J_);
+  jacobianAt(q);
   if (!q.allFinite() || !qd.allFinite() || !J_.allFinite()) {
     holdStill();
     return result_;

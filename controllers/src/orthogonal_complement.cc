@@ -1,71 +1,91 @@
 #include "glissade/controllers/orthogonal_complement.h"
 
 namespace glissade {
+namespace {
+
+using Column = Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, kMaxTaskDim, 1>;
+
+// Modified Gram-Schmidt of one more column v against the `rank` orthonormal columns of G: each
+// projection subtracted from the updated vector in turn, and a second pass that restores the
+// orthogonality lost to rounding when the columns are nearly dependent. `r`, if given, adds up
+// v's coordinates on those columns.
+void orthogonalise(const Eigen::Matrix<double, kMaxTaskDim, kMaxTaskDim>& G, int rank, int dim,
+                   Column* v, double* r = nullptr) {
+  for (int pass = 0; pass < 2; ++pass) {
+    for (int j = 0; j < rank; ++j) {
+      const double c = G.col(j).head(dim).dot(*v);
+      if (r != nullptr) r[j] += c;
+      *v -= c * G.col(j).head(dim);
+    }
+  }
+}
+
+}  // namespace
+
+int normalsBasis(const double* normals, int dim, int count, NormalsBasis* basis, double tolerance) {
+  basis->rank = 0;
+  for (int k = 0; k < count && basis->rank < dim; ++k) {
+    Column v = Eigen::Map<const Eigen::VectorXd>(normals + static_cast<std::ptrdiff_t>(k) * dim, dim);
+    const double norm0 = v.norm();
+    if (norm0 <= 0.0) continue;
+    double r[kMaxTaskDim] = {};
+    orthogonalise(basis->Q, basis->rank, dim, &v, r);
+    const double norm = v.norm();
+    if (norm <= tolerance * norm0) continue;  // linearly dependent: nothing of its own
+    const int j = basis->rank++;
+    basis->Q.col(j).head(dim) = v / norm;
+    for (int b = 0; b < j; ++b) basis->R(b, j) = r[b];
+    basis->R(j, j) = norm;
+    basis->kept[j] = k;
+  }
+  return basis->rank;
+}
 
 int orthogonalComplement(const double* normals, int dim, int count, SlidingBasis* basis,
                          double tolerance) {
-  // the orthonormal vectors found so far, first from the normals then from the identity
-  Eigen::Matrix<double, kMaxTaskDim, kMaxTaskDim> G;
-  int rank = 0;
+  // the normals first, then the identity's columns against everything found so far
+  NormalsBasis span;
+  int rank = normalsBasis(normals, dim, count, &span, tolerance);
   int complement = 0;
   basis->resize(dim, dim);
-  const int total = count + dim;
-  for (int k = 0; k < total && rank < dim; ++k) {
-    // column k of V = [M I]
-    Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, kMaxTaskDim, 1> v(dim);
-    const bool from_identity = k >= count;
-    if (from_identity) {
-      v.setZero();
-      v[k - count] = 1.0;
-    } else {
-      v = Eigen::Map<const Eigen::VectorXd>(normals + static_cast<std::ptrdiff_t>(k) * dim, dim);
-    }
-    const double norm0 = v.norm();
-    if (norm0 <= 0.0) continue;
-    // modified Gram-Schmidt: subtract each projection from the updated vector in turn; a
-    // second pass restores orthogonality lost to rounding when columns are nearly dependent
-    for (int pass = 0; pass < 2; ++pass) {
-      for (int j = 0; j < rank; ++j) v -= G.col(j).head(dim).dot(v) * G.col(j).head(dim);
-    }
+  for (int k = 0; k < dim && rank < dim; ++k) {
+    Column v = Column::Unit(dim, k);
+    orthogonalise(span.Q, rank, dim, &v);
     const double norm = v.norm();
-    if (norm <= tolerance * norm0) continue;  // linearly dependent: a zero column of U
-    G.col(rank).head(dim) = v / norm;
-    if (from_identity) basis->col(complement++) = G.col(rank).head(dim);
+    if (norm <= tolerance) continue;  // in the span already: a zero column of U
+    span.Q.col(rank).head(dim) = v / norm;
+    basis->col(complement++) = span.Q.col(rank).head(dim);
     ++rank;
   }
   basis->conservativeResize(dim, complement);
   return complement;
 }
 
+VectorT projectOnComplement(const double* normals, int dim, int count, const VectorT& v) {
+  if (count == 0) return v;
+  NormalsBasis span;
+  const int rank = normalsBasis(normals, dim, count, &span);
+  if (rank == dim) return VectorT::Zero(dim);  // nothing left to slide along
+  // U U^T v = v - Q Q^T v: U's columns and Q's together are an orthonormal basis of the space
+  Column out = v;
+  orthogonalise(span.Q, rank, dim, &out);
+  return out;
+}
+
 int minimumNormCorrection(const double* normals, int dim, int count, const double* gaps,
                           VectorT* delta, double tolerance) {
-  Eigen::Matrix<double, kMaxTaskDim, kMaxTaskDim> Q;  // q_b as columns
+  NormalsBasis span;
+  const int rank = normalsBasis(normals, dim, count, &span, tolerance);
+  // normal_k . delta = sum_{b <= j} R_bj y_b = gaps[k] for the j-th independent normal k:
+  // forward substitution
   double y[kMaxTaskDim];
-  int rank = 0;
   delta->setZero(dim);
-  for (int k = 0; k < count && rank < dim; ++k) {
-    const auto n = Eigen::Map<const Eigen::VectorXd>(normals + static_cast<std::ptrdiff_t>(k) * dim, dim);
-    Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, kMaxTaskDim, 1> v = n;
-    const double norm0 = v.norm();
-    if (norm0 <= 0.0) continue;
-    double r[kMaxTaskDim] = {};  // R_bk, b < rank: n's coordinates on the q_b
-    for (int pass = 0; pass < 2; ++pass) {
-      for (int b = 0; b < rank; ++b) {
-        const double c = Q.col(b).head(dim).dot(v);
-        r[b] += c;
-        v -= c * Q.col(b).head(dim);
-      }
-    }
-    const double norm = v.norm();
-    if (norm <= tolerance * norm0) continue;  // dependent: no equation of its own
-    Q.col(rank).head(dim) = v / norm;
-    // n . delta = sum_{b < rank} r_b y_b + norm y_rank = gaps[k]
+  for (int j = 0; j < rank; ++j) {
     double known = 0.0;
-    for (int b = 0; b < rank; ++b) known += r[b] * y[b];
-    y[rank] = (gaps[k] - known) / norm;
-    ++rank;
+    for (int b = 0; b < j; ++b) known += span.R(b, j) * y[b];
+    y[j] = (gaps[span.kept[j]] - known) / span.R(j, j);
   }
-  for (int b = 0; b < rank; ++b) *delta += y[b] * Q.col(b).head(dim);
+  for (int b = 0; b < rank; ++b) *delta += y[b] * span.Q.col(b).head(dim);
   return rank;
 }
 

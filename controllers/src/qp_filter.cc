@@ -1,6 +1,7 @@
 #include "glissade/controllers/qp_filter.h"
 
 #include "glissade/controllers/nnls.h"
+#include "glissade/controllers/orthogonal_complement.h"
 #include "glissade/controllers/sliding_filter.h"
 
 namespace glissade {

@@ -31,16 +31,6 @@ struct SubspaceProjection {
 
 }  // namespace
 
-VectorT projectOnComplement(const double* normals, int dim, int count, const VectorT& v) {
-  if (count == 0) return v;
-  SlidingBasis U;
-  const int k = orthogonalComplement(normals, dim, count, &U);
-  VectorT out = VectorT::Zero(dim);
-  // the sum of the projections of v on each allowed sliding direction
-  for (int i = 0; i < k; ++i) out += U.col(i).dot(v) * U.col(i);
-  return out;
-}
-
 bool correctForRates(const LimitationSet& set, const int* indices, int count, VectorT* v) {
   bool moving = false;
   for (int a = 0; a < count; ++a) moving = moving || set[indices[a]].rate != 0.0;

@@ -70,5 +70,39 @@ TEST(OrthogonalComplement, RandomSetsGiveAnOrthonormalComplement) {
   }
 }
 
+// The TR-TR step from the normals' basis alone is the thesis's U U^T v, with U from [M I].
+TEST(OrthogonalComplement, ProjectionIsUUTransposeOfTheCommand) {
+  std::mt19937 rng(12);
+  std::normal_distribution<double> g;
+  int full = 0, dependent = 0;
+  for (int trial = 0; trial < 2000; ++trial) {
+    const int dim = trial % 2 ? 6 : 3;
+    const int count = std::uniform_int_distribution<int>(0, dim + 2)(rng);
+    Eigen::MatrixXd M(dim, count);
+    for (int j = 0; j < count; ++j) {
+      for (int i = 0; i < dim; ++i) M(i, j) = g(rng);
+    }
+    if (count >= 2 && trial % 3 == 0) {
+      M.col(1) = 2.0 * M.col(0);  // a dependent column
+      ++dependent;
+    }
+    VectorT v(dim);
+    for (int i = 0; i < dim; ++i) v[i] = g(rng);
+    SlidingBasis U;
+    const int k = orthogonalComplement(M.data(), dim, count, &U);
+    const VectorT expected = k == 0 ? VectorT(VectorT::Zero(dim)) : VectorT(U * (U.transpose() * v));
+    const VectorT projected = projectOnComplement(M.data(), dim, count, v);
+    ASSERT_EQ(projected.size(), dim);
+    EXPECT_LT((projected - expected).norm(), 1e-12 * v.norm()) << "trial " << trial;
+    if (k == 0) {
+      EXPECT_TRUE((projected.array() == 0.0).all()) << "trial " << trial;  // exactly: the arm stops
+      ++full;
+    }
+    if (count == 0) EXPECT_TRUE((projected.array() == v.array()).all());
+  }
+  EXPECT_GT(full, 100);
+  EXPECT_GT(dependent, 300);
+}
+
 }  // namespace
 }  // namespace glissade

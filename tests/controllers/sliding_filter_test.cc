@@ -1,5 +1,6 @@
 // The sliding filter: chapter 1's two planes, chapter 3's TR-TR vs T-T/R-R, and its guarantees.
 #include "glissade/controllers/sliding_filter.h"
+#include "glissade/controllers/orthogonal_complement.h"
 
 #include <gtest/gtest.h>
 

@@ -63,6 +63,8 @@ class ControlTick {
   // Forward kinematics at q, unless the last call computed it at exactly this q (a simulation
   // that measures the state it reached makes the next tick's kinematics this way).
   const KinematicsData& kinematicsAt(const VectorQ& q);
+  // The end-effector Jacobian at q, kept with the kinematics in the same way.
+  const MatrixTQ& jacobianAt(const VectorQ& q);
 
   void setMode(FilterMode mode) { filter_.setMode(mode); }
   FilterMode mode() const { return filter_.mode(); }
@@ -91,6 +93,7 @@ class ControlTick {
   KinematicsData kinematics_;
   VectorQ q_kinematics_;  // the q kinematics_ holds (NaN: none yet)
   MatrixTQ J_;
+  bool jacobian_current_ = false;  // J_ is that of kinematics_
   DampedInverse inverse_;
   LimitationBuilder builder_;
   VelocityFilter filter_;

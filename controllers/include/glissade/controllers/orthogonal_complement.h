@@ -9,6 +9,20 @@ namespace glissade {
 using SlidingBasis = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor,
                                    kMaxTaskDim, kMaxTaskDim>;
 
+// The orthonormal basis that modified Gram-Schmidt (two passes) makes of a set of normals, in
+// their order: normal kept[j] = sum_{b <= j} R(b, j) Q.col(b). A normal within `tolerance` of
+// the span of those before it (relative to its norm) is skipped.
+struct NormalsBasis {
+  Eigen::Matrix<double, kMaxTaskDim, kMaxTaskDim> Q;
+  Eigen::Matrix<double, kMaxTaskDim, kMaxTaskDim> R;  // upper triangle, rank x rank
+  int kept[kMaxTaskDim] = {};                          // index of each independent normal
+  int rank = 0;
+};
+
+// `normals` holds `count` column vectors of dimension `dim`. Returns the rank.
+int normalsBasis(const double* normals, int dim, int count, NormalsBasis* basis,
+                 double tolerance = 1e-9);
+
 // Modified Gram-Schmidt on [M I] (thesis eq. 3.12-3.21). `normals` holds `count` column
 // vectors of dimension `dim`. Linearly dependent columns (residual below `tolerance` of their
 // original norm) are skipped. On return `basis` (dim x k) holds the orthonormal directions that
@@ -17,11 +31,15 @@ using SlidingBasis = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen
 int orthogonalComplement(const double* normals, int dim, int count, SlidingBasis* basis,
                          double tolerance = 1e-9);
 
-// The same Gram-Schmidt on the normals alone, for the smallest delta in their span with
-// normal_a . delta = gaps[a]: q_1..q_r orthonormalise the independent normals in order, so that
-// normal_p = sum_{b <= p} R_bp q_b, and delta = sum_b y_b q_b with R^T y = gaps solved by forward
-// substitution. A normal within `tolerance` of the span of those before it adds no equation
-// (its gap is met as far as that span allows). Returns the rank r.
+// v projected on the orthogonal complement of the normals, U U^T v with U as above, computed
+// as v - Q Q^T v from the normals' basis alone (the same Gram-Schmidt's first columns): the
+// TR-TR step. Zero when the normals span the space.
+VectorT projectOnComplement(const double* normals, int dim, int count, const VectorT& v);
+
+// The smallest delta in the normals' span with normal_a . delta = gaps[a]: delta = sum_b y_b q_b
+// over the normals' basis, with R^T y = gaps solved by forward substitution. A normal within
+// `tolerance` of the span of those before it adds no equation (its gap is met as far as that
+// span allows). Returns the rank r.
 int minimumNormCorrection(const double* normals, int dim, int count, const double* gaps,
                           VectorT* delta, double tolerance = 1e-9);
 

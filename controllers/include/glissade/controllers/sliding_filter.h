@@ -37,10 +37,6 @@ class SlidingFilter {
   SlidingParameters params_;
 };
 
-// Projects `v` (dimension dim) on the orthogonal complement of the `count` normals stacked as
-// columns in `normals`; the TR-TR step. Exposed for the tests and the QP cross-check.
-VectorT projectOnComplement(const double* normals, int dim, int count, const VectorT& v);
-
 // For moving limitations: the smallest change of v, within the span of the listed limitations'
 // normals, that brings each to normal . v = rate. Returns false (v unchanged) when every listed
 // rate is zero and v already lies on them, the static case.
