@@ -107,10 +107,8 @@ const SimulationStep& Simulation::step(const VectorT& v_user) {
   contacts_ += last_.contact_onsets;
   contacts_unprotected_ += last_.contact_onsets_unprotected;
   measure();
-  // executed end-effector velocity at the new state
-  MatrixTQ J;
-  endEffectorJacobian(scene_.robot, controller_->kinematics(), &J);
-  last_.v_executed = J * last_.qd;
+  // executed end-effector velocity at the new state (the Jacobian is the next tick's)
+  last_.v_executed = controller_->jacobianAt(last_.q) * last_.qd;
   return last_;
 }
 

@@ -32,6 +32,7 @@ class TeleopController {
   const KinematicsData& kinematics() const { return tick_.kinematics(); }
   // Forward kinematics at q, kept for a tick at the same q (ControlTick::kinematicsAt).
   const KinematicsData& kinematicsAt(const VectorQ& q) { return tick_.kinematicsAt(q); }
+  const MatrixTQ& jacobianAt(const VectorQ& q) { return tick_.jacobianAt(q); }
   const MatrixTQ& jacobian() const { return tick_.jacobian(); }
   const DampedInverse& inverse() const { return tick_.inverse(); }
   const LimitationSet& limitations() const { return tick_.limitations(); }
