@@ -169,9 +169,9 @@ void checkSize(const ScanRecipe& recipe, double size) {
   throw InputError(recipe.input, 0, "size",
                    formatted("%.4g m across", size) + " (the bounding box's diagonal at scale " +
                        formatted("%.6g", recipe.scale) + (recipe.crop ? ", cropped" : "") + ")",
-                   formatted("a scan at most %.4g m across (--max-size, max_size in a scan recipe), "
-                             "the size of a robot's surroundings",
-                             recipe.max_size) +
+                   "a scan at most " + formatted("%.4g", recipe.max_size) +
+                       " m across (--max-size, max_size in a scan recipe), the size of a robot's "
+                       "surroundings" +
                        advice);
 }
 

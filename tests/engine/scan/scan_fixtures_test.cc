@@ -160,7 +160,8 @@ TEST(ScanFixtures, AMeshInMillimetresIsRefusedAtOnceNamingTheScaleThenFitsWithIt
   recipe.input = testing::writeTempFile("part-mm.stl", testing::binaryStlBytes(torus));
   const std::string refusal = pipelineRefusal(recipe);
   EXPECT_NE(refusal.find("part-mm.stl: size: 331.1 m across (the bounding box's diagonal at scale 1): "
-                         "expected a scan at most 20 m across (--max-size"),
+                         "expected a scan at most 20 m across (--max-size, max_size in a scan "
+                         "recipe), the size of a robot's surroundings"),
             std::string::npos) << refusal;
   EXPECT_NE(refusal.find("--scale 0.001 (--units mm"), std::string::npos) << refusal;
   // in metres it is 0.229 m across, and enclosed within the bound
