@@ -71,6 +71,7 @@ TraceWriter::TraceWriter(const std::string& path, const RobotModel& robot) : pat
 TraceWriter::~TraceWriter() { finish(); }
 
 void TraceWriter::write(const SimulationStep& step, FilterMode mode) {
+  if (file_ == nullptr) throw std::logic_error(path_ + ": a tick written to the trace after close()");
   filling_.push_back(Tick{step, mode});
   if (static_cast<int>(filling_.size()) == kBlockTicks) handOff();
 }

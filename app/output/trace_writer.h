@@ -32,7 +32,7 @@ class TraceWriter {
   TraceWriter(const TraceWriter&) = delete;
   TraceWriter& operator=(const TraceWriter&) = delete;
 
-  // Queues one tick, run in filter mode `mode`.
+  // Queues one tick, run in filter mode `mode` (a std::logic_error after close()).
   void write(const SimulationStep& step, FilterMode mode);
   // Returns once every tick queued so far is written to the file.
   void flush();

@@ -149,6 +149,7 @@ TEST(TraceWriter, FlushPutsEveryRowQueuedSoFarOnDisk) {
   trace.close();
   trace.close();  // a second close does nothing
   EXPECT_EQ(lineCount(path), 1 + k);
+  EXPECT_THROW(trace.write(stepAt(k), FilterMode::kTrTr), std::logic_error);
 }
 
 TEST(TraceWriter, TheDestructorWritesWhatIsLeft) {
