@@ -98,7 +98,9 @@ TEST(OrthogonalComplement, ProjectionIsUUTransposeOfTheCommand) {
       EXPECT_TRUE((projected.array() == 0.0).all()) << "trial " << trial;  // exactly: the arm stops
       ++full;
     }
-    if (count == 0) EXPECT_TRUE((projected.array() == v.array()).all());
+    if (count == 0) {
+      EXPECT_TRUE((projected.array() == v.array()).all());
+    }
   }
   EXPECT_GT(full, 100);
   EXPECT_GT(dependent, 300);
