@@ -47,17 +47,25 @@ TEST(OrthogonalComplement, ThirdColumnOfTheExample) {
   EXPECT_LT((U.col(0) - u3.normalized()).cwiseAbs().maxCoeff(), 1e-12);
 }
 
+// A random set of normals for trial `trial`: 3-D or 6-D, 0 to dim + 2 of them, the second a
+// multiple of the first in every third trial.
+Eigen::MatrixXd randomNormals(int trial, std::mt19937* rng) {
+  std::normal_distribution<double> g;
+  const int dim = trial % 2 ? 6 : 3;
+  const int count = std::uniform_int_distribution<int>(0, dim + 2)(*rng);
+  Eigen::MatrixXd M(dim, count);
+  for (int j = 0; j < count; ++j) {
+    for (int i = 0; i < dim; ++i) M(i, j) = g(*rng);
+  }
+  if (count >= 2 && trial % 3 == 0) M.col(1) = 2.0 * M.col(0);  // a dependent column
+  return M;
+}
+
 TEST(OrthogonalComplement, RandomSetsGiveAnOrthonormalComplement) {
   std::mt19937 rng(11);
-  std::normal_distribution<double> g;
   for (int trial = 0; trial < 2000; ++trial) {
-    const int dim = trial % 2 ? 6 : 3;
-    const int count = std::uniform_int_distribution<int>(0, dim + 2)(rng);
-    Eigen::MatrixXd M(dim, count);
-    for (int j = 0; j < count; ++j) {
-      for (int i = 0; i < dim; ++i) M(i, j) = g(rng);
-    }
-    if (count >= 2 && trial % 3 == 0) M.col(1) = 2.0 * M.col(0);  // a dependent column
+    const Eigen::MatrixXd M = randomNormals(trial, &rng);
+    const int dim = static_cast<int>(M.rows()), count = static_cast<int>(M.cols());
     SlidingBasis U;
     const int k = orthogonalComplement(M.data(), dim, count, &U);
     const int rank = count == 0 ? 0 : static_cast<int>(Eigen::FullPivLU<Eigen::MatrixXd>(M).rank());
@@ -76,16 +84,9 @@ TEST(OrthogonalComplement, ProjectionIsUUTransposeOfTheCommand) {
   std::normal_distribution<double> g;
   int full = 0, dependent = 0;
   for (int trial = 0; trial < 2000; ++trial) {
-    const int dim = trial % 2 ? 6 : 3;
-    const int count = std::uniform_int_distribution<int>(0, dim + 2)(rng);
-    Eigen::MatrixXd M(dim, count);
-    for (int j = 0; j < count; ++j) {
-      for (int i = 0; i < dim; ++i) M(i, j) = g(rng);
-    }
-    if (count >= 2 && trial % 3 == 0) {
-      M.col(1) = 2.0 * M.col(0);  // a dependent column
-      ++dependent;
-    }
+    const Eigen::MatrixXd M = randomNormals(trial, &rng);
+    const int dim = static_cast<int>(M.rows()), count = static_cast<int>(M.cols());
+    dependent += count >= 2 && trial % 3 == 0;
     VectorT v(dim);
     for (int i = 0; i < dim; ++i) v[i] = g(rng);
     SlidingBasis U;
