@@ -48,7 +48,7 @@ class TraceWriter {
 
   void handOff();    // gives the filling block to the writer, waiting while it is a block behind
   void writeRows();  // the writing thread
-  void finish();     // flushes, stops the thread and closes the file; returns the write error
+  void finish();     // flushes, stops the thread and closes the file (the error stays in error_)
 
   std::FILE* file_ = nullptr;
   std::string path_;
