@@ -1,6 +1,7 @@
 #include "cli/run_command.h"
 
 #include <chrono>
+#include <exception>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -102,7 +103,14 @@ nlohmann::json runScene(const RunOptions& options) {
   }
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-  trace.close();  // every row on disk, or the error that kept one off it
+  // every row on disk, or the error that kept one off it, reported once the summary (which does
+  // not come from the trace) is written
+  std::exception_ptr trace_error;
+  try {
+    trace.close();
+  } catch (const std::exception&) {
+    trace_error = std::current_exception();
+  }
 
   nlohmann::json summary = summarize(sim, wall);
   summary["seed"] = options.seed;
@@ -114,6 +122,7 @@ nlohmann::json runScene(const RunOptions& options) {
     summary["gl"] = headlessGlJson(recorder->context());
   }
   writeJson(options.out + "/summary.json", summary);
+  if (trace_error) std::rethrow_exception(trace_error);
   return summary;
 }
 

@@ -4,7 +4,10 @@
 #include <gtest/gtest.h>
 
 #include <array>
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -141,6 +144,22 @@ TEST(RunCli, BadArgumentsExitWithCode2) {
   std::tie(code, err) = runGlissade("run --scene " + std::string(300, 'x') + " --out " + out);
   EXPECT_EQ(code, 2);
   EXPECT_NE(err.find("expected a scene file or a name"), std::string::npos) << err;
+}
+
+// A trace that cannot be written (its file on a full disk: /dev/full fails every write with
+// ENOSPC) ends the run with an error naming it, after summary.json is written.
+TEST(RunCli, ATraceOnAFullDiskIsAnErrorAndTheSummaryIsKept) {
+  const std::string out = outDir("full_disk");
+  std::filesystem::remove_all(out);
+  std::filesystem::create_directories(out);
+  std::filesystem::create_symlink("/dev/full", out + "/trace.csv");
+  auto [code, err] = runGlissade("run --scene ch1-waypoints --duration 2 --out " + out);
+  EXPECT_EQ(code, 2);
+  EXPECT_NE(err.find(out + "/trace.csv: the trace could not be written: " + std::strerror(ENOSPC)),
+            std::string::npos)
+      << err;
+  const nlohmann::json summary = nlohmann::json::parse(readFile(out + "/summary.json"));
+  EXPECT_EQ(summary["ticks"].get<long>(), 1000);
 }
 
 }  // namespace
