@@ -52,7 +52,8 @@ int stress(const StressCommandOptions& o) {
   if (o.threads < 0 || o.threads > 256) {
     throw InputError("--threads: " + std::to_string(o.threads) + ": expected 0 (all cores) to 256");
   }
-  if (const std::string given = givenChainOption(o.base, o.tip, o.task_space); o.robot.empty() && !given.empty()) {
+  if (const std::string given = givenChainOption(o.base, o.tip, o.task_space);
+      o.robot.empty() && !given.empty()) {
     throw InputError(given + ": expected --robot with it (the UR5 and the Jaco have their own chains)");
   }
   StressOptions s;

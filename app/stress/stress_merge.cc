@@ -182,15 +182,11 @@ StressReport mergeStress(const std::vector<StressReport>& shards, const std::vec
       m.limited_ticks += s.limited_ticks;
       m.penetrations += s.penetrations;
       // in episode order, so the first of equal worst cases is kept, as in one sweep
-      if (s.worst_penetration > m.worst_penetration) {
-        m.worst_penetration = s.worst_penetration;
-        m.worst_penetration_episode = s.worst_penetration_episode;
-      }
+      keepWorst(s.worst_penetration, s.worst_penetration_episode, &m.worst_penetration,
+                &m.worst_penetration_episode);
       m.joint_limit_violations += s.joint_limit_violations;
-      if (s.worst_joint_excess > m.worst_joint_excess) {
-        m.worst_joint_excess = s.worst_joint_excess;
-        m.worst_joint_excess_episode = s.worst_joint_excess_episode;
-      }
+      keepWorst(s.worst_joint_excess, s.worst_joint_excess_episode, &m.worst_joint_excess,
+                &m.worst_joint_excess_episode);
       m.nan += s.nan;
       m.speed_excess_ticks += s.speed_excess_ticks;
       m.worst_speed_excess = std::max(m.worst_speed_excess, s.worst_speed_excess);

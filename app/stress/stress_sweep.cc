@@ -475,15 +475,11 @@ StressReport runStress(const StressOptions& options, const std::function<void(in
       s.ticks += r.ticks;
       s.limited_ticks += r.limited_ticks;
       s.penetrations += r.penetration > 1e-3;
-      if (r.penetration > s.worst_penetration) {
-        s.worst_penetration = r.penetration;
-        s.worst_penetration_episode = options.first_episode + e;
-      }
+      keepWorst(r.penetration, options.first_episode + e, &s.worst_penetration,
+                &s.worst_penetration_episode);
       s.joint_limit_violations += r.joint_excess > 1e-3;
-      if (r.joint_excess > s.worst_joint_excess) {
-        s.worst_joint_excess = r.joint_excess;
-        s.worst_joint_excess_episode = options.first_episode + e;
-      }
+      keepWorst(r.joint_excess, options.first_episode + e, &s.worst_joint_excess,
+                &s.worst_joint_excess_episode);
       s.nan += r.nan;
       s.speed_excess_ticks += r.speed_excess_ticks;
       s.worst_speed_excess = std::max(s.worst_speed_excess, r.speed_excess);

@@ -69,6 +69,15 @@ struct ModeStress {
   }
 };
 
+// Keeps `value` and its episode as the worst case when it is worse than `*worst` (so the first
+// of equal worst cases stays, in episode order).
+inline void keepWorst(double value, int episode, double* worst, int* worst_episode) {
+  if (value > *worst) {
+    *worst = value;
+    *worst_episode = episode;
+  }
+}
+
 struct StressReport {
   StressOptions options;  // (its robots left empty: `robots` names them)
   std::string robots;     // the arms swept, as robotsLabel() names them

@@ -20,9 +20,19 @@ void orthogonalise(const Eigen::Matrix<double, kMaxTaskDim, kMaxTaskDim>& G, int
   }
 }
 
-}  // namespace
+// The orthonormal basis that modified Gram-Schmidt (two passes) makes of a set of normals, in
+// their order: normal kept[j] = sum_{b <= j} R(b, j) Q.col(b). A normal within `tolerance` of
+// the span of those before it (relative to its norm) is skipped.
+struct NormalsBasis {
+  Eigen::Matrix<double, kMaxTaskDim, kMaxTaskDim> Q;
+  Eigen::Matrix<double, kMaxTaskDim, kMaxTaskDim> R;  // upper triangle, rank x rank
+  int kept[kMaxTaskDim] = {};                          // index of each independent normal
+  int rank = 0;
+};
 
-int normalsBasis(const double* normals, int dim, int count, NormalsBasis* basis, double tolerance) {
+// `normals` holds `count` column vectors of dimension `dim`. Returns the rank.
+int normalsBasis(const double* normals, int dim, int count, NormalsBasis* basis,
+                 double tolerance = 1e-9) {
   basis->rank = 0;
   for (int k = 0; k < count && basis->rank < dim; ++k) {
     Column v = Eigen::Map<const Eigen::VectorXd>(normals + static_cast<std::ptrdiff_t>(k) * dim, dim);
@@ -40,6 +50,8 @@ int normalsBasis(const double* normals, int dim, int count, NormalsBasis* basis,
   }
   return basis->rank;
 }
+
+}  // namespace
 
 int orthogonalComplement(const double* normals, int dim, int count, SlidingBasis* basis,
                          double tolerance) {

@@ -88,8 +88,8 @@ struct CollisionWorld::Impl {
   // the link poses of the last setArmPose(); each geometry's poses are formed from them when a
   // query first needs them (a tick queries one geometry: the other costs nothing)
   std::vector<Eigen::Isometry3d> X_W_L;
-  bool capsule_poses_stale = true;
-  bool point_poses_stale = true;
+  std::uint64_t capsules_placed = 0;  // the epoch each geometry was last placed in (0: never)
+  std::uint64_t points_placed = 0;
 
   explicit Impl(const RobotModel& r) : robot(r) {}
   ~Impl() {
@@ -125,17 +125,17 @@ struct CollisionWorld::Impl {
 
   // Brings the poses of geometry `g` up to the last setArmPose().
   void updatePoses(ArmGeometry g, const std::vector<ArmCapsule>& capsules) {
-    if (g == ArmGeometry::kCapsules && capsule_poses_stale) {
+    if (g == ArmGeometry::kCapsules && capsules_placed < arm_moved) {
       for (std::size_t i = 0; i < capsules.size(); ++i) {
         capsule_poses[i] = toBt(X_W_L[capsules[i].link] * X_L_capsule[i]);
       }
-      capsule_poses_stale = false;
-    } else if (g == ArmGeometry::kPoints && point_poses_stale) {
+      capsules_placed = epoch;
+    } else if (g == ArmGeometry::kPoints && points_placed < arm_moved) {
       for (std::size_t i = 0; i < robot.points.size(); ++i) {
         const CollisionPointModel& p = robot.points[i];
         point_poses[i] = btTransform(btMatrix3x3::getIdentity(), toBt(X_W_L[p.link] * p.p_L));
       }
-      point_poses_stale = false;
+      points_placed = epoch;
     }
   }
 };
@@ -184,8 +184,6 @@ void CollisionWorld::setArmPose(const KinematicsData& kinematics) {
   if (same) return;
   impl_->arm_moved = ++impl_->epoch;
   std::copy_n(kinematics.X_W_L.begin(), links, impl_->X_W_L.begin());
-  impl_->capsule_poses_stale = true;
-  impl_->point_poses_stale = true;
 }
 
 void CollisionWorld::setObstaclePose(int i, const Eigen::Isometry3d& X_W_O) {

@@ -22,10 +22,10 @@ struct DampingParameters {
 // (one control tick), and cyclic plane rotations of column pairs (Eigen's Jacobi rotations,
 // applied to V alike) make them orthogonal to rounding in three or four sweeps (the last finds
 // nothing left to turn) instead of the six or seven a start from V = I takes. Then
-// A = U diag(s) with s the column lengths, and J^+ = V diag(1 / (s^2 + lambda^2)) A^T needs no U. The result is the SVD of J either way, to
-// rounding: a far J only costs the cold number of sweeps. Every kColdStartEvery calls (and after
-// reset() or a change of dimensions) V starts from the identity, so rounding in the accumulated
-// basis cannot build up.
+// A = U diag(s) with s the column lengths, and J^+ = V diag(1 / (s^2 + lambda^2)) A^T needs no
+// U. The result is the SVD of J either way, to rounding: a far J only costs the cold number of
+// sweeps. Every kColdStartEvery calls (and after reset() or a change of dimensions) V starts
+// from the identity, so rounding in the accumulated basis cannot build up.
 class DampedInverse {
  public:
   explicit DampedInverse(DampingParameters params = {}) : params_(params) {}

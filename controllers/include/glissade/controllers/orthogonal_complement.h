@@ -9,20 +9,6 @@ namespace glissade {
 using SlidingBasis = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor,
                                    kMaxTaskDim, kMaxTaskDim>;
 
-// The orthonormal basis that modified Gram-Schmidt (two passes) makes of a set of normals, in
-// their order: normal kept[j] = sum_{b <= j} R(b, j) Q.col(b). A normal within `tolerance` of
-// the span of those before it (relative to its norm) is skipped.
-struct NormalsBasis {
-  Eigen::Matrix<double, kMaxTaskDim, kMaxTaskDim> Q;
-  Eigen::Matrix<double, kMaxTaskDim, kMaxTaskDim> R;  // upper triangle, rank x rank
-  int kept[kMaxTaskDim] = {};                          // index of each independent normal
-  int rank = 0;
-};
-
-// `normals` holds `count` column vectors of dimension `dim`. Returns the rank.
-int normalsBasis(const double* normals, int dim, int count, NormalsBasis* basis,
-                 double tolerance = 1e-9);
-
 // Modified Gram-Schmidt on [M I] (thesis eq. 3.12-3.21). `normals` holds `count` column
 // vectors of dimension `dim`. Linearly dependent columns (residual below `tolerance` of their
 // original norm) are skipped. On return `basis` (dim x k) holds the orthonormal directions that
