@@ -64,7 +64,15 @@ Polytope computeHull(const std::vector<Vector3d>& points) {
       hull.triangles.push_back({loop[0], loop[i], loop[i + 1]});
     }
   }
-  for (const auto& t : hull.triangles) {
+  for (const Vector3d& p : hull.vertices) hull.centre += p;
+  hull.centre /= static_cast<double>(hull.vertices.size());
+  for (auto& t : hull.triangles) {
+    // outward: the centre (inside the hull) behind every facet; Bullet's facet loops are not
+    // all wound the same way
+    if ((hull.vertices[t[1]] - hull.vertices[t[0]]).cross(hull.vertices[t[2]] - hull.vertices[t[0]]).dot(
+            hull.vertices[t[0]] - hull.centre) < 0.0) {
+      std::swap(t[1], t[2]);
+    }
     const Vector3d& a = hull.vertices[t[0]];
     const Vector3d& b = hull.vertices[t[1]];
     const Vector3d& c = hull.vertices[t[2]];
@@ -75,8 +83,6 @@ Polytope computeHull(const std::vector<Vector3d>& points) {
     hull.offsets.push_back(unit.dot(a));
   }
   hull.volume = std::max(0.0, hull.volume);
-  for (const Vector3d& p : hull.vertices) hull.centre += p;
-  hull.centre /= static_cast<double>(hull.vertices.size());
   for (const Vector3d& p : hull.vertices) hull.radius = std::max(hull.radius, (p - hull.centre).norm());
   return hull;
 }
