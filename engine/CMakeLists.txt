@@ -40,15 +40,15 @@ endfunction()
 
 glissade_engine_layer(io
   SOURCES command_script.cc csv_row.cc input_error.cc mesh_file.cc off_mesh.cc ply_header.cc
-          ply_mesh.cc stl_mesh.cc weld_vertices.cc yaml_reader.cc
+          ply_mesh.cc stl_mesh.cc triangle_soup.cc weld_vertices.cc yaml_reader.cc
   PUBLIC glissade::kinematics yaml-cpp
   PRIVATE PkgConfig::ASSIMP)
 
 # Bullet stays out of app/: only geometry and sim link it (bullet_shapes.h is for sim)
 glissade_engine_layer(geometry
   SOURCES bullet_hull.cc bullet_shapes.cc collision_points.cc collision_world.cc
-          convex_decomposition.cc cylinder_distance.cc enclosing_capsule.cc epa.cc gjk.cc
-          penetration_probe.cc signed_distance.cc simplex.cc triangle_mesh.cc
+          convex_decomposition.cc cylinder_distance.cc enclosing_capsule.cc epa.cc flat_region_split.cc gjk.cc
+          penetration_probe.cc planar_regions.cc signed_distance.cc simplex.cc triangle_mesh.cc
   PUBLIC glissade::controllers glissade::io
   PRIVATE PkgConfig::BULLET CGAL::CGAL ${HACD_LIBRARY})
 

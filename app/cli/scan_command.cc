@@ -318,6 +318,7 @@ nlohmann::json scanToScene(const ScanOptions& o) {
   report["inside_parts_dropped"] = d.dropped_inside_parts;
   report["split_parts"] = d.split_parts;
   report["slab_parts"] = d.slab_parts;
+  report["free_space_parts"] = d.free_space_parts;
   report["size_m"] = r.size;
   report["reconstructed_points"] = r.reconstructed_points;
   report["output_vertices"] = d.output_vertices;
@@ -356,12 +357,19 @@ std::string scanReportText(const nlohmann::json& r) {
   }
   s << line;
   std::snprintf(line, sizeof line,
-                "output     %d convex parts (%d added by splitting to the margin bound, %d slabs, "
+                "output     %d convex parts (%d added by splitting to the margin bound or off free space, %d slabs, "
                 "%d inside others dropped), %d vertices, %d faces\n",
                 r["parts"].get<int>(), r["split_parts"].get<int>(), r["slab_parts"].get<int>(),
                 r["inside_parts_dropped"].get<int>(), r["output_vertices"].get<int>(),
                 r["output_faces"].get<int>());
   s << line;
+  if (r["free_space_parts"].get<int>() > 0) {
+    std::snprintf(line, sizeof line,
+                  "warning    %d parts still cover space far from every scanned point (the part budget "
+                  "was reached; a larger --part-budget splits them)\n",
+                  r["free_space_parts"].get<int>());
+    s << line;
+  }
   std::snprintf(line, sizeof line, "volume     hulls %.6f m^3 vs mesh %.6f m^3 (overlaps counted twice)\n",
                 r["hull_volume_m3"].get<double>(), r["mesh_volume_m3"].get<double>());
   s << line;

@@ -1,13 +1,17 @@
 #include "glissade/geometry/convex_decomposition.h"
 
 #include "bullet_hull.h"
+#include "flat_region_split.h"
+#include "planar_regions.h"
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <limits>
 #include <numeric>
+#include <optional>
 #include <string>
 #include <unordered_map>
 #include <utility>
@@ -367,69 +371,206 @@ bool reportHacdProgress(const char* /*message*/, double percent, double /*concav
   return true;
 }
 
-// Runs HACD on `mesh` and returns, for every cluster, the mesh vertices of its triangles.
-// `progress` is told the fraction of HACD's graph simplification done.
-std::vector<std::vector<Vector3d>> clusterWithHacd(const TriangleSoup& mesh,
-                                                   const DecompositionOptions& options,
-                                                   const std::function<void(double)>& progress) {
-  // HACD normalises a copy of the points to a bounding diagonal of 2 * scale
+// HACD's connection distance, of the mesh's bounding diagonal: separate components nearer than
+// 1.5 % are joined (HACD's default, 30 of its 2,000)
+constexpr double kConnectDistance = 0.015;
+// clusters are merged past max_parts only within this many times the concavity asked for
+constexpr double kMostMergeConcavity = 8.0;
+
+// Runs HACD once on `mesh`, down to at least `min_clusters` clusters, and returns for every
+// cluster the indices of its triangles' vertices (a vertex on the border of clusters is in each
+// of them). `concavity` is the concavity allowed [m] (infinity: any), `connect_distance` the
+// distance within which separate components are joined, of the mesh's bounding diagonal.
+// `progress` is told the fraction of HACD's simplification done.
+std::vector<std::vector<int>> runHacd(const TriangleSoup& mesh, std::size_t min_clusters,
+                                      double concavity, double connect_distance,
+                                      int max_hull_vertices,
+                                      const std::function<void(double)>& progress) {
+  // HACD rescales a copy of the points to a bounding diagonal of 2 * kScale, in place
+  constexpr double kScale = 1000.0;  // HACD's default scale factor
+  Eigen::AlignedBox3d box;
   std::vector<HACD::Vec3<HACD::Real>> points;
   points.reserve(mesh.vertices.size());
-  for (const Vector3d& v : mesh.vertices) points.emplace_back(v.x(), v.y(), v.z());
+  for (const Vector3d& v : mesh.vertices) {
+    points.emplace_back(v.x(), v.y(), v.z());
+    box.extend(v);
+  }
   std::vector<HACD::Vec3<long>> triangles;
   triangles.reserve(mesh.triangles.size());
   for (const auto& t : mesh.triangles) triangles.emplace_back(t[0], t[1], t[2]);
+  const double diagonal = box.diagonal().norm();
+  const double normalised_concavity =
+      std::isfinite(concavity) && diagonal > 0.0 ? concavity / diagonal * 2.0 * kScale
+                                                 : std::numeric_limits<double>::max();
+  HACD::HACD hacd;
+  hacd.SetPoints(points.data());
+  hacd.SetNPoints(points.size());
+  hacd.SetTriangles(triangles.data());
+  hacd.SetNTriangles(triangles.size());
+  hacd.SetNClusters(min_clusters);
+  hacd.SetConcavity(normalised_concavity);
+  hacd.SetConnectDist(connect_distance * 2.0 * kScale);
+  hacd.SetAddExtraDistPoints(true);
+  hacd.SetAddFacesPoints(false);
+  hacd.SetNVerticesPerCH(static_cast<std::size_t>(max_hull_vertices));
+  hacd.SetCallBack(&reportHacdProgress);
+  std::vector<std::vector<int>> clusters;
+  hacd_progress = &progress;
+  const bool computed = hacd.Compute(false, false);
+  hacd_progress = nullptr;
+  if (!computed) return clusters;
+  clusters.resize(hacd.GetNClusters());
+  const long* partition = hacd.GetPartition();
+  for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
+    const long c = partition[t];
+    if (c < 0 || c >= static_cast<long>(clusters.size())) continue;
+    for (int v : mesh.triangles[t]) clusters[c].push_back(v);
+  }
+  for (std::vector<int>& c : clusters) {
+    std::sort(c.begin(), c.end());
+    c.erase(std::unique(c.begin(), c.end()), c.end());
+  }
+  clusters.erase(std::remove_if(clusters.begin(), clusters.end(), [](const auto& c) { return c.empty(); }),
+                 clusters.end());
+  return clusters;
+}
 
-  auto run = [&](std::size_t min_clusters, double concavity, double connect_distance) {
-    std::vector<HACD::Vec3<HACD::Real>> copy = points;  // HACD rescales its input in place
-    HACD::HACD hacd;
-    hacd.SetPoints(copy.data());
-    hacd.SetNPoints(copy.size());
-    hacd.SetTriangles(triangles.data());
-    hacd.SetNTriangles(triangles.size());
-    hacd.SetNClusters(min_clusters);
-    hacd.SetConcavity(concavity);
-    hacd.SetConnectDist(connect_distance);
-    hacd.SetAddExtraDistPoints(true);
-    hacd.SetAddFacesPoints(false);
-    hacd.SetNVerticesPerCH(static_cast<std::size_t>(options.max_hull_vertices));
-    hacd.SetCallBack(&reportHacdProgress);
-    std::vector<std::vector<Vector3d>> clusters;
-    hacd_progress = &progress;
-    const bool computed = hacd.Compute(false, false);
-    hacd_progress = nullptr;
-    if (!computed) return clusters;
-    // the vertices of every cluster's triangles, each once; a vertex on the border of
-    // clusters goes to each of them
-    clusters.resize(hacd.GetNClusters());
-    const long* partition = hacd.GetPartition();
-    std::vector<std::vector<int>> members(clusters.size());
-    for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
-      const long c = partition[t];
-      if (c < 0 || c >= static_cast<long>(clusters.size())) continue;
-      for (int v : mesh.triangles[t]) members[c].push_back(v);
+// The convex clusters of `mesh`: for every cluster, the mesh vertices of its triangles. With
+// options.planar_regions_apart, large near-planar regions (a floor, a wall, a table top) are
+// split apart by splitFlatRegion, and HACD clusters the rest of the mesh. HACD measures no concavity in a flat cluster (an L-shaped floor
+// became one convex slab), and a large flat cluster beside others in one graph had every merge
+// with them measured by ray casts from all its points, which took up to 37 s on noise-free room
+// clouds (docs/performance.md). `progress` is told the fraction done.
+std::vector<std::vector<Vector3d>> clusterWithHacd(const TriangleSoup& mesh,
+                                                   const DecompositionOptions& options,
+                                                   const std::function<void(double)>& progress) {
+  Eigen::AlignedBox3d box;
+  for (const Vector3d& v : mesh.vertices) box.extend(v);
+  const double diagonal = box.diagonal().norm();
+  const double concavity = options.concavity * diagonal;
+  // with planar_regions_apart, the large near-planar regions: within 1e-3 of the diagonal of a
+  // plane and 5 degrees of its normal, at least 5 % of the triangles (and 32)
+  PlanarRegions planar;
+  std::vector<int> large;
+  std::vector<bool> in_rest(mesh.triangles.size(), true);
+  if (options.planar_regions_apart) {
+    planar = findPlanarRegions(mesh, 1e-3 * diagonal, 5.0 * M_PI / 180.0);
+    const int least = std::max(32, static_cast<int>(mesh.triangles.size() / 20));
+    for (std::size_t r = 0; r < planar.sizes.size(); ++r) {
+      if (planar.sizes[r] >= least) large.push_back(static_cast<int>(r));
     }
-    for (std::size_t c = 0; c < clusters.size(); ++c) {
-      std::sort(members[c].begin(), members[c].end());
-      members[c].erase(std::unique(members[c].begin(), members[c].end()), members[c].end());
-      for (int v : members[c]) clusters[c].push_back(mesh.vertices[v]);
+    for (std::size_t t = 0; t < mesh.triangles.size(); ++t) in_rest[t] = planar.sizes[planar.of_triangle[t]] < least;
+  }
+  const TriangleSoup rest = large.empty() ? mesh : keepTriangles(mesh, in_rest);
+
+  // progress in proportion to the triangles clustered
+  double done = 0.0;
+  auto part_progress = [&](const TriangleSoup& part) {
+    const double share = static_cast<double>(part.triangles.size()) / mesh.triangles.size();
+    return [&progress, done, share](double f) {
+      if (progress) progress(std::min(1.0, done + share * f));
+    };
+  };
+  auto verticesOf = [](const TriangleSoup& part, const std::vector<std::vector<int>>& members) {
+    std::vector<std::vector<Vector3d>> clusters(members.size());
+    for (std::size_t c = 0; c < members.size(); ++c) {
+      for (int v : members[c]) clusters[c].push_back(part.vertices[v]);
     }
-    clusters.erase(std::remove_if(clusters.begin(), clusters.end(),
-                                  [](const auto& c) { return c.empty(); }),
-                   clusters.end());
     return clusters;
   };
-
-  constexpr double kScale = 1000.0;  // HACD's default scale factor
-  const double normalised_concavity = options.concavity * 2.0 * kScale;
-  // the fewest clusters within the concavity allowed
-  std::vector<std::vector<Vector3d>> clusters = run(1, normalised_concavity, 30.0);
-  if (static_cast<int>(clusters.size()) > options.max_parts) {
-    // too many: merge down to max_parts whatever the concavity, joining separate components
-    clusters = run(static_cast<std::size_t>(options.max_parts),
-                   std::numeric_limits<double>::max(), 4.0 * kScale);
+  std::vector<std::vector<Vector3d>> planar_clusters;
+  for (std::size_t k = 0; k < large.size(); ++k) {
+    const int r = large[k];
+    // what max_parts leaves this region: one part for each region after it and for the rest
+    const int budget = std::max(1, options.max_parts - static_cast<int>(planar_clusters.size()) -
+                                       static_cast<int>(large.size() - k - 1) - (rest.triangles.empty() ? 0 : 1));
+    std::vector<bool> in_region(mesh.triangles.size());
+    for (std::size_t t = 0; t < mesh.triangles.size(); ++t) in_region[t] = planar.of_triangle[t] == r;
+    const TriangleSoup region = keepTriangles(mesh, in_region);
+    std::vector<std::vector<Vector3d>> clusters =
+        verticesOf(region, splitFlatRegion(region, planar.normals[r], concavity, budget));
+    if (clusters.empty()) clusters.push_back(region.vertices);
+    for (auto& c : clusters) planar_clusters.push_back(std::move(c));
+    done += static_cast<double>(region.triangles.size()) / mesh.triangles.size();
   }
-  return clusters;
+  std::vector<std::vector<Vector3d>> rest_clusters;
+  if (!rest.triangles.empty()) {
+    rest_clusters = verticesOf(rest, runHacd(rest, 1, concavity, kConnectDistance, options.max_hull_vertices,
+                                             part_progress(rest)));
+    if (rest_clusters.empty()) rest_clusters.push_back(rest.vertices);
+  }
+  // too many: the rest merged down to what max_parts leaves it, the concavity allowed doubled
+  // until it fits or reaches kMostMergeConcavity times the concavity asked for. Never across
+  // more than HACD's connection distance: clusters of things far apart (the seams of a room's
+  // far walls) merged into one hull would fill the room's air with an obstacle
+  const int wanted = std::max(1, options.max_parts - static_cast<int>(planar_clusters.size()));
+  for (double allowed = 2.0 * concavity;
+       static_cast<int>(rest_clusters.size()) > wanted && allowed <= kMostMergeConcavity * concavity;
+       allowed *= 2.0) {
+    done = 0.0;
+    std::vector<std::vector<Vector3d>> merged =
+        verticesOf(rest, runHacd(rest, static_cast<std::size_t>(wanted), allowed, kConnectDistance,
+                                 options.max_hull_vertices, part_progress(rest)));
+    if (!merged.empty()) rest_clusters = std::move(merged);
+  }
+  for (auto& c : rest_clusters) planar_clusters.push_back(std::move(c));
+  return planar_clusters;
+}
+
+// The enclosed points in cubic cells of side `cell`, for nearness queries.
+class PointGrid {
+ public:
+  PointGrid(const std::vector<Vector3d>& points, double cell) : points_(points), cell_(cell) {
+    for (std::size_t i = 0; i < points.size(); ++i) cells_[key(points[i])].push_back(static_cast<int>(i));
+  }
+  // Whether some point lies within `cell` of p.
+  bool anyNear(const Vector3d& p) const {
+    const Eigen::Vector3d c = (p / cell_).array().floor();
+    for (int dx = -1; dx <= 1; ++dx) {
+      for (int dy = -1; dy <= 1; ++dy) {
+        for (int dz = -1; dz <= 1; ++dz) {
+          const auto it = cells_.find(key(c.x() + dx, c.y() + dy, c.z() + dz));
+          if (it == cells_.end()) continue;
+          for (int i : it->second) {
+            if ((points_[i] - p).squaredNorm() <= cell_ * cell_) return true;
+          }
+        }
+      }
+    }
+    return false;
+  }
+
+ private:
+  static std::uint64_t key(double x, double y, double z) {
+    auto bits = [](double v) { return static_cast<std::uint64_t>(static_cast<std::int64_t>(v)) & 0x1FFFFF; };
+    return bits(x) << 42 | bits(y) << 21 | bits(z);
+  }
+  std::uint64_t key(const Vector3d& p) const {
+    const Eigen::Vector3d c = (p / cell_).array().floor();
+    return key(c.x(), c.y(), c.z());
+  }
+  const std::vector<Vector3d>& points_;
+  double cell_;
+  std::unordered_map<std::uint64_t, std::vector<int>> cells_;
+};
+
+// Whether the hull holds a point of a grid (spaced half the grid's cell, or coarser to keep to
+// 20,000 points) farther than the grid's cell from every enclosed point: free space it covers.
+bool coversFreeSpace(const Polytope& hull, const PointGrid& grid, double free_distance) {
+  if (hull.triangles.empty() || hull.volume <= 0.0) return false;
+  Eigen::AlignedBox3d box;
+  for (const Vector3d& v : hull.vertices) box.extend(v);
+  const Vector3d size = box.sizes();
+  const double spacing = std::max(0.5 * free_distance, std::cbrt(size.prod() / 20000.0));
+  for (double x = box.min().x() + 0.5 * spacing; x < box.max().x(); x += spacing) {
+    for (double y = box.min().y() + 0.5 * spacing; y < box.max().y(); y += spacing) {
+      for (double z = box.min().z() + 0.5 * spacing; z < box.max().z(); z += spacing) {
+        const Vector3d p(x, y, z);
+        if (planeExcess(p, hull) <= 0.0 && !grid.anyNear(p)) return true;
+      }
+    }
+  }
+  return false;
 }
 
 void validate(const TriangleSoup& mesh, const std::vector<Vector3d>& enclosed,
@@ -460,16 +601,18 @@ void validate(const TriangleSoup& mesh, const std::vector<Vector3d>& enclosed,
     }
   }
   if (options.max_parts < 1 || options.max_hull_vertices < 4 || !(options.concavity >= 0.0) ||
-      !(options.max_margin >= 0.0) || options.part_budget < 1 || !(options.slab_thickness >= 0.0)) {
+      !(options.max_margin >= 0.0) || options.part_budget < 1 || !(options.slab_thickness >= 0.0) ||
+      !(options.max_free_distance > 0.0)) {
     throw InputError("convex decomposition: options: max_parts " +
                      std::to_string(options.max_parts) + ", max_hull_vertices " +
                      std::to_string(options.max_hull_vertices) + ", concavity " +
                      std::to_string(options.concavity) + ", max_margin " +
                      std::to_string(options.max_margin) + ", part_budget " +
                      std::to_string(options.part_budget) + ", slab_thickness " +
-                     std::to_string(options.slab_thickness) +
+                     std::to_string(options.slab_thickness) + ", max_free_distance " +
+                     std::to_string(options.max_free_distance) +
                      ": expected max_parts >= 1, max_hull_vertices >= 4, concavity >= 0, "
-                     "max_margin >= 0, part_budget >= 1, slab_thickness >= 0");
+                     "max_margin >= 0, part_budget >= 1, slab_thickness >= 0, max_free_distance > 0");
   }
 }
 
@@ -597,8 +740,17 @@ std::vector<ConvexPart> decomposeConvex(const TriangleSoup& mesh,
 
   // parts over the margin bound: rebuilt on the points they enclose (no longer the decimated
   // surface's), then the worst split in two at its median across its longest principal axis,
-  // until every margin is within the bound or the budget is spent
-  if (std::isfinite(options.max_margin)) {
+  // until every margin is within the bound or the budget is spent; then, the same way, parts
+  // that hold free space (farther than max_free_distance from every enclosed point), the
+  // largest first
+  const bool check_free = std::isfinite(options.max_free_distance);
+  std::vector<bool> free(hulls.size(), false);
+  if (std::isfinite(options.max_margin) || check_free) {
+    std::optional<PointGrid> grid;
+    if (check_free) grid.emplace(enclosed, options.max_free_distance);
+    auto checkFree = [&](std::size_t h) {
+      free[h] = check_free && members[h].size() >= 2 && coversFreeSpace(hulls[h], *grid, options.max_free_distance);
+    };
     auto rebuild = [&](std::size_t h) {
       std::vector<Vector3d> points;
       points.reserve(members[h].size());
@@ -607,17 +759,31 @@ std::vector<ConvexPart> decomposeConvex(const TriangleSoup& mesh,
       hulls[h] = partHull(points, options, least_thickness, &slab);
       slabs[h] = slab;
       margins[h] = marginOf(hulls[h], enclosed, members[h]);
+      checkFree(h);
     };
     for (std::size_t h = 0; h < hulls.size(); ++h) {
-      if (margins[h] > options.max_margin && !members[h].empty()) rebuild(h);
+      if (margins[h] > options.max_margin && !members[h].empty()) {
+        rebuild(h);
+      } else {
+        checkFree(h);
+      }
     }
     while (static_cast<int>(hulls.size()) < options.part_budget) {
-      // the worst part of two points or more (one point lies in its own hull)
+      // the worst part of two points or more (one point lies in its own hull) over the margin
+      // bound, else the largest holding free space
       std::size_t worst = hulls.size();
       for (std::size_t h = 0; h < hulls.size(); ++h) {
-        if (members[h].size() >= 2 && (worst == hulls.size() || margins[h] > margins[worst])) worst = h;
+        if (members[h].size() >= 2 && margins[h] > options.max_margin &&
+            (worst == hulls.size() || margins[h] > margins[worst])) {
+          worst = h;
+        }
       }
-      if (worst == hulls.size() || margins[worst] <= options.max_margin) break;
+      if (worst == hulls.size()) {
+        for (std::size_t h = 0; h < hulls.size(); ++h) {
+          if (free[h] && (worst == hulls.size() || hulls[h].volume > hulls[worst].volume)) worst = h;
+        }
+      }
+      if (worst == hulls.size()) break;
       // the median across the longest principal axis of its points
       std::vector<int>& all = members[worst];
       Vector3d mean = Vector3d::Zero();
@@ -634,6 +800,7 @@ std::vector<ConvexPart> decomposeConvex(const TriangleSoup& mesh,
       hulls.emplace_back();
       slabs.push_back(false);
       margins.push_back(0.0);
+      free.push_back(false);
       members.push_back(std::move(upper));
       rebuild(worst);
       rebuild(hulls.size() - 1);
@@ -677,6 +844,7 @@ std::vector<ConvexPart> decomposeConvex(const TriangleSoup& mesh,
     r.hull_volume += hulls[h].volume;
     r.max_outside_distance = std::max(r.max_outside_distance, margins[h]);
     r.slab_parts += slabs[h] ? 1 : 0;
+    r.free_space_parts += free[h] ? 1 : 0;
   }
   r.parts = static_cast<int>(parts.size());
   r.seconds_reduce = secondsSince(start);

@@ -20,26 +20,6 @@ double secondsSince(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
-// Keeps the triangles marked in `keep_triangle`, and only the vertices they use.
-TriangleSoup keepTriangles(const TriangleSoup& in, const std::vector<bool>& keep_triangle) {
-  TriangleSoup out;
-  std::vector<int> index(in.vertices.size(), -1);
-  for (std::size_t t = 0; t < in.triangles.size(); ++t) {
-    if (!keep_triangle[t]) continue;
-    std::array<int, 3> tri;
-    for (int k = 0; k < 3; ++k) {
-      int& i = index[in.triangles[t][k]];
-      if (i < 0) {
-        i = static_cast<int>(out.vertices.size());
-        out.vertices.push_back(in.vertices[in.triangles[t][k]]);
-      }
-      tri[k] = i;
-    }
-    out.triangles.push_back(tri);
-  }
-  return out;
-}
-
 // Keeps the triangles whose three vertices are all marked in `keep_vertex`.
 TriangleSoup keepTrianglesOf(const TriangleSoup& in, const std::vector<bool>& keep_vertex) {
   std::vector<bool> keep(in.triangles.size());
@@ -327,6 +307,13 @@ ScanResult runScanPipeline(const ScanRecipe& recipe, const ScanProgress& progres
   options.max_margin = recipe.max_margin;
   options.part_budget = std::max(recipe.part_budget, recipe.decomposition.max_parts);
   options.slab_thickness = recipe.max_margin;
+  // a cloud's parts cover no space farther than kFreeDistanceMargins margins from every point:
+  // HACD's concavity, measured along normals that an open scan does not orient, let clusters of
+  // a room's seams span the room's air
+  if (report.point_cloud) {
+    options.max_free_distance = kFreeDistanceMargins * recipe.max_margin;
+    options.planar_regions_apart = true;
+  }
   const double start = report.point_cloud ? 0.25 : 0.1;
   result.parts = decomposeConvex(mesh, enclosed, options, &report.decomposition,
                                  [&](double f) { tell(start + (1.0 - start) * f, "decomposing"); });

@@ -119,8 +119,12 @@ TEST(ScanCommand, APointCloudBecomesAFragmentAnotherSceneIncludes) {
                                        "include: [hippo.yaml]\n"
                                        "obstacles:\n  - {name: post, shape: sphere, radius: 0.05, pose: {xyz: [-0.5, 0, 0.3]}}\n";
   const Scene scene = loadSceneWithScans(dir + "/room.yaml");
-  ASSERT_GE(scene.obstacles.size(), 2u);
-  EXPECT_LE(scene.obstacles.size(), 13u);
+  // the fragment's parts (HACD's 12 at most, then split off free space) and the post
+  const std::size_t at = out.find("output     ");
+  ASSERT_NE(at, std::string::npos) << out;
+  const std::size_t parts = std::stoul(out.substr(at + 11));
+  EXPECT_GE(parts, 1u);
+  EXPECT_EQ(scene.obstacles.size(), parts + 1);
   EXPECT_EQ(scene.obstacles.back().name, "post");
   EXPECT_EQ(scene.fragments.size(), 1u);
   ASSERT_EQ(scene.scan_meshes.size(), 1u);

@@ -242,6 +242,55 @@ TEST(ConvexDecompositionTest, PointsInsideAWallSlabFromARoomScanHaveNoMargin) {
   EXPECT_LT(parts[0].margin, 1e-9);
 }
 
+// A floor as an exactly planar grid of 0.1 m cells over [0, 6] x [0, 5] without the quarter
+// [3, 6] x [2.5, 5] (an L, 4,500 triangles), and a 1 m box standing on it, apart.
+TriangleSoup lShapedFloorWithABox() {
+  TriangleSoup soup;
+  const int nx = 60, ny = 50;
+  auto index = [&](int i, int j) { return j * (nx + 1) + i; };
+  for (int j = 0; j <= ny; ++j) {
+    for (int i = 0; i <= nx; ++i) soup.vertices.emplace_back(0.1 * i, 0.1 * j, 0.0);
+  }
+  for (int j = 0; j < ny; ++j) {
+    for (int i = 0; i < nx; ++i) {
+      if (i >= 30 && j >= 25) continue;  // the notch
+      soup.triangles.push_back({index(i, j), index(i + 1, j), index(i + 1, j + 1)});
+      soup.triangles.push_back({index(i, j), index(i + 1, j + 1), index(i, j + 1)});
+    }
+  }
+  // without the notch's vertices, which no triangle uses
+  return boxSoup(Vector3d(1, 1, 0.01), Vector3d(2, 2, 1.01),
+                 keepTriangles(soup, std::vector<bool>(soup.triangles.size(), true)));
+}
+
+TEST(ConvexDecompositionTest, AnLShapedFloorIsSplitAndItsNotchStaysFree) {
+  // the floor is one large planar region, clustered apart from the box: its parts are slabs
+  // that enclose every vertex, and none covers the notch (the L's convex hull would)
+  const TriangleSoup floor = lShapedFloorWithABox();
+  DecompositionOptions options;
+  options.max_margin = 0.02;
+  options.slab_thickness = 0.02;
+  options.planar_regions_apart = true;
+  DecompositionReport report;
+  const std::vector<ConvexPart> parts = decomposeConvex(floor, options, &report);
+  ASSERT_GE(parts.size(), 3u);  // the box and at least two pieces of the L
+  EXPECT_LE(static_cast<int>(parts.size()), options.max_parts);
+  EXPECT_GE(report.slab_parts, 2);
+  std::vector<SupportCheck> checks;
+  for (const ConvexPart& part : parts) {
+    EXPECT_LE(part.margin, options.max_margin);
+    checks.emplace_back(part);
+  }
+  int uncovered = 0;
+  for (const Vector3d& p : floor.vertices) uncovered += someCovers(checks, p, 1e-9) ? 0 : 1;
+  EXPECT_EQ(uncovered, 0);
+  for (const Vector3d& notch : {Vector3d(4.5, 3.75, 0.0), Vector3d(3.5, 3.0, 0.0), Vector3d(5.5, 4.5, 0.0)}) {
+    EXPECT_FALSE(someCovers(checks, notch, 1e-9)) << notch.transpose();
+  }
+  // and the floor is not lifted: nothing covers a point 0.1 m above its middle, beside the box
+  EXPECT_FALSE(someCovers(checks, Vector3d(1.5, 4.0, 0.1), 1e-9));
+}
+
 TEST(ConvexDecompositionTest, RejectsAnIndexOutOfRange) {
   TriangleSoup soup = boxSoup(Vector3d(0, 0, 0), Vector3d(1, 1, 1));
   soup.triangles[3][1] = 42;

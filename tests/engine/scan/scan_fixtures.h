@@ -29,11 +29,13 @@ inline void addRectanglePoints(const Eigen::Vector3d& origin, const Eigen::Vecto
 
 // A room as a LiDAR scan of it sees it [m]: a 6 x 5 m floor, four walls 2.5 m high, a table
 // (a 1.2 x 0.8 m top at 0.75 m, four legs) and a cabinet (0.5 x 0.4 x 1.8 m), about `count`
-// points in proportion to their areas, 3 mm of noise, and 0.2 % stray points in the room's air.
-inline std::vector<Eigen::Vector3d> roomCloud(int count, std::uint64_t seed) {
+// points in proportion to their areas, `noise` of normal noise (3 mm) and 0.2 % stray points in
+// the room's air. Without noise and strays it is a cloud sampled from the room's CAD model,
+// every point exactly on its plane.
+inline std::vector<Eigen::Vector3d> roomCloud(int count, std::uint64_t seed, double noise = 0.003,
+                                              bool strays = true) {
   std::mt19937_64 rng(seed);
   std::vector<Eigen::Vector3d> points;
-  const double kNoise = 0.003;
   struct Face {
     Eigen::Vector3d origin, a, b;
   };
@@ -59,8 +61,9 @@ inline std::vector<Eigen::Vector3d> roomCloud(int count, std::uint64_t seed) {
   for (const Face& f : faces) area += f.a.cross(f.b).norm();
   for (const Face& f : faces) {
     const int n = static_cast<int>(std::lround(0.998 * count * f.a.cross(f.b).norm() / area));
-    addRectanglePoints(f.origin, f.a, f.b, n, kNoise, &rng, &points);
+    addRectanglePoints(f.origin, f.a, f.b, n, noise, &rng, &points);
   }
+  if (!strays) return points;
   // stray returns in the air (dust, a passer-by)
   std::uniform_real_distribution<double> x(0.5, 5.5), y(0.5, 4.5), z(0.2, 2.3);
   for (int i = 0; i < count / 500; ++i) points.emplace_back(x(rng), y(rng), z(rng));

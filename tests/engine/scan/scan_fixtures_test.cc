@@ -123,6 +123,37 @@ TEST(ScanFixtures, ARoomSizedCloudInMetresBecomesPartsWithinTheMarginBound) {
   }
   ASSERT_EQ(static_cast<int>(cleaned.size()), r.cleaned_points);
   EXPECT_EQ(pointsOutsideParts(scan.parts, cleaned), 0);
+  // the room's air stays free: its middle, above the table, beside the cabinet
+  std::vector<SupportCheck> checks;
+  for (const ConvexPart& part : scan.parts) checks.emplace_back(part);
+  for (const Vector3d& air : {Vector3d(3.0, 2.5, 1.25), Vector3d(2.6, 1.9, 1.0), Vector3d(4.5, 3.5, 1.0)}) {
+    EXPECT_FALSE(someCovers(checks, air, 1e-9)) << air.transpose();
+  }
+}
+
+TEST(ScanFixtures, ANoiseFreeRoomCloudFromACadModelIsEnclosedWithinTheMarginBound) {
+  // 60,000 points exactly on the room's planes, as sampled from a CAD model: its floor and walls
+  // are large planar regions, clustered apart (such clouds took HACD up to 37 s in one graph)
+  const std::vector<Vector3d> room = testing::roomCloud(60000, 11, 0.0, false);
+  ScanRecipe recipe;
+  recipe.input = testing::writeTempFile("cad_room.xyz", testing::xyzText(room));
+  recipe.decomposition.max_hull_vertices = 32;
+  recipe.outliers.neighbours = 0;  // every point is kept, and must be enclosed
+  const ScanResult scan = runScanPipeline(recipe);
+  EXPECT_EQ(scan.report.cleaned_points, static_cast<int>(room.size()));
+  EXPECT_LE(static_cast<int>(scan.parts.size()), recipe.part_budget);
+  EXPECT_GE(scan.report.decomposition.slab_parts, 1);
+  for (const ConvexPart& part : scan.parts) {
+    EXPECT_LE(part.margin, recipe.max_margin);
+    EXPECT_TRUE(hullSpansVolume(part.points));
+  }
+  EXPECT_EQ(pointsOutsideParts(scan.parts, readPointCloudFile(recipe.input)), 0);
+  // the room's air stays free: the middle of the room, and above the table
+  std::vector<SupportCheck> checks;
+  for (const ConvexPart& part : scan.parts) checks.emplace_back(part);
+  for (const Vector3d& air : {Vector3d(3.0, 2.5, 1.25), Vector3d(2.6, 1.9, 1.0), Vector3d(4.5, 3.5, 1.0)}) {
+    EXPECT_FALSE(someCovers(checks, air, 1e-9)) << air.transpose();
+  }
 }
 
 TEST(ScanFixtures, AFlatTableTopSeenFromOneSideBecomesSlabs) {

@@ -60,7 +60,10 @@ TEST(ScanPipelineTest, AKittenCloudPlacedOnTheTableIsEnclosed) {
   EXPECT_EQ(r.cleaned_points, r.input_points - r.outliers_dropped);
   EXPECT_GT(r.cleaned_faces, r.cleaned_points);
   ASSERT_FALSE(scan.parts.empty());
-  EXPECT_LE(static_cast<int>(scan.parts.size()), recipe.decomposition.max_parts);
+  // HACD's parts, then split where a hull held space 10 cm from every point (the kitten's
+  // inside, as a room's air: a cloud does not tell them apart)
+  EXPECT_LE(static_cast<int>(scan.parts.size()), recipe.part_budget);
+  EXPECT_EQ(r.decomposition.free_space_parts, 0);
   for (const ConvexPart& part : scan.parts) {
     EXPECT_LE(static_cast<int>(part.points.size()), recipe.decomposition.max_hull_vertices);
   }

@@ -24,6 +24,16 @@ struct DecompositionOptions {
   // parts exist [m] (infinity: parts as HACD makes them)
   double max_margin = std::numeric_limits<double>::infinity();
   int part_budget = 256;  // most parts that splitting may reach
+  // a part whose hull holds a point farther than this from every enclosed point (a room's air
+  // between the seams of its walls) is split the same way, within `part_budget` [m] (infinity:
+  // not checked). For a cloud: a closed object's inside is far from its points too, and is
+  // split alike where it is thicker than twice this
+  double max_free_distance = std::numeric_limits<double>::infinity();
+  // large near-planar regions of the surface (a floor, a wall) split apart from it, each into
+  // pieces whose hulls stay within `concavity` of the region, and HACD given the rest: the
+  // scan pipeline's way for a cloud's surface, whose flat regions HACD clusters slowly (up to
+  // 37 s on a noise-free room) and measures no concavity in
+  bool planar_regions_apart = false;
   // a part thinner than this along its thinnest principal axis (a table top seen from one
   // side, a flat patch of a scan) becomes a slab this thick about its mid-plane [m]; with 0,
   // only flat parts (thinner than 1e-6 of their extent) do, 1e-3 of their extent thick
@@ -44,7 +54,9 @@ struct DecompositionReport {
   int decimated_triangles = 0;   // triangles given to the decomposition
   int parts = 0;                 // parts returned
   int dropped_inside_parts = 0;  // parts dropped because another part enclosed them
-  int split_parts = 0;           // parts added by splitting parts over max_margin
+  int split_parts = 0;           // parts added by splitting parts over max_margin or over free space
+  int free_space_parts = 0;      // parts still holding space farther than max_free_distance
+                                 // from every enclosed point (part_budget reached)
   int slab_parts = 0;            // parts returned as slabs (thinner than slab_thickness)
   int output_vertices = 0;       // hull vertices of all returned parts
   double mesh_volume = 0.0;      // |volume| of the input by the divergence theorem [m^3]
@@ -61,7 +73,8 @@ struct DecompositionReport {
 // edge collapses first when it has more than options.decimate_to_triangles triangles), each
 // reduced to at most options.max_hull_vertices vertices, with margins such that every input
 // vertex lies inside (hull ⊕ margin) of at least one part. Parts over options.max_margin are
-// split further (up to options.part_budget parts; the caller checks the margins it gets), and
+// split further, and so are parts holding space farther than options.max_free_distance from
+// every enclosed point (up to options.part_budget parts; the caller checks what it gets), and
 // parts thinner than options.slab_thickness are slabs. Parts that lie inside another part are
 // dropped. `report`, when not null, is filled; `progress`, when set, is called with the
 // fraction done in [0, 1]. Throws InputError for an empty mesh, an index out of range or a

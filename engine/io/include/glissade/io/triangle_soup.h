@@ -15,4 +15,8 @@ struct TriangleSoup {
   std::vector<std::array<int, 3>> triangles;  // three indices into `vertices` per triangle
 };
 
+// The triangles of `mesh` marked in `keep` (one flag per triangle), in their order, with only the
+// vertices they use, in the order of first use.
+TriangleSoup keepTriangles(const TriangleSoup& mesh, const std::vector<bool>& keep);
+
 }  // namespace glissade

@@ -44,6 +44,11 @@ struct ScanRecipe {
 // every point.
 inline constexpr int kMostReconstructedPoints = 20000;
 
+// A cloud's parts hold no space farther than this many max_margins from every point of it (10 cm
+// with the default 2 cm): free space, such as a room's air, stays free. A closed object's inside
+// thicker than twice that is split alike (it is not told from air without the scanner's view).
+inline constexpr double kFreeDistanceMargins = 5.0;
+
 // Checks a recipe's numbers; an InputError names the field, its value and what was expected.
 // (The command line and the scene reader check their own fields first, with their own names;
 // this is the last guard before any work.)
