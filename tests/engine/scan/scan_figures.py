@@ -1,13 +1,19 @@
 #!/usr/bin/env python3
-"""The scan figures of docs/performance.md: writes two scans the way the world makes them and
+"""The scan figures of docs/performance.md: writes scans the way the world makes them and
 times `glissade scan` on each (wall time and peak memory, by /usr/bin/time).
 
   tests/engine/scan/scan_figures.py GLISSADE_BINARY WORK_DIR
 
 - room.xyz: a room's LiDAR cloud in metres, 100,000 points (a 6 x 5 m floor, four walls 2.5 m
   high, a table and a cabinet, 3 mm of noise, 0.2 % stray points in the air), seeded;
+- cad-room-N.xyz: the same room sampled from its CAD model, 60,000 points exactly on its planes,
+  no noise and no strays, three seeds;
 - bumpy-torus.stl: a scanned object of 500,000 triangles as binary STL (a triangle soup, as
   scanners' and CAD tools' exports are), 0.4 m across, with bumps of 5 mm.
+
+For each room, the share of its air that the obstacles cover: 20,000 seeded points at least
+0.3 m from every surface of the room, each tested against every part's hull grown by its margin
+(scipy's hull facets, offset by the margin: an outer bound of the obstacle).
 """
 import math
 import random
@@ -18,7 +24,7 @@ import time
 from pathlib import Path
 
 
-def room_cloud(count, seed):
+def room_cloud(count, seed, noise=0.003, strays=True):
     rng = random.Random(seed)
     faces = [((0, 0, 0), (6, 0, 0), (0, 5, 0)),
              ((0, 0, 0), (0, 5, 0), (0, 0, 2.5)), ((6, 0, 0), (0, 0, 2.5), (0, 5, 0)),
@@ -43,9 +49,9 @@ def room_cloud(count, seed):
         n = cross(a, b)
         n = tuple(x / norm(n) for x in n)
         for _ in range(round(0.998 * count * norm(cross(a, b)) / area)):
-            u, v, w = rng.random(), rng.random(), rng.gauss(0.0, 0.003)
+            u, v, w = rng.random(), rng.random(), rng.gauss(0.0, noise) if noise else 0.0
             points.append(tuple(o[k] + u * a[k] + v * b[k] + w * n[k] for k in range(3)))
-    for _ in range(count // 500):
+    for _ in range(count // 500 if strays else 0):
         points.append((rng.uniform(0.5, 5.5), rng.uniform(0.5, 4.5), rng.uniform(0.2, 2.3)))
     return points
 
@@ -73,6 +79,41 @@ def bumpy_torus_stl(path, n, m):
                     out.write(b"\0\0")
 
 
+def air_points(count, seed):
+    """Points of the room's air at least 0.3 m from the floor, the walls, the table and the cabinet."""
+    rng = random.Random(seed)
+    points = []
+    while len(points) < count:
+        p = (rng.uniform(0.3, 5.7), rng.uniform(0.3, 4.7), rng.uniform(0.3, 2.2))
+        near_table = 1.7 < p[0] < 3.5 and 1.2 < p[1] < 2.6 and p[2] < 1.05
+        near_cabinet = p[0] > 4.5 and p[1] > 3.9 and p[2] < 2.1
+        if not near_table and not near_cabinet:
+            points.append(p)
+    return points
+
+
+def covered_air(scene_path, air):
+    """The fraction of `air` inside some scan part (hull facets moved out by the margin)."""
+    import numpy
+    from scipy.spatial import ConvexHull
+    parts, points, margin = [], None, 0.0
+    for line in Path(scene_path).read_text().splitlines():
+        text = line.strip()
+        if text.startswith("- name: scan_"):
+            points = []
+        elif points is not None and text.startswith("- ["):
+            points.append([float(x) for x in text[3:-1].split(",")])
+        elif points is not None and text.startswith("margin:"):
+            margin = float(text.split(":")[1])
+            parts.append((ConvexHull(numpy.array(points)).equations, margin))
+            points = None
+    air = numpy.array(air)
+    inside = numpy.zeros(len(air), dtype=bool)
+    for equations, margin in parts:
+        inside |= numpy.all(air @ equations[:, :3].T + equations[:, 3] <= margin, axis=1)
+    return inside.mean(), len(parts)
+
+
 def timed(command):
     start = time.monotonic()
     run = subprocess.run(["/usr/bin/time", "-f", "%M"] + command, capture_output=True, text=True)
@@ -88,12 +129,23 @@ def main():
     work.mkdir(parents=True, exist_ok=True)
     room = work / "room.xyz"
     room.write_text("".join("%.6f %.6f %.6f\n" % p for p in room_cloud(100000, 7)))
+    scans = [("room cloud, 100,000 points", room, True)]
+    for seed in (1, 2, 3):
+        cad = work / f"cad-room-{seed}.xyz"
+        cad.write_text("".join("%.6f %.6f %.6f\n" % p for p in room_cloud(60000, seed, 0.0, False)))
+        scans.append((f"CAD room cloud, 60,000 points, seed {seed}", cad, True))
     torus = work / "bumpy-torus.stl"
     bumpy_torus_stl(torus, 500, 500)
-    for name, scan in (("room cloud, 100,000 points", room), ("bumpy torus, 500,000 triangles", torus)):
+    scans.append(("bumpy torus, 500,000 triangles", torus, False))
+    air = air_points(20000, 1)
+    for name, scan, is_room in scans:
+        out = work / (scan.stem + ".yaml")
         seconds, mib, report = timed([binary, "scan", str(scan), "--replace-obstacles", "--quiet",
-                                      "--out", str(work / (scan.stem + ".yaml"))])
+                                      "--out", str(out)])
         print(f"== {name}: {seconds:.1f} s, peak {mib:.0f} MiB")
+        if is_room:
+            fraction, parts = covered_air(out, air)
+            print(f"   air covered by its {parts} parts: {100 * fraction:.1f} %")
         print(report)
 
 
