@@ -15,7 +15,9 @@ namespace glissade {
 
 // The knobs of decomposeConvex.
 struct DecompositionOptions {
-  int max_parts = 32;                // most convex parts returned (at least 1)
+  // convex parts HACD's clusters are merged down to (at least 1); more where that would take a
+  // concavity over 8 times `concavity`, and splitting (max_margin, max_free_distance) adds parts
+  int max_parts = 32;
   int max_hull_vertices = 64;        // most vertices per part (at least 4)
   double concavity = 0.01;           // concavity allowed in a part, of the bounding diagonal [-]
   int decimate_to_triangles = 2000;  // meshes above this many triangles are decimated first
@@ -69,7 +71,7 @@ struct DecompositionReport {
   double seconds_reduce = 0.0;        // wall time of hull reduction, margins and dropping [s]
 };
 
-// Splits `mesh` into at most options.max_parts convex parts (HACD on the mesh, decimated with
+// Splits `mesh` into convex parts, about options.max_parts (HACD on the mesh, decimated with
 // edge collapses first when it has more than options.decimate_to_triangles triangles), each
 // reduced to at most options.max_hull_vertices vertices, with margins such that every input
 // vertex lies inside (hull ⊕ margin) of at least one part. Parts over options.max_margin are
