@@ -437,10 +437,11 @@ std::vector<std::vector<int>> runHacd(const TriangleSoup& mesh, std::size_t min_
 
 // The convex clusters of `mesh`: for every cluster, the mesh vertices of its triangles. With
 // options.planar_regions_apart, large near-planar regions (a floor, a wall, a table top) are
-// split apart by splitFlatRegion, and HACD clusters the rest of the mesh. HACD measures no concavity in a flat cluster (an L-shaped floor
-// became one convex slab), and a large flat cluster beside others in one graph had every merge
-// with them measured by ray casts from all its points, which took up to 37 s on noise-free room
-// clouds (docs/performance.md). `progress` is told the fraction done.
+// split apart by splitFlatRegion, and HACD clusters the rest of the mesh. HACD measures no
+// concavity in a flat cluster (an L-shaped floor became one convex slab), and a large flat
+// cluster beside others in one graph had every merge with them measured by ray casts from all
+// its points, which took up to 37 s on noise-free room clouds (docs/performance.md).
+// `progress` is told the fraction done.
 std::vector<std::vector<Vector3d>> clusterWithHacd(const TriangleSoup& mesh,
                                                    const DecompositionOptions& options,
                                                    const std::function<void(double)>& progress) {

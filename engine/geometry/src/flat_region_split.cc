@@ -59,8 +59,12 @@ Buckets bucketTriangles(const std::vector<Vector2d>& uv, const TriangleSoup& reg
   for (std::size_t t = 0; t < region.triangles.size(); ++t) {
     Eigen::AlignedBox2d reach;
     for (int v : region.triangles[t]) reach.extend(uv[v]);
-    for (long i = buckets.index(reach.min().x() - cell, box.min().x()); i <= buckets.index(reach.max().x() + cell, box.min().x()); ++i) {
-      for (long j = buckets.index(reach.min().y() - cell, box.min().y()); j <= buckets.index(reach.max().y() + cell, box.min().y()); ++j) {
+    const long i0 = buckets.index(reach.min().x() - cell, box.min().x());
+    const long i1 = buckets.index(reach.max().x() + cell, box.min().x());
+    const long j0 = buckets.index(reach.min().y() - cell, box.min().y());
+    const long j1 = buckets.index(reach.max().y() + cell, box.min().y());
+    for (long i = i0; i <= i1; ++i) {
+      for (long j = j0; j <= j1; ++j) {
         buckets.triangles[Buckets::key(i, j)].push_back(static_cast<int>(t));
       }
     }
@@ -132,7 +136,9 @@ std::vector<std::vector<int>> splitFlatRegion(const TriangleSoup& region, const 
     std::vector<int> piece = std::move(pending.front());
     pending.pop_front();
     const bool room_to_split = static_cast<int>(done.size() + pending.size()) + 2 <= most_pieces;
-    if (piece.size() < 2 || !room_to_split || !(concavity > 0.0 && coversFarFromTheRegion(uv, region, piece, buckets, concavity))) {
+    const bool holds = piece.size() < 2 || !room_to_split || !(concavity > 0.0) ||
+                       !coversFarFromTheRegion(uv, region, piece, buckets, concavity);
+    if (holds) {
       done.push_back(std::move(piece));
       continue;
     }
