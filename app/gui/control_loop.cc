@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <deque>
 #include <filesystem>
+#include <stdexcept>
 
 #include "glissade/io/input_error.h"
 #include "output/run_summary.h"
@@ -87,7 +88,15 @@ void ControlLoop::stop() {
   changed_.notify_all();
   if (thread_.joinable()) thread_.join();
   std::lock_guard<std::mutex> lock(mutex_);
-  if (trace_) trace_->flush();  // every row traced so far is on disk
+  // every row traced so far is on disk, or the failure to write it is reported (a full disk);
+  // a failure of the loop itself comes first
+  if (trace_) {
+    try {
+      trace_->close();
+    } catch (const std::runtime_error&) {
+      if (!failure_) failure_ = std::current_exception();
+    }
+  }
   if (failure_) {
     std::exception_ptr failure = failure_;
     failure_ = nullptr;
@@ -175,6 +184,7 @@ void ControlLoop::tick() {
   if (reset_requested_) {
     reset_requested_ = false;
     if (trace_) {
+      trace_->close();  // a trace that could not be written ends the loop, and stop() says so
       trace_.reset();
       const std::string kept = trace_path_ + ".attempt" + std::to_string(stats_.attempts);
       std::error_code ec;

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <exception>
 #include <filesystem>
 #include <memory>
 #include <optional>
@@ -206,9 +207,16 @@ void GuiSession::startScene(const Scene& scene, FilterMode mode) {
   renderer_.reset();  // it refers to the loop's scene
   // the outputs of a scene left behind are kept under its name
   if (loop_ && !options_.out.empty()) {
-    loop_->stop();
+    // the summary is written even when the trace could not be (it does not come from the trace)
+    std::exception_ptr failure;
+    try {
+      loop_->stop();
+    } catch (const std::runtime_error&) {
+      failure = std::current_exception();
+    }
     const std::string old = loop_->scene().name;
     writeJson(options_.out + "/summary." + old + ".json", loop_->summary());
+    if (failure) std::rethrow_exception(failure);
     loop_.reset();
     keepAside(options_.out + "/trace.csv", options_.out + "/trace." + old + ".csv");
   }
@@ -466,8 +474,15 @@ int GuiSession::run() {
     drawFrame();
     if (stats_.finished) break;
   }
-  loop_->stop();
+  // the summary is written even when the trace could not be (it does not come from the trace)
+  std::exception_ptr failure;
+  try {
+    loop_->stop();
+  } catch (const std::runtime_error&) {
+    failure = std::current_exception();
+  }
   writeOutputs();
+  if (failure) std::rethrow_exception(failure);
   return 0;
 }
 

@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -156,6 +158,26 @@ TEST(ControlLoop, TraceIsCompleteOnceStopped) {
   if (!csv.rows.empty()) {
     EXPECT_NEAR(std::stod(csv.rows.back().front()), 0.4, 1e-9);
   }
+}
+
+TEST(ControlLoop, ATraceThatCannotBeWrittenIsReportedByStop) {
+  // trace.csv on a full disk (/dev/full): stop() names the file and the error, once
+  const std::string dir = freshTestDirectory();
+  const std::string trace = dir + "/trace.csv";
+  std::filesystem::create_symlink("/dev/full", trace);
+  ControlLoop loop(zones(), kinematic(), trace, 0.4);
+  loop.start();
+  ASSERT_TRUE(waitFor(loop, [](const ControlStats& s) { return s.finished; }));
+  try {
+    loop.stop();
+    ADD_FAILURE() << "stop() did not report the trace";
+  } catch (const std::runtime_error& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find(trace), std::string::npos) << what;
+    EXPECT_NE(what.find(std::strerror(ENOSPC)), std::string::npos) << what;
+  }
+  EXPECT_NO_THROW(loop.stop());  // reported once
+  EXPECT_EQ(statsOf(loop).ticks, 200);
 }
 
 TEST(ControlLoop, CommandMovesTheToolAlongIt) {
