@@ -156,6 +156,9 @@ class GuiSession {
   void advanceHorizon();
   void drawFrame();
   void writeOutputs();
+  // Stops the loop and returns its failure (a trace that could not be written), for the caller
+  // to rethrow once the summary, which does not come from the trace, is written.
+  std::exception_ptr stopLoop();
 
   GuiOptions options_;
   SdlLibrary sdl_;
@@ -207,13 +210,7 @@ void GuiSession::startScene(const Scene& scene, FilterMode mode) {
   renderer_.reset();  // it refers to the loop's scene
   // the outputs of a scene left behind are kept under its name
   if (loop_ && !options_.out.empty()) {
-    // the summary is written even when the trace could not be (it does not come from the trace)
-    std::exception_ptr failure;
-    try {
-      loop_->stop();
-    } catch (const std::runtime_error&) {
-      failure = std::current_exception();
-    }
+    const std::exception_ptr failure = stopLoop();
     const std::string old = loop_->scene().name;
     writeJson(options_.out + "/summary." + old + ".json", loop_->summary());
     if (failure) std::rethrow_exception(failure);
@@ -439,6 +436,15 @@ void GuiSession::drawFrame() {
   }
 }
 
+std::exception_ptr GuiSession::stopLoop() {
+  try {
+    loop_->stop();
+  } catch (const std::runtime_error&) {
+    return std::current_exception();
+  }
+  return nullptr;
+}
+
 void GuiSession::writeOutputs() {
   if (options_.out.empty()) return;
   nlohmann::json summary = loop_->summary();
@@ -474,13 +480,7 @@ int GuiSession::run() {
     drawFrame();
     if (stats_.finished) break;
   }
-  // the summary is written even when the trace could not be (it does not come from the trace)
-  std::exception_ptr failure;
-  try {
-    loop_->stop();
-  } catch (const std::runtime_error&) {
-    failure = std::current_exception();
-  }
+  const std::exception_ptr failure = stopLoop();
   writeOutputs();
   if (failure) std::rethrow_exception(failure);
   return 0;

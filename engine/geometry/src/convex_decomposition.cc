@@ -2,6 +2,7 @@
 
 #include "bullet_hull.h"
 #include "flat_region_split.h"
+#include "median_split.h"
 #include "planar_regions.h"
 
 #include <algorithm>
@@ -786,18 +787,8 @@ std::vector<ConvexPart> decomposeConvex(const TriangleSoup& mesh,
       }
       if (worst == hulls.size()) break;
       // the median across the longest principal axis of its points
-      std::vector<int>& all = members[worst];
-      Vector3d mean = Vector3d::Zero();
-      for (int i : all) mean += enclosed[i];
-      mean /= static_cast<double>(all.size());
-      Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
-      for (int i : all) scatter += (enclosed[i] - mean) * (enclosed[i] - mean).transpose();
-      const Vector3d axis = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(scatter).eigenvectors().col(2);
-      const std::size_t half = all.size() / 2;
-      std::nth_element(all.begin(), all.begin() + static_cast<std::ptrdiff_t>(half), all.end(),
-                       [&](int a, int b) { return axis.dot(enclosed[a]) < axis.dot(enclosed[b]); });
-      std::vector<int> upper(all.begin() + static_cast<std::ptrdiff_t>(half), all.end());
-      all.resize(half);
+      std::vector<int> upper =
+          splitAtMedian<3>(&members[worst], [&](int i) -> const Vector3d& { return enclosed[i]; });
       hulls.emplace_back();
       slabs.push_back(false);
       margins.push_back(0.0);

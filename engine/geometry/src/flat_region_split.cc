@@ -1,5 +1,7 @@
 #include "flat_region_split.h"
 
+#include "median_split.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
@@ -10,7 +12,6 @@
 
 #include <CGAL/Simple_cartesian.h>
 #include <CGAL/convex_hull_2.h>
-#include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 
 namespace glissade {
@@ -143,17 +144,7 @@ std::vector<std::vector<int>> splitFlatRegion(const TriangleSoup& region, const 
       continue;
     }
     // cut at the median across the longest principal axis of the centroids
-    Vector2d mean = Vector2d::Zero();
-    for (int t : piece) mean += centroids[t];
-    mean /= static_cast<double>(piece.size());
-    Eigen::Matrix2d scatter = Eigen::Matrix2d::Zero();
-    for (int t : piece) scatter += (centroids[t] - mean) * (centroids[t] - mean).transpose();
-    const Vector2d axis = Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(scatter).eigenvectors().col(1);
-    const std::size_t half = piece.size() / 2;
-    std::nth_element(piece.begin(), piece.begin() + static_cast<std::ptrdiff_t>(half), piece.end(),
-                     [&](int a, int b) { return axis.dot(centroids[a]) < axis.dot(centroids[b]); });
-    pending.emplace_back(piece.begin() + static_cast<std::ptrdiff_t>(half), piece.end());
-    piece.resize(half);
+    pending.push_back(splitAtMedian<2>(&piece, [&](int t) -> const Vector2d& { return centroids[t]; }));
     pending.push_back(std::move(piece));
   }
   // each piece's vertices, each once
