@@ -11,29 +11,43 @@
 namespace glissade {
 namespace {
 
-// Cyclic one-sided Jacobi sweeps (Hestenes): plane rotations of the columns of A, applied to V
-// alike, until every pair of columns is orthogonal to rounding. Pairs whose coupling is below
-// `floor` (rounding of the whole matrix) are left: they cannot change a singular value above
-// the rounding level. At most kMaxSweeps sweeps (only a J with NaNs in it needs them all).
-template <class MatrixA, class MatrixV>
-void orthogonaliseColumns(MatrixA* A, MatrixV* V, double floor) {
+// Cyclic one-sided Jacobi sweeps (Hestenes) on W = [A; V], A the first `task_rows` rows: plane
+// rotations of column pairs of W (so of A and of V alike), until every pair of A's columns is
+// orthogonal to rounding. Pairs whose coupling is below `floor` (rounding of the whole matrix)
+// are left: they cannot change a singular value above the rounding level. At most kMaxSweeps
+// sweeps (only a J with NaNs in it needs them all). TaskRows is task_rows when known at compile
+// time (Eigen::Dynamic otherwise). A and V stacked make each rotation one pass over contiguous
+// columns, which is most of the factorisation's cost.
+template <int TaskRows, class Stacked>
+void orthogonaliseColumns(Stacked* W, int task_rows, double floor) {
   constexpr double kTolerance = 4.0 * std::numeric_limits<double>::epsilon();
-  const int n = static_cast<int>(A->cols());
+  const int n = static_cast<int>(W->cols());
+  using Column = Eigen::Matrix<double, Stacked::RowsAtCompileTime, 1, Eigen::ColMajor,
+                               Stacked::MaxRowsAtCompileTime, 1>;
+  auto task = [&](int c) {
+    if constexpr (TaskRows == Eigen::Dynamic) {
+      return W->col(c).head(task_rows);
+    } else {
+      return W->col(c).template head<TaskRows>();
+    }
+  };
   Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, kMaxDof, 1> norm2(n);
   for (int sweep = 0; sweep < DampedInverse::kMaxSweeps; ++sweep) {
     bool rotated = false;
-    for (int i = 0; i < n; ++i) norm2[i] = A->col(i).squaredNorm();
+    for (int i = 0; i < n; ++i) norm2[i] = task(i).squaredNorm();
     for (int p = 0; p + 1 < n; ++p) {
       for (int q = p + 1; q < n; ++q) {
         const double app = norm2[p], aqq = norm2[q];
-        const double apq = A->col(p).dot(A->col(q));
+        const double apq = task(p).dot(task(q));
         if (std::abs(apq) <= std::max(floor, kTolerance * std::sqrt(app * aqq))) continue;
-        // the rotation that diagonalises the pair's Gram matrix [app apq; apq aqq]
+        // the rotation that diagonalises the pair's Gram matrix [app apq; apq aqq], applied on
+        // the right: column p becomes c p - s q, column q becomes s p + c q
         Eigen::JacobiRotation<double> rotation;
         rotation.makeJacobi(app, apq, aqq);
-        A->applyOnTheRight(p, q, rotation);
-        V->applyOnTheRight(p, q, rotation);
         const double c = rotation.c(), s = rotation.s();
+        const Column x = W->col(p);
+        W->col(p) = c * x - s * W->col(q);
+        W->col(q) = c * W->col(q) + s * x;
         norm2[p] = c * c * app - 2.0 * c * s * apq + s * s * aqq;
         norm2[q] = s * s * app + 2.0 * c * s * apq + c * c * aqq;
         rotated = true;
@@ -58,14 +72,21 @@ void DampedInverse::compute(const MatrixTQ& J) {
   // A = J V: its columns are J's singular directions scaled, once orthogonal
   const double floor = std::pow(std::numeric_limits<double>::epsilon() * J.norm(), 2);
   if (rows == 6 && n == 6) {  // the common case, with fixed sizes
-    Eigen::Matrix<double, 6, 6> V = V_, A;
-    A.noalias() = J * V;
-    orthogonaliseColumns(&A, &V, floor);
-    V_ = V;
-    A_ = A;
+    Eigen::Matrix<double, 12, 6> W;
+    W.topRows<6>().noalias() = J * V_;
+    W.bottomRows<6>() = V_;
+    orthogonaliseColumns<6>(&W, rows, floor);
+    A_ = W.topRows<6>();
+    V_ = W.bottomRows<6>();
   } else {
-    A_.noalias() = J * V_;
-    orthogonaliseColumns(&A_, &V_, floor);
+    Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor, kMaxTaskDim + kMaxDof,
+                  kMaxDof>
+        W(rows + n, n);
+    W.topRows(rows).noalias() = J * V_;
+    W.bottomRows(n) = V_;
+    orthogonaliseColumns<Eigen::Dynamic>(&W, rows, floor);
+    A_ = W.topRows(rows);
+    V_ = W.bottomRows(n);
   }
 
   // singular values, largest first: the r longest columns (the others are J's null space)
