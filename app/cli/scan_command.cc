@@ -312,6 +312,7 @@ nlohmann::json scanToScene(const ScanOptions& o) {
   report["outliers_dropped"] = r.outliers_dropped;
   report["small_pieces_dropped"] = r.small_pieces_dropped;
   report["cleaned_points"] = r.cleaned_points;
+  report["surface_samples"] = r.surface_samples;
   report["cleaned_faces"] = r.cleaned_faces;
   report["decimated_faces"] = d.decimated_triangles;
   report["parts"] = d.parts;
@@ -350,10 +351,10 @@ std::string scanReportText(const nlohmann::json& r) {
   } else {
     std::snprintf(line, sizeof line,
                   "input      %d vertices, %d faces, %.3g m across (%d vertices outside the crop, "
-                  "%d small pieces dropped: %d faces left)\n",
+                  "%d small pieces dropped: %d faces left; %d points sampled on its large faces)\n",
                   r["input_vertices"].get<int>(), r["input_faces"].get<int>(), r["size_m"].get<double>(),
                   r["cropped_points"].get<int>(), r["small_pieces_dropped"].get<int>(),
-                  r["cleaned_faces"].get<int>());
+                  r["cleaned_faces"].get<int>(), r["surface_samples"].get<int>());
   }
   s << line;
   std::snprintf(line, sizeof line,

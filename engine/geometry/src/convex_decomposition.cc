@@ -575,6 +575,45 @@ bool coversFreeSpace(const Polytope& hull, const PointGrid& grid, double free_di
   return false;
 }
 
+// Where to cut a part that covers free space: across one of its principal axes, at 1/8, 2/8,
+// ..., 7/8 of its points, whichever leaves the least hull volume in its two halves (estimated on
+// at most 2,000 of its points). A wedge of a room's floor and wall, cut at its median along its
+// length, stays two wedges; cut across at the corner, it becomes two slabs.
+struct FreeSpaceCut {
+  Vector3d axis;
+  double fraction = 0.5;
+};
+FreeSpaceCut leastVolumeCut(const std::vector<int>& members, const std::vector<Vector3d>& enclosed,
+                            const DecompositionOptions& options, double least_thickness) {
+  auto position = [&](int i) -> const Vector3d& { return enclosed[i]; };
+  const Eigen::Matrix3d axes = principalAxes<3>(members, position);
+  FreeSpaceCut best{axes.col(2), 0.5};
+  constexpr std::size_t kMostSampled = 2000;
+  const std::size_t stride = (members.size() + kMostSampled - 1) / kMostSampled;
+  std::vector<int> sample;
+  for (std::size_t k = 0; k < members.size(); k += stride) sample.push_back(members[k]);
+  if (sample.size() < 16) return best;
+  double least = std::numeric_limits<double>::infinity();
+  std::vector<Vector3d> lower, upper;
+  for (int a = 2; a >= 0; --a) {
+    const Vector3d axis = axes.col(a);
+    std::vector<int> sorted = sample;
+    std::sort(sorted.begin(), sorted.end(),
+              [&](int i, int j) { return axis.dot(enclosed[i]) < axis.dot(enclosed[j]); });
+    for (int eighth = 1; eighth < 8; ++eighth) {
+      const std::size_t cut = sorted.size() * eighth / 8;
+      lower.clear();
+      upper.clear();
+      for (std::size_t k = 0; k < sorted.size(); ++k) (k < cut ? lower : upper).push_back(enclosed[sorted[k]]);
+      bool slab = false;
+      const double volume = partHull(lower, options, least_thickness, &slab).volume +
+                            partHull(upper, options, least_thickness, &slab).volume;
+      if (volume < least) least = volume, best = {axis, eighth / 8.0};
+    }
+  }
+  return best;
+}
+
 void validate(const TriangleSoup& mesh, const std::vector<Vector3d>& enclosed,
               bool points_alone, const DecompositionOptions& options) {
   if ((mesh.vertices.empty() || mesh.triangles.empty()) && !(points_alone && !enclosed.empty())) {
@@ -786,9 +825,16 @@ std::vector<ConvexPart> decomposeConvex(const TriangleSoup& mesh,
         }
       }
       if (worst == hulls.size()) break;
-      // the median across the longest principal axis of its points
-      std::vector<int> upper =
-          splitAtMedian<3>(&members[worst], [&](int i) -> const Vector3d& { return enclosed[i]; });
+      // the median across the longest principal axis of its points; a part over free space is
+      // cut where its two hulls hold the least volume
+      auto position = [&](int i) -> const Vector3d& { return enclosed[i]; };
+      std::vector<int> upper;
+      if (margins[worst] > options.max_margin) {
+        upper = splitAtMedian<3>(&members[worst], position);
+      } else {
+        const FreeSpaceCut cut = leastVolumeCut(members[worst], enclosed, options, least_thickness);
+        upper = splitAlong<3>(&members[worst], position, cut.axis, cut.fraction);
+      }
       hulls.emplace_back();
       slabs.push_back(false);
       margins.push_back(0.0);

@@ -19,7 +19,7 @@ namespace glissade {
 namespace {
 
 // Bump when the pipeline's output changes for the same recipe, or the entry's layout does.
-constexpr char kFormat[] = "glissade scan cache 3";  // 3: planar regions split apart (decomposition changed)
+constexpr char kFormat[] = "glissade scan cache 4";  // 4: a mesh's parts cover no free space either
 static_assert(std::is_trivially_copyable_v<ScanReport>, "the report is stored as bytes");
 
 // The recipe's fields as text, in a fixed order and at full precision.

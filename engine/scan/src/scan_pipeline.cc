@@ -10,6 +10,7 @@
 
 #include "glissade/io/input_error.h"
 #include "glissade/io/mesh_file.h"
+#include "glissade/io/triangle_soup.h"
 
 namespace glissade {
 namespace {
@@ -298,7 +299,29 @@ ScanResult runScanPipeline(const ScanRecipe& recipe, const ScanProgress& progres
     }
     report.seconds_reconstruct = secondsSince(t0);
   }
-  const std::vector<Eigen::Vector3d>& enclosed = report.point_cloud ? cloud : mesh.vertices;
+  // the parts cover no space farther than kFreeDistanceMargins margins from the scan's surface.
+  // HACD measures concavity along the surface's normals: a cloud's are not oriented, and a
+  // mesh's may point either way (a room drawn as a box, its normals outwards, is one solid to
+  // HACD), so clusters of a room's seams, or the whole room, would span its air. A mesh's
+  // surface is its triangles: the parts also enclose samples on the large ones (a CAD mesh has
+  // no vertex inside a wall), at most kMostSurfaceSamples, which coarsens the check on a large
+  // mesh of large triangles
+  double free_distance = kFreeDistanceMargins * recipe.max_margin;
+  std::vector<Eigen::Vector3d> mesh_points;
+  if (!report.point_cloud) {
+    double spacing = kSurfaceSampleSpacing * free_distance;
+    std::size_t count = surfaceSampleCount(mesh, spacing);
+    while (count > kMostSurfaceSamples) {
+      spacing *= 1.05 * std::sqrt(static_cast<double>(count) / kMostSurfaceSamples);
+      count = surfaceSampleCount(mesh, spacing);
+    }
+    free_distance = std::max(free_distance, spacing / kSurfaceSampleSpacing);
+    mesh_points = mesh.vertices;
+    const std::vector<Eigen::Vector3d> samples = surfaceSamples(mesh, spacing);
+    mesh_points.insert(mesh_points.end(), samples.begin(), samples.end());
+    report.surface_samples = static_cast<int>(samples.size());
+  }
+  const std::vector<Eigen::Vector3d>& enclosed = report.point_cloud ? cloud : mesh_points;
   report.cleaned_points = static_cast<int>(enclosed.size());
   report.cleaned_faces = static_cast<int>(mesh.triangles.size());
 
@@ -307,13 +330,10 @@ ScanResult runScanPipeline(const ScanRecipe& recipe, const ScanProgress& progres
   options.max_margin = recipe.max_margin;
   options.part_budget = std::max(recipe.part_budget, recipe.decomposition.max_parts);
   options.slab_thickness = recipe.max_margin;
-  // a cloud's parts cover no space farther than kFreeDistanceMargins margins from every point:
-  // HACD's concavity, measured along normals that an open scan does not orient, let clusters of
-  // a room's seams span the room's air
-  if (report.point_cloud) {
-    options.max_free_distance = kFreeDistanceMargins * recipe.max_margin;
-    options.planar_regions_apart = true;
-  }
+  options.max_free_distance = free_distance;
+  // a cloud's surface is a reconstruction, whose flat regions HACD clusters slowly; a mesh's
+  // are left to HACD (apart, a scanned tabletop's sides would merge into one box)
+  options.planar_regions_apart = report.point_cloud;
   const double start = report.point_cloud ? 0.25 : 0.1;
   result.parts = decomposeConvex(mesh, enclosed, options, &report.decomposition,
                                  [&](double f) { tell(start + (1.0 - start) * f, "decomposing"); });

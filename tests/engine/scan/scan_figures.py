@@ -8,6 +8,10 @@ times `glissade scan` on each (wall time and peak memory, by /usr/bin/time).
   high, a table and a cabinet, 3 mm of noise, 0.2 % stray points in the air), seeded;
 - cad-room-N.xyz: the same room sampled from its CAD model, 60,000 points exactly on its planes,
   no noise and no strays, three seeds;
+- cad-room-mesh-{inward,outward}.stl: the room's CAD model as binary STL, two triangles per
+  rectangle, its normals into the room or out of it (the room drawn as a solid box);
+- scanned-room-mesh.stl: the room as a scanner's mesh, 5 cm triangles with 3 mm of noise, its
+  normals out of the room;
 - bumpy-torus.stl: a scanned object of 500,000 triangles as binary STL (a triangle soup, as
   scanners' and CAD tools' exports are), 0.4 m across, with bumps of 5 mm.
 
@@ -24,8 +28,9 @@ import time
 from pathlib import Path
 
 
-def room_cloud(count, seed, noise=0.003, strays=True):
-    rng = random.Random(seed)
+def room_faces():
+    """The room's rectangles (origin, a, b), as tests/engine/scan/scan_fixtures.h has them: a x b
+    points into the room's air for the floor and the walls."""
     faces = [((0, 0, 0), (6, 0, 0), (0, 5, 0)),
              ((0, 0, 0), (0, 5, 0), (0, 0, 2.5)), ((6, 0, 0), (0, 0, 2.5), (0, 5, 0)),
              ((0, 0, 0), (0, 0, 2.5), (6, 0, 0)), ((0, 5, 0), (6, 0, 0), (0, 0, 2.5)),
@@ -36,6 +41,12 @@ def room_cloud(count, seed, noise=0.003, strays=True):
     cx, cy = 4.8, 4.2
     faces += [((cx, cy, 0), (0.5, 0, 0), (0, 0, 1.8)), ((cx, cy, 0), (0, 0, 1.8), (0, 0.4, 0)),
               ((cx + 0.5, cy, 0), (0, 0.4, 0), (0, 0, 1.8)), ((cx, cy, 1.8), (0.5, 0, 0), (0, 0.4, 0))]
+    return faces
+
+
+def room_cloud(count, seed, noise=0.003, strays=True):
+    rng = random.Random(seed)
+    faces = room_faces()
 
     def cross(a, b):
         return (a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0])
@@ -77,6 +88,42 @@ def bumpy_torus_stl(path, n, m):
                     for p in tri:
                         out.write(struct.pack("<3f", *p))
                     out.write(b"\0\0")
+
+
+def write_stl(path, triangles):
+    """Triangles (three corners each) as binary STL, a soup."""
+    with open(path, "wb") as out:
+        out.write(b"glissade scan_figures.py".ljust(80, b"\0"))
+        out.write(struct.pack("<I", len(triangles)))
+        for tri in triangles:
+            out.write(struct.pack("<3f", 0, 0, 0))
+            for p in tri:
+                out.write(struct.pack("<3f", *p))
+            out.write(b"\0\0")
+
+
+def room_mesh(step, noise, seed, outward):
+    """The room's rectangles as triangles: two each (its CAD model) with step 0, else a grid of
+    `step` with `noise` along each face's normal at every vertex (a scanner's mesh); with
+    `outward`, wound so that the normals point out of the room (the room drawn as a solid)."""
+    rng = random.Random(seed)
+    triangles = []
+    for o, a, b in room_faces():
+        na = max(1, round(math.hypot(*a) / step)) if step else 1
+        nb = max(1, round(math.hypot(*b) / step)) if step else 1
+        n = (a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0])
+        n = tuple(x / math.hypot(*n) for x in n)
+        grid = {}
+        for i in range(na + 1):
+            for j in range(nb + 1):
+                w = rng.gauss(0.0, noise) if noise else 0.0
+                grid[i, j] = tuple(o[k] + a[k] * i / na + b[k] * j / nb + w * n[k] for k in range(3))
+        for i in range(na):
+            for j in range(nb):
+                p, q, r, t = grid[i, j], grid[i + 1, j], grid[i + 1, j + 1], grid[i, j + 1]
+                for tri in ((p, q, r), (p, r, t)):
+                    triangles.append((tri[0], tri[2], tri[1]) if outward else tri)
+    return triangles
 
 
 def air_points(count, seed):
@@ -134,6 +181,13 @@ def main():
         cad = work / f"cad-room-{seed}.xyz"
         cad.write_text("".join("%.6f %.6f %.6f\n" % p for p in room_cloud(60000, seed, 0.0, False)))
         scans.append((f"CAD room cloud, 60,000 points, seed {seed}", cad, True))
+    for outward in (False, True):
+        cad = work / ("cad-room-mesh-%s.stl" % ("outward" if outward else "inward"))
+        write_stl(cad, room_mesh(0, 0.0, 1, outward))
+        scans.append(("room CAD mesh, 36 triangles, normals %s" % ("out of the room" if outward else "into it"), cad, True))
+    scanned = work / "scanned-room-mesh.stl"
+    write_stl(scanned, room_mesh(0.05, 0.003, 2, True))
+    scans.append(("scanned room mesh, 5 cm triangles, 3 mm noise, normals out of the room", scanned, True))
     torus = work / "bumpy-torus.stl"
     bumpy_torus_stl(torus, 500, 500)
     scans.append(("bumpy torus, 500,000 triangles", torus, False))

@@ -3,6 +3,7 @@
 // Shared by the scan tests (tests/engine/scan/, tests/app/cli/).
 #pragma once
 
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -11,6 +12,8 @@
 #include <vector>
 
 #include <Eigen/Core>
+
+#include "glissade/io/triangle_soup.h"
 
 namespace glissade::testing {
 
@@ -27,19 +30,14 @@ inline void addRectanglePoints(const Eigen::Vector3d& origin, const Eigen::Vecto
   }
 }
 
-// A room as a LiDAR scan of it sees it [m]: a 6 x 5 m floor, four walls 2.5 m high, a table
-// (a 1.2 x 0.8 m top at 0.75 m, four legs) and a cabinet (0.5 x 0.4 x 1.8 m), about `count`
-// points in proportion to their areas, `noise` of normal noise (3 mm) and 0.2 % stray points in
-// the room's air. Without noise and strays it is a cloud sampled from the room's CAD model,
-// every point exactly on its plane.
-inline std::vector<Eigen::Vector3d> roomCloud(int count, std::uint64_t seed, double noise = 0.003,
-                                              bool strays = true) {
-  std::mt19937_64 rng(seed);
-  std::vector<Eigen::Vector3d> points;
-  struct Face {
-    Eigen::Vector3d origin, a, b;
-  };
-  std::vector<Face> faces = {
+// A room's rectangles [m]: a 6 x 5 m floor, four walls 2.5 m high, a table (a 1.2 x 0.8 m top
+// at 0.75 m, four legs) and a cabinet (0.5 x 0.4 x 1.8 m). Each is origin + u a + v b, u, v in
+// [0, 1]; a x b points into the room's air for the floor and the walls.
+struct RoomFace {
+  Eigen::Vector3d origin, a, b;
+};
+inline std::vector<RoomFace> roomFaces() {
+  std::vector<RoomFace> faces = {
       {{0, 0, 0}, {6, 0, 0}, {0, 5, 0}},        // floor
       {{0, 0, 0}, {0, 5, 0}, {0, 0, 2.5}},      // walls
       {{6, 0, 0}, {0, 0, 2.5}, {0, 5, 0}},
@@ -57,9 +55,21 @@ inline std::vector<Eigen::Vector3d> roomCloud(int count, std::uint64_t seed, dou
   faces.push_back({cabinet, {0, 0, 1.8}, {0, 0.4, 0}});
   faces.push_back({cabinet + Eigen::Vector3d(0.5, 0, 0), {0, 0.4, 0}, {0, 0, 1.8}});
   faces.push_back({cabinet + Eigen::Vector3d(0, 0, 1.8), {0.5, 0, 0}, {0, 0.4, 0}});
+  return faces;
+}
+
+// The room as a LiDAR scan of it sees it [m]: about `count` points on roomFaces() in proportion
+// to their areas, `noise` of normal noise (3 mm) and 0.2 % stray points in the room's air.
+// Without noise and strays it is a cloud sampled from the room's CAD model, every point exactly
+// on its plane.
+inline std::vector<Eigen::Vector3d> roomCloud(int count, std::uint64_t seed, double noise = 0.003,
+                                              bool strays = true) {
+  std::mt19937_64 rng(seed);
+  std::vector<Eigen::Vector3d> points;
+  const std::vector<RoomFace> faces = roomFaces();
   double area = 0.0;
-  for (const Face& f : faces) area += f.a.cross(f.b).norm();
-  for (const Face& f : faces) {
+  for (const RoomFace& f : faces) area += f.a.cross(f.b).norm();
+  for (const RoomFace& f : faces) {
     const int n = static_cast<int>(std::lround(0.998 * count * f.a.cross(f.b).norm() / area));
     addRectanglePoints(f.origin, f.a, f.b, n, noise, &rng, &points);
   }
@@ -67,6 +77,37 @@ inline std::vector<Eigen::Vector3d> roomCloud(int count, std::uint64_t seed, dou
   // stray returns in the air (dust, a passer-by)
   std::uniform_real_distribution<double> x(0.5, 5.5), y(0.5, 4.5), z(0.2, 2.3);
   for (int i = 0; i < count / 500; ++i) points.emplace_back(x(rng), y(rng), z(rng));
+  return points;
+}
+
+// The room as its CAD model exports it: two triangles per rectangle, each with its own corners
+// (a soup, as STL holds it). With `outward`, every triangle is wound the other way, so the
+// floor's and the walls' normals point out of the room (the room drawn as a solid box).
+inline TriangleSoup roomMesh(bool outward) {
+  TriangleSoup mesh;
+  for (const RoomFace& f : roomFaces()) {
+    const Eigen::Vector3d p = f.origin, q = f.origin + f.a, r = f.origin + f.a + f.b, s = f.origin + f.b;
+    for (const std::array<Eigen::Vector3d, 3>& t : {std::array<Eigen::Vector3d, 3>{p, q, r},
+                                                    std::array<Eigen::Vector3d, 3>{p, r, s}}) {
+      const int v = static_cast<int>(mesh.vertices.size());
+      mesh.vertices.insert(mesh.vertices.end(), t.begin(), t.end());
+      mesh.triangles.push_back(outward ? std::array<int, 3>{v, v + 2, v + 1} : std::array<int, 3>{v, v + 1, v + 2});
+    }
+  }
+  return mesh;
+}
+
+// Points of the room's air at least 0.3 m from its floor, walls, table and cabinet, seeded.
+inline std::vector<Eigen::Vector3d> roomAirPoints(int count, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> x(0.3, 5.7), y(0.3, 4.7), z(0.3, 2.2);
+  std::vector<Eigen::Vector3d> points;
+  while (static_cast<int>(points.size()) < count) {
+    const Eigen::Vector3d p(x(rng), y(rng), z(rng));
+    const bool near_table = p.x() > 1.7 && p.x() < 3.5 && p.y() > 1.2 && p.y() < 2.6 && p.z() < 1.05;
+    const bool near_cabinet = p.x() > 4.5 && p.y() > 3.9 && p.z() < 2.1;
+    if (!near_table && !near_cabinet) points.push_back(p);
+  }
   return points;
 }
 

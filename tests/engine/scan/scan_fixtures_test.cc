@@ -156,6 +156,36 @@ TEST(ScanFixtures, ANoiseFreeRoomCloudFromACadModelIsEnclosedWithinTheMarginBoun
   }
 }
 
+TEST(ScanFixtures, ARoomMeshFromCadLeavesTheRoomsAirFreeWhicheverWayItsNormalsPoint) {
+  // the room's CAD model as binary STL: 36 large triangles, no vertex inside a wall. Drawn as a
+  // solid box (normals out of the room), HACD took the whole room for one solid and its one
+  // part covered all of the air; the free-space check on samples of the triangles splits it
+  const std::vector<Vector3d> air = testing::roomAirPoints(2000, 5);
+  for (const bool outward : {false, true}) {
+    SCOPED_TRACE(outward ? "normals out of the room" : "normals into the room");
+    const TriangleSoup room = testing::roomMesh(outward);
+    ScanRecipe recipe;
+    recipe.input = testing::writeTempFile("cad_room.stl", testing::binaryStlBytes(room));
+    const ScanResult scan = runScanPipeline(recipe);
+    const ScanReport& r = scan.report;
+    EXPECT_FALSE(r.point_cloud);
+    EXPECT_GT(r.surface_samples, 10000);  // about 90 m^2 at 3.2 cm
+    EXPECT_EQ(r.cleaned_points, r.input_points + r.surface_samples);
+    EXPECT_LE(static_cast<int>(scan.parts.size()), recipe.part_budget);
+    EXPECT_EQ(r.decomposition.free_space_parts, 0);
+    for (const ConvexPart& part : scan.parts) {
+      EXPECT_LE(part.margin, recipe.max_margin);
+      EXPECT_TRUE(hullSpansVolume(part.points));
+    }
+    EXPECT_EQ(pointsOutsideParts(scan.parts, scan.cleaned.vertices), 0);
+    std::vector<SupportCheck> checks;
+    for (const ConvexPart& part : scan.parts) checks.emplace_back(part);
+    int covered = 0;
+    for (const Vector3d& p : air) covered += someCovers(checks, p, 1e-9) ? 1 : 0;
+    EXPECT_EQ(covered, 0);
+  }
+}
+
 TEST(ScanFixtures, AFlatTableTopSeenFromOneSideBecomesSlabs) {
   // noisy coplanar points (0.5 mm of noise on 1.2 x 0.8 m) and exactly coplanar ones, through
   // which no surface can be made

@@ -140,7 +140,9 @@ TEST(ScanPipelineTest, AMeshLosesItsStrayPiecesOnlyAndStaysEnclosed) {
   // the stray triangle goes as a small piece, and nothing of it is enclosed; no real vertex goes
   EXPECT_EQ(r.small_pieces_dropped, 1);
   EXPECT_EQ(r.outliers_dropped, 0);
-  EXPECT_EQ(r.cleaned_points, r.input_points - 3);
+  // what the parts enclose: the mesh's vertices and the samples on its large triangles
+  EXPECT_GT(r.surface_samples, 0);
+  EXPECT_EQ(r.cleaned_points, r.input_points - 3 + r.surface_samples);
   for (const Vector3d& v : scan.cleaned.vertices) EXPECT_GT((v - far).norm(), 0.5 * box.diagonal().norm());
   EXPECT_EQ(r.cleaned_faces, faces);
   EXPECT_EQ(uncoveredPoints(scan.parts, scan.cleaned.vertices), 0);

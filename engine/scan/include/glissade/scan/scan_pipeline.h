@@ -3,6 +3,7 @@
 // (chapter 2) as one function. `glissade scan` and scenes' `scans:` entries both run it.
 #pragma once
 
+#include <cstddef>
 #include <functional>
 #include <string>
 #include <vector>
@@ -44,10 +45,18 @@ struct ScanRecipe {
 // every point.
 inline constexpr int kMostReconstructedPoints = 20000;
 
-// A cloud's parts hold no space farther than this many max_margins from every point of it (10 cm
-// with the default 2 cm): free space, such as a room's air, stays free. A closed object's inside
-// thicker than twice that is split alike (it is not told from air without the scanner's view).
+// A scan's parts hold no space farther than this many max_margins from its surface (10 cm with
+// the default 2 cm): free space, such as a room's air, stays free. A closed object's inside
+// thicker than twice that is split alike (a cloud's does not tell it from air without the
+// scanner's view, and a mesh's normals may point either way).
 inline constexpr double kFreeDistanceMargins = 5.0;
+
+// A mesh's surface, for that check, is its vertices and samples on its triangles this fraction
+// of the free distance apart (4 cm with the defaults), at most kMostSurfaceSamples of them (a
+// larger mesh of large triangles gets them farther apart, and the free distance grows with
+// them).
+inline constexpr double kSurfaceSampleSpacing = 0.4;
+inline constexpr std::size_t kMostSurfaceSamples = 200000;
 
 // Checks a recipe's numbers; an InputError names the field, its value and what was expected.
 // (The command line and the scene reader check their own fields first, with their own names;
@@ -63,7 +72,9 @@ struct ScanReport {
   int outliers_dropped = 0;     // points of a cloud judged outliers
   int small_pieces_dropped = 0;
   double size = 0.0;            // the placed (and cropped) scan's bounding-box diagonal [m]
-  int cleaned_points = 0;       // points the obstacles must enclose
+  int cleaned_points = 0;       // points the obstacles must enclose (a mesh's: its vertices
+                                // and surface_samples)
+  int surface_samples = 0;      // points sampled on a mesh's large triangles
   int reconstructed_points = 0;  // points of a cloud the surface went through (a sample)
   int cleaned_faces = 0;        // faces of the cleaned mesh (of the reconstruction for a cloud)
   DecompositionReport decomposition;
