@@ -27,9 +27,10 @@ struct DecompositionOptions {
   double max_margin = std::numeric_limits<double>::infinity();
   int part_budget = 256;  // most parts that splitting may reach
   // a part whose hull holds a point farther than this from every enclosed point (a room's air
-  // between the seams of its walls) is split the same way, within `part_budget` [m] (infinity:
-  // not checked). For a cloud: a closed object's inside is far from its points too, and is
-  // split alike where it is thicker than twice this
+  // between the seams of its walls) is split too, within `part_budget`, where its two hulls hold
+  // the least volume [m] (infinity: not checked). The enclosed points must sample the surface
+  // this finely (a mesh's large triangles need samples of their own); a closed object's inside
+  // is far from them too, and is split alike where it is thicker than twice this
   double max_free_distance = std::numeric_limits<double>::infinity();
   // large near-planar regions of the surface (a floor, a wall) split apart from it, each into
   // pieces whose hulls stay within `concavity` of the region, and HACD given the rest: the
