@@ -1,5 +1,6 @@
 #include "glissade/io/ply_header.h"
 
+#include <array>
 #include <charconv>
 #include <cstring>
 #include <fstream>
@@ -235,6 +236,35 @@ double binaryValue(const unsigned char* b, PlyType type, bool big_endian) {
   return 0.0;
 }
 
+// The binary body's bytes, read through a buffer of its own: the walk asks for them in order,
+// a few at a time, and a seek and read per value (two system calls each, as std::ifstream does
+// after a seek) took 7 s for a phone's 275,000-face room scan.
+class BodyBytes {
+ public:
+  BodyBytes(std::istream& file, std::int64_t body_offset) : file_(file), body_offset_(body_offset) {}
+  // Copies `count` (<= 8) bytes from body position `at` to `out`; bytes past the file's end
+  // (which the walk's checks rule out) read as zero.
+  void read(std::int64_t at, int count, unsigned char* out) {
+    if (at < start_ || at + count > start_ + length_) {
+      file_.clear();
+      file_.seekg(body_offset_ + at);
+      file_.read(reinterpret_cast<char*>(buffer_.data()), static_cast<std::streamsize>(buffer_.size()));
+      start_ = at;
+      length_ = static_cast<std::int64_t>(file_.gcount());
+    }
+    for (int i = 0; i < count; ++i) {
+      const std::int64_t k = at - start_ + i;
+      out[i] = k < length_ ? buffer_[static_cast<std::size_t>(k)] : 0;
+    }
+  }
+
+ private:
+  std::istream& file_;
+  std::int64_t body_offset_;
+  std::array<unsigned char, 1 << 16> buffer_{};
+  std::int64_t start_ = 0, length_ = 0;
+};
+
 void walkBinaryBody(std::istream& file, const PlyHeader& header, const std::string& path, int line_number,
                     PlyValueSink* sink) {
   const bool big_endian = header.format == PlyHeader::Format::kBinaryBigEndian;
@@ -247,13 +277,12 @@ void walkBinaryBody(std::istream& file, const PlyHeader& header, const std::stri
                      "at least " + std::to_string(needed) + " bytes after end_header for the elements the header "
                      "declares (" + std::to_string(e.count) + " " + e.name + ")");
   };
+  BodyBytes body(file, header.body_offset);
   // with a sink, each value is read and handed on as the walk passes it
   auto hand_on = [&](int element, std::int64_t k, int property, std::int64_t item, PlyType type,
                      std::int64_t at) {
-    unsigned char b[8];
-    file.clear();
-    file.seekg(header.body_offset + at);
-    file.read(reinterpret_cast<char*>(b), plyTypeBytes(type));
+    unsigned char b[8] = {0, 0, 0, 0, 0, 0, 0, 0};
+    body.read(at, plyTypeBytes(type), b);
     sink->value(element, k, property, item, binaryValue(b, type, big_endian));
   };
   for (std::size_t element = 0; element < header.elements.size(); ++element) {
@@ -284,9 +313,7 @@ void walkBinaryBody(std::istream& file, const PlyHeader& header, const std::stri
         const int count_bytes = plyTypeBytes(p.count_type);
         if (size - position < count_bytes) ended(position + count_bytes, e);
         unsigned char b[4] = {0, 0, 0, 0};
-        file.clear();
-        file.seekg(header.body_offset + position);
-        file.read(reinterpret_cast<char*>(b), count_bytes);
+        body.read(position, count_bytes, b);
         position += count_bytes;
         std::uint64_t count = 0;
         for (int i = 0; i < count_bytes; ++i) count |= std::uint64_t{b[big_endian ? count_bytes - 1 - i : i]} << (8 * i);

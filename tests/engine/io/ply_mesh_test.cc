@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstring>
 #include <limits>
 #include <set>
@@ -111,6 +112,52 @@ TEST(PlyMesh, ReadsTheCubeInEveryLayout) {
     }
   }
   EXPECT_EQ(layouts, 27);
+}
+
+TEST(PlyMesh, ALargeBinaryFileReadsBackEveryValue) {
+  // a 160 x 160 grid as a phone's scan writes it: 29 bytes a vertex (a colour byte, double
+  // coordinates, a float normal), 13 a triangle, 1.4 MB in all, so that values straddle the
+  // reader's buffer (64 KiB) at many offsets; both byte orders
+  constexpr int kN = 160;
+  auto corner = [](int i, int j) {
+    return Eigen::Vector3d(0.01 * i, 0.02 * j + 1e-9 * i, 0.3 * std::sin(0.1 * i + 0.2 * j));
+  };
+  for (const bool big : {false, true}) {
+    std::string file = std::string("ply\nformat ") + (big ? "binary_big_endian" : "binary_little_endian") +
+                       " 1.0\nelement vertex " + std::to_string(kN * kN) +
+                       "\nproperty uchar red\nproperty double x\nproperty double y\nproperty double z\n"
+                       "property float nx\nelement face " + std::to_string(2 * (kN - 1) * (kN - 1)) +
+                       "\nproperty list uchar uint vertex_indices\nend_header\n";
+    for (int i = 0; i < kN; ++i) {
+      for (int j = 0; j < kN; ++j) {
+        const Eigen::Vector3d p = corner(i, j);
+        put(&file, static_cast<std::uint8_t>(i + j), big);
+        for (int a = 0; a < 3; ++a) put(&file, p[a], big);
+        put(&file, 1.0f, big);
+      }
+    }
+    std::vector<std::array<int, 3>> triangles;
+    for (int i = 0; i + 1 < kN; ++i) {
+      for (int j = 0; j + 1 < kN; ++j) {
+        const int v = i * kN + j;
+        triangles.push_back({v, v + kN, v + kN + 1});
+        triangles.push_back({v, v + kN + 1, v + 1});
+      }
+    }
+    for (const auto& t : triangles) {
+      put(&file, std::uint8_t{3}, big);
+      for (int v : t) put(&file, static_cast<std::uint32_t>(v), big);
+    }
+    ASSERT_GT(file.size(), 20u * 65536u);
+    const TriangleSoup mesh = readPlyMesh(writeTempFile("grid.ply", file));
+    ASSERT_EQ(mesh.vertices.size(), static_cast<std::size_t>(kN * kN));
+    int wrong = 0;
+    for (int i = 0; i < kN; ++i) {
+      for (int j = 0; j < kN; ++j) wrong += mesh.vertices[i * kN + j] == corner(i, j) ? 0 : 1;
+    }
+    EXPECT_EQ(wrong, 0) << (big ? "big" : "little") << " endian";
+    EXPECT_EQ(mesh.triangles, triangles) << (big ? "big" : "little") << " endian";
+  }
 }
 
 TEST(PlyMesh, SplitsPolygonsIntoFansAndLeavesOutPointsAndLines) {

@@ -12,6 +12,8 @@ times `glissade scan` on each (wall time and peak memory, by /usr/bin/time).
   rectangle, its normals into the room or out of it (the room drawn as a solid box);
 - scanned-room-mesh.stl: the room as a scanner's mesh, 5 cm triangles with 3 mm of noise, its
   normals out of the room;
+- phone-room.ply: the room as a phone's scanner app writes it: binary PLY, 2.5 cm triangles with
+  2 mm of noise, welded, with colours, Y up, 3 % of the triangles missing;
 - bumpy-torus.stl: a scanned object of 500,000 triangles as binary STL (a triangle soup, as
   scanners' and CAD tools' exports are), 0.4 m across, with bumps of 5 mm.
 
@@ -126,6 +128,33 @@ def room_mesh(step, noise, seed, outward):
     return triangles
 
 
+def write_phone_ply(path, triangles, seed):
+    """Triangles as a phone scanner's binary PLY: welded vertices with colours, Y up, 3 % of the
+    triangles left out (holes)."""
+    rng = random.Random(seed)
+    index, vertices, faces = {}, [], []
+    for tri in triangles:
+        if rng.random() < 0.03:
+            continue
+        face = []
+        for p in tri:
+            key = tuple(round(c, 6) for c in p)
+            if key not in index:
+                index[key] = len(vertices)
+                vertices.append(key)
+            face.append(index[key])
+        faces.append(face)
+    with open(path, "wb") as out:
+        out.write(("ply\nformat binary_little_endian 1.0\ncomment scan_figures.py\nelement vertex %d\n"
+                   "property float x\nproperty float y\nproperty float z\nproperty uchar red\n"
+                   "property uchar green\nproperty uchar blue\nelement face %d\n"
+                   "property list uchar uint vertex_indices\nend_header\n" % (len(vertices), len(faces))).encode())
+        for x, y, z in vertices:
+            out.write(struct.pack("<3f3B", x, z, -y, 128, 128, 128))  # Y up
+        for a, b, c in faces:
+            out.write(struct.pack("<B3I", 3, a, b, c))
+
+
 def air_points(count, seed):
     """Points of the room's air at least 0.3 m from the floor, the walls, the table and the cabinet."""
     rng = random.Random(seed)
@@ -176,25 +205,28 @@ def main():
     work.mkdir(parents=True, exist_ok=True)
     room = work / "room.xyz"
     room.write_text("".join("%.6f %.6f %.6f\n" % p for p in room_cloud(100000, 7)))
-    scans = [("room cloud, 100,000 points", room, True)]
+    scans = [("room cloud, 100,000 points", room, True, [])]
     for seed in (1, 2, 3):
         cad = work / f"cad-room-{seed}.xyz"
         cad.write_text("".join("%.6f %.6f %.6f\n" % p for p in room_cloud(60000, seed, 0.0, False)))
-        scans.append((f"CAD room cloud, 60,000 points, seed {seed}", cad, True))
+        scans.append((f"CAD room cloud, 60,000 points, seed {seed}", cad, True, []))
     for outward in (False, True):
         cad = work / ("cad-room-mesh-%s.stl" % ("outward" if outward else "inward"))
         write_stl(cad, room_mesh(0, 0.0, 1, outward))
-        scans.append(("room CAD mesh, 36 triangles, normals %s" % ("out of the room" if outward else "into it"), cad, True))
+        scans.append(("room CAD mesh, 36 triangles, normals %s" % ("out of the room" if outward else "into it"), cad, True, []))
     scanned = work / "scanned-room-mesh.stl"
     write_stl(scanned, room_mesh(0.05, 0.003, 2, True))
-    scans.append(("scanned room mesh, 5 cm triangles, 3 mm noise, normals out of the room", scanned, True))
+    scans.append(("scanned room mesh, 5 cm triangles, 3 mm noise, normals out of the room", scanned, True, []))
+    phone = work / "phone-room.ply"
+    write_phone_ply(phone, room_mesh(0.025, 0.002, 9, False), 4)
+    scans.append(("phone's room scan, binary PLY, 2.5 cm triangles, Y up, 3 % holes", phone, True, ["--up", "y"]))
     torus = work / "bumpy-torus.stl"
     bumpy_torus_stl(torus, 500, 500)
-    scans.append(("bumpy torus, 500,000 triangles", torus, False))
+    scans.append(("bumpy torus, 500,000 triangles", torus, False, []))
     air = air_points(20000, 1)
-    for name, scan, is_room in scans:
+    for name, scan, is_room, options in scans:
         out = work / (scan.stem + ".yaml")
-        seconds, mib, report = timed([binary, "scan", str(scan), "--replace-obstacles", "--quiet",
+        seconds, mib, report = timed([binary, "scan", str(scan)] + options + ["--replace-obstacles", "--quiet",
                                       "--out", str(out)])
         print(f"== {name}: {seconds:.1f} s, peak {mib:.0f} MiB")
         if is_room:
