@@ -71,7 +71,6 @@ void sampleTriangle(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Ei
 
 std::vector<Eigen::Vector3d> surfaceSamples(const TriangleSoup& mesh, double spacing) {
   std::vector<Eigen::Vector3d> samples;
-  samples.reserve(surfaceSampleCount(mesh, spacing));
   for (const std::array<int, 3>& t : mesh.triangles) {
     sampleTriangle<false>(mesh.vertices[t[0]], mesh.vertices[t[1]], mesh.vertices[t[2]],
                           0.8 * spacing, [&](const Eigen::Vector3d& p) { samples.push_back(p); });
